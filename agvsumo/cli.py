@@ -1,0 +1,86 @@
+"""The command line: ``python -m agvsumo SUBCOMMAND`` (also the ``agvsumo`` script).
+
+Every error a user can cause prints one line, ``agvsumo: error: ...``, and exits with
+status 2 (bad options) or 1 (bad input files, failed conversion); never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from agvsumo.errors import AgvsumoError
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, but an error is one line (no usage block)."""
+
+    def error(self, message: str):  # type: ignore[override]
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"{text!r} must be at least 1")
+    return value
+
+
+def _cmd_convert(args: argparse.Namespace) -> int:
+    from agvsumo.convert import convert_layout
+    from agvsumo.layout import read_layout
+
+    layout = read_layout(args.layout)
+    net, cfg = convert_layout(layout, args.out, args.net_dir, args.agvs)
+    print(f"wrote {net} and {cfg} ({len(layout.stations)} stations, "
+          f"{sum(1 for _ in layout.directions())} edges)")  # fmt: skip
+    return 0
+
+
+def _cmd_show(args: argparse.Namespace) -> int:
+    from agvsumo.draw import draw_layout
+    from agvsumo.layout import read_layout
+
+    layout = read_layout(args.layout)
+    out = draw_layout(layout, args.out, labels=not args.no_labels)
+    print(f"wrote {out}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="agvsumo", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    p = sub.add_parser("convert", help="convert a layout into a SUMO network and scenario")
+    p.add_argument("layout", type=Path, help="layout XML file")
+    p.add_argument("-o", "--out", type=Path, required=True,
+                   help="folder for NAME.sumocfg, its routes and agvsumo settings")
+    p.add_argument("--net-dir", type=Path, default=None,
+                   help="folder for NAME.net.xml (default: the --out folder)")
+    p.add_argument("--agvs", type=_positive_int, default=None,
+                   help="default fleet size written to the scenario (default 14)")
+    p.set_defaults(func=_cmd_convert)
+
+    p = sub.add_parser("show", help="draw a layout into a PNG")
+    p.add_argument("layout", type=Path, help="layout XML file")
+    p.add_argument("-o", "--out", type=Path, required=True, help="PNG file to write")
+    p.add_argument("--no-labels", action="store_true", help="leave out station ids")
+    p.set_defaults(func=_cmd_show)
+    return parser  # fmt: skip
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except AgvsumoError as exc:
+        print(f"agvsumo: error: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("agvsumo: interrupted", file=sys.stderr)
+        return 130

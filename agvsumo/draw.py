@@ -1,0 +1,95 @@
+"""A picture of a layout (matplotlib), so a user can check it by eye.
+
+Stations are drawn by type, one-way segments as grey lines with an arrow head along them,
+bidirectional segments as thicker orange lines with a head each way, and segments longer
+than their straight line (curves) dashed. Station ids are written beside the stations.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")  # files only, never a window
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+
+from agvsumo.layout import Layout  # noqa: E402
+
+#: type -> (marker, colour, size, label), drawn in this order (later on top)
+STYLES = {
+    "": ("o", "#9e9e9e", 10, "station"),
+    "park": ("s", "#2e7d32", 40, "park"),
+    "charge": ("P", "#f9a825", 55, "charge"),
+    "drop": ("v", "#c62828", 40, "drop"),
+    "pick": ("^", "#1565c0", 40, "pick"),
+}
+
+
+def draw_layout(layout: Layout, path: str | Path, labels: bool = True) -> Path:
+    """Draw ``layout`` into the PNG ``path``; returns the path."""
+    path = Path(path)
+    xs = np.array([s.x for s in layout])
+    ys = np.array([s.y for s in layout])
+    span = max(np.ptp(xs), np.ptp(ys), 1.0)
+    width = min(max(6.0, np.ptp(xs) / span * 16), 40)
+    height = min(max(4.0, np.ptp(ys) / span * 16), 40)
+    fig, ax = plt.subplots(figsize=(width, height), dpi=110)
+    _draw_segments(ax, layout)
+    for kind, (marker, colour, size, label) in STYLES.items():
+        pts = [s for s in layout if (kind in s.types if kind else not s.types)]
+        if pts:
+            ax.scatter([s.x for s in pts], [s.y for s in pts], marker=marker, s=size,
+                       c=colour, label=f"{label} ({len(pts)})", zorder=3)  # fmt: skip
+    if labels:
+        fontsize = 5 if len(layout.stations) > 150 else 7
+        for s in layout:
+            ax.annotate(s.id, (s.x, s.y), xytext=(2, 2), textcoords="offset points",
+                        fontsize=fontsize, zorder=4)  # fmt: skip
+    pad = max(2.0, 0.04 * span)
+    ax.set_xlim(xs.min() - pad, xs.max() + pad)
+    ax.set_ylim(ys.min() - pad, ys.max() + pad)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    n_bidi = sum(seg.bidirectional for seg in layout.segments)
+    ax.set_title(f"{layout.name}: {len(layout.stations)} stations, {len(layout.segments)} "
+                 f"segments ({n_bidi} bidirectional)")  # fmt: skip
+    ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def _draw_segments(ax, layout: Layout) -> None:
+    for bidi, colour, lw in ((False, "#757575", 1.0), (True, "#ef6c00", 2.2)):
+        segs = [s for s in layout.segments if s.bidirectional == bidi]
+        for curved in (False, True):
+            part = [
+                s for s in segs
+                if (s.length > layout.straight_distance(s.start, s.end) + 1e-6) == curved
+            ]  # fmt: skip
+            lines = [_ends(layout, s) for s in part]
+            if lines:
+                ax.add_collection(LineCollection(lines, colors=colour, linewidths=lw,
+                                                 linestyles="--" if curved else "-", zorder=1))
+        for seg in segs:
+            (x0, y0), (x1, y1) = _ends(layout, seg)
+            directions = [(x0, y0, x1, y1)] + ([(x1, y1, x0, y0)] if bidi else [])
+            for ax0, ay0, ax1, ay1 in directions:
+                # head at 65% of the way, pointing along the direction of travel
+                mx, my = ax0 + 0.65 * (ax1 - ax0), ay0 + 0.65 * (ay1 - ay0)
+                ax.annotate("", xy=(mx, my), xytext=(mx - (ax1 - ax0) * 1e-3, my - (ay1 - ay0) * 1e-3),
+                            arrowprops={"arrowstyle": f"-|>,head_length={0.4},head_width={0.2}",
+                                        "color": colour, "lw": 0, "mutation_scale": 12},
+                            zorder=2)  # fmt: skip
+
+
+def _ends(layout: Layout, seg) -> list[tuple[float, float]]:
+    a, b = layout.stations[seg.start], layout.stations[seg.end]
+    return [(a.x, a.y), (b.x, b.y)]

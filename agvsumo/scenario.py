@@ -1,0 +1,225 @@
+"""Scenarios: a SUMO configuration plus agvsumo's own settings beside it.
+
+A scenario ``NAME.sumocfg`` stays a plain SUMO configuration (``sumo -c NAME.sumocfg``
+loads and runs it: the AGVs of the default fleet stand at their start stations). What SUMO
+has no place for lives in ``NAME.agvsumo.toml`` in the same folder, the one documented place
+for agvsumo's settings of that scenario:
+
+.. code-block:: toml
+
+    layout = "../networks/warehouse.xml"   # the layout the network was converted from
+
+    [fleet]
+    agvs = 14                               # fleet size; --agvs overrides it
+    start = ["k1", "k2", ...]               # start stations, used in this order
+
+Paths are relative to the settings file. Command-line options override these values.
+An AGV "at a station" stands with its front at the end of a segment into that station,
+held by a stop (see ``shared/SUMO-NOTES.md``: a vehicle at the end of its route vanishes).
+"""
+
+from __future__ import annotations
+
+import os
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+from lxml import etree
+
+from agvsumo.errors import ScenarioError
+from agvsumo.layout import Layout, edge_id, read_layout
+
+SETTINGS_SUFFIX = ".agvsumo.toml"
+STEP_LENGTH = 1.0  # s: one simulation step, the report's "time step"
+DEFAULT_END = 3600  # s: how long plain ``sumo -c`` runs the scenario
+HOLD_DURATION = 1e9  # s: a stop that never ends on its own
+
+#: The AGV as SUMO drives it (SUMO-NOTES: no driver imperfection, short, slow, gentle).
+AGV_VTYPE = {
+    "id": "agv",
+    "length": "1.0",
+    "width": "0.8",
+    "minGap": "0.5",
+    "accel": "1.0",
+    "decel": "1.0",
+    "emergencyDecel": "2.0",
+    "maxSpeed": "1.0",
+    "sigma": "0",
+    "speedDev": "0",
+    "guiShape": "truck",
+}
+
+
+def start_stations(layout: Layout, n: int) -> list[str]:
+    """The first ``n`` start stations by the default rule: park stations, then plain
+    stations, then charge, drop and pick stations, each group in file order.
+
+    Stations where AGVs do work come last so a fresh fleet blocks as little as possible.
+    """
+    if n > len(layout.stations):
+        raise ScenarioError(
+            f"{n} AGVs do not fit on the {len(layout.stations)} stations of {layout.name!r}",
+            layout.source,
+        )
+
+    def rank(sid: str) -> int:
+        st = layout.stations[sid]
+        if st.is_park:
+            return 0
+        if not st.types:
+            return 1
+        if st.is_charge:
+            return 2
+        return 3 if st.is_drop and not st.is_pick else 4
+
+    ids = list(layout.stations)
+    return sorted(ids, key=lambda s: (rank(s), ids.index(s)))[:n]
+
+
+def arrival(layout: Layout, station: str) -> tuple[str, float]:
+    """The edge an AGV standing on ``station`` occupies (the first segment into it), and
+    its length: the AGV's front is at the end of that edge."""
+    pred = next(iter(layout.graph.predecessors(station)))
+    return edge_id(pred, station), layout.graph.edges[pred, station]["length"]
+
+
+def routes_xml(layout: Layout, starts: list[str]) -> bytes:
+    """The AGV vehicle type and one held vehicle per start station."""
+    root = etree.Element("routes")
+    etree.SubElement(root, "vType", AGV_VTYPE)
+    for i, sid in enumerate(starts):
+        edge, length = arrival(layout, sid)
+        veh = etree.SubElement(
+            root,
+            "vehicle",
+            id=f"agv{i}",
+            type="agv",
+            depart="0",
+            departPos=f"{length:.4f}",
+            departSpeed="0",
+        )
+        etree.SubElement(veh, "route", edges=edge)
+        etree.SubElement(veh, "stop", lane=f"{edge}_0", endPos=f"{length:.4f}",
+                         duration=f"{HOLD_DURATION:g}")  # fmt: skip
+    return etree.tostring(root, pretty_print=True, xml_declaration=True, encoding="UTF-8")
+
+
+def sumocfg_xml(net_file: str, route_file: str) -> bytes:
+    """A SUMO configuration with the options an AGV fleet needs (SUMO-NOTES)."""
+    root = etree.Element("configuration")
+    sections = {
+        "input": {"net-file": net_file, "route-files": route_file},
+        "time": {"begin": "0", "end": str(DEFAULT_END), "step-length": f"{STEP_LENGTH:g}"},
+        "processing": {
+            "time-to-teleport": "-1",  # an AGV that cannot move is a deadlock, never a jump
+            "collision.action": "warn",
+            "collision.check-junctions": "true",
+        },
+        "report": {"no-step-log": "true"},
+    }
+    for section, options in sections.items():
+        el = etree.SubElement(root, section)
+        for key, value in options.items():
+            etree.SubElement(el, key, value=value)
+    return etree.tostring(root, pretty_print=True, xml_declaration=True, encoding="UTF-8")
+
+
+def settings_toml(layout_ref: str, starts: list[str], scenario: str) -> str:
+    quoted = ", ".join(f'"{s}"' for s in starts)
+    return (
+        f"# agvsumo settings of the scenario {scenario}.sumocfg beside this file.\n"
+        "# `python -m agvsumo run` reads them; command-line options override them.\n"
+        "# Paths are relative to this file.\n\n"
+        f'layout = "{layout_ref}"  # the layout the network was converted from\n\n'
+        "[fleet]\n"
+        f"agvs = {len(starts)}  # fleet size (--agvs)\n"
+        "# Start stations, used in this order; a larger fleet continues with the default\n"
+        "# rule (parks, plain stations, then charge, drop and pick stations).\n"
+        f"start = [{quoted}]\n"
+    )
+
+
+def _write(path: Path, data: bytes | str) -> None:
+    """Replace ``path`` atomically: a failed write never leaves half a file."""
+    data = data.encode() if isinstance(data, str) else data
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_bytes(data)
+    tmp.replace(path)
+
+
+def write_scenario(
+    layout: Layout, layout_path: Path, net_path: Path, out_dir: Path, agvs: int
+) -> Path:
+    """Write ``NAME.rou.xml``, ``NAME.sumocfg`` and ``NAME.agvsumo.toml`` into ``out_dir``."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    starts = start_stations(layout, agvs)
+    rel = lambda p: Path(os.path.relpath(Path(p).resolve(), out_dir.resolve())).as_posix()  # noqa: E731
+    name = layout.name
+    _write(out_dir / f"{name}.rou.xml", routes_xml(layout, starts))
+    _write(out_dir / f"{name}{SETTINGS_SUFFIX}", settings_toml(rel(layout_path), starts, name))
+    cfg = out_dir / f"{name}.sumocfg"
+    _write(cfg, sumocfg_xml(rel(net_path), f"{name}.rou.xml"))
+    return cfg
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A loaded scenario: its files, its layout and its agvsumo settings."""
+
+    sumocfg: Path
+    net: Path
+    layout: Layout
+    agvs: int
+    start: tuple[str, ...]
+    settings: dict
+
+    def starts(self, n: int) -> list[str]:
+        """Start stations for ``n`` AGVs: the listed ones first, then the default rule."""
+        chosen = list(self.start[:n])
+        for sid in start_stations(self.layout, len(self.layout.stations)):
+            if len(chosen) >= n:
+                break
+            if sid not in chosen:
+                chosen.append(sid)
+        if len(chosen) < n:
+            raise ScenarioError(
+                f"{n} AGVs do not fit on the {len(self.layout.stations)} stations",
+                str(self.sumocfg),
+            )
+        return chosen
+
+
+def load_scenario(sumocfg: str | Path) -> Scenario:
+    """Read a ``.sumocfg``, its settings file and the layout they name."""
+    cfg = Path(sumocfg)
+    if not cfg.is_file():
+        raise ScenarioError("no such scenario file", str(cfg))
+    try:
+        root = etree.parse(str(cfg)).getroot()
+    except etree.XMLSyntaxError as exc:
+        raise ScenarioError(f"not well-formed XML: {exc.msg}", str(cfg), exc.lineno) from None
+    net_el = root.find("input/net-file")
+    if net_el is None or not net_el.get("value"):
+        raise ScenarioError("the configuration names no net-file", str(cfg))
+    net = cfg.parent / net_el.get("value")
+    settings_path = cfg.with_name(cfg.name.removesuffix(".sumocfg") + SETTINGS_SUFFIX)
+    if not settings_path.is_file():
+        raise ScenarioError(f"no agvsumo settings beside it (expected {settings_path.name})",
+                            str(cfg))  # fmt: skip
+    try:
+        settings = tomllib.loads(settings_path.read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioError(f"not valid TOML: {exc}", str(settings_path)) from None
+    if "layout" not in settings:
+        raise ScenarioError("names no layout", str(settings_path))
+    layout = read_layout(settings_path.parent / settings["layout"])
+    fleet = settings.get("fleet", {})
+    start = tuple(fleet.get("start", ()))
+    for sid in start:
+        if sid not in layout.stations:
+            raise ScenarioError(f"start station {sid!r} is not in the layout", str(settings_path))
+    agvs = fleet.get("agvs", len(start))
+    if not isinstance(agvs, int) or agvs < 1:
+        raise ScenarioError(f"fleet.agvs={agvs!r} must be a positive integer", str(settings_path))
+    return Scenario(cfg, net, layout, agvs, start, settings)

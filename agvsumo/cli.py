@@ -37,8 +37,10 @@ def _cmd_convert(args: argparse.Namespace) -> int:
 
     layout = read_layout(args.layout)
     net, cfg = convert_layout(layout, args.out, args.net_dir, args.agvs)
-    print(f"wrote {net} and {cfg} ({len(layout.stations)} stations, "
-          f"{sum(1 for _ in layout.directions())} edges)")  # fmt: skip
+    print(
+        f"wrote {net} and {cfg} ({len(layout.stations)} stations, "
+        f"{sum(1 for _ in layout.directions())} edges)"
+    )
     return 0
 
 
@@ -58,12 +60,25 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("convert", help="convert a layout into a SUMO network and scenario")
     p.add_argument("layout", type=Path, help="layout XML file")
-    p.add_argument("-o", "--out", type=Path, required=True,
-                   help="folder for NAME.sumocfg, its routes and agvsumo settings")
-    p.add_argument("--net-dir", type=Path, default=None,
-                   help="folder for NAME.net.xml (default: the --out folder)")
-    p.add_argument("--agvs", type=_positive_int, default=None,
-                   help="default fleet size written to the scenario (default 14)")
+    p.add_argument(
+        "-o",
+        "--out",
+        type=Path,
+        required=True,
+        help="folder for NAME.sumocfg, its routes and agvsumo settings",
+    )
+    p.add_argument(
+        "--net-dir",
+        type=Path,
+        default=None,
+        help="folder for NAME.net.xml (default: the --out folder)",
+    )
+    p.add_argument(
+        "--agvs",
+        type=_positive_int,
+        default=None,
+        help="default fleet size written to the scenario (default 14)",
+    )
     p.set_defaults(func=_cmd_convert)
 
     p = sub.add_parser("show", help="draw a layout into a PNG")
@@ -71,7 +86,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--out", type=Path, required=True, help="PNG file to write")
     p.add_argument("--no-labels", action="store_true", help="leave out station ids")
     p.set_defaults(func=_cmd_show)
-    return parser  # fmt: skip
+    return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -17,9 +17,9 @@ See ``shared/SUMO-NOTES.md`` for why each netconvert option below is needed.
 from __future__ import annotations
 
 import re
-from importlib import metadata
 import subprocess
 import tempfile
+from importlib import metadata
 from pathlib import Path
 
 import sumo
@@ -39,15 +39,21 @@ DEFAULT_EDGE_SPEED = 5.0  # m/s
 
 NETCONVERT_OPTIONS = (
     "--no-internal-links",  # junctions add no length (and no internal lanes to track)
-    "--no-turnarounds.geometry", "false",  # U-turns where two bidi segments meet straight
+    "--no-turnarounds.geometry",
+    "false",  # U-turns where two bidi segments meet straight
     "--offset.disable-normalization",  # keep the layout's coordinates
-    "--junctions.corner-detail", "0",
-    "--default.junctions.radius", "0",
-    "--junctions.limit-turn-speed", "-1",
-    "--precision", "4",
-    "--default.lanewidth", str(LANE_WIDTH),
+    "--junctions.corner-detail",
+    "0",
+    "--default.junctions.radius",
+    "0",
+    "--junctions.limit-turn-speed",
+    "-1",
+    "--precision",
+    "4",
+    "--default.lanewidth",
+    str(LANE_WIDTH),
     "--no-warnings",
-)  # fmt: skip
+)
 
 
 def netconvert_binary() -> Path:
@@ -113,12 +119,16 @@ def build_net(layout: Layout, net_path: str | Path) -> Path:
         out = tmpdir / "out.net.xml"
         cmd = [
             str(netconvert_binary()),
-            "--node-files", str(files[0]),
-            "--edge-files", str(files[1]),
-            "--connection-files", str(files[2]),
-            "--output-file", str(out),
+            "--node-files",
+            str(files[0]),
+            "--edge-files",
+            str(files[1]),
+            "--connection-files",
+            str(files[2]),
+            "--output-file",
+            str(out),
             *NETCONVERT_OPTIONS,
-        ]  # fmt: skip
+        ]
         try:
             proc = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
         except (OSError, subprocess.TimeoutExpired) as exc:

@@ -13,11 +13,11 @@ import matplotlib
 
 matplotlib.use("Agg")  # files only, never a window
 
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.collections import LineCollection  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.collections import LineCollection
 
-from agvsumo.layout import Layout  # noqa: E402
+from agvsumo.layout import Layout
 
 #: type -> (marker, colour, size, label), drawn in this order (later on top)
 STYLES = {
@@ -42,13 +42,26 @@ def draw_layout(layout: Layout, path: str | Path, labels: bool = True) -> Path:
     for kind, (marker, colour, size, label) in STYLES.items():
         pts = [s for s in layout if (kind in s.types if kind else not s.types)]
         if pts:
-            ax.scatter([s.x for s in pts], [s.y for s in pts], marker=marker, s=size,
-                       c=colour, label=f"{label} ({len(pts)})", zorder=3)  # fmt: skip
+            ax.scatter(
+                [s.x for s in pts],
+                [s.y for s in pts],
+                marker=marker,
+                s=size,
+                c=colour,
+                label=f"{label} ({len(pts)})",
+                zorder=3,
+            )
     if labels:
         fontsize = 5 if len(layout.stations) > 150 else 7
         for s in layout:
-            ax.annotate(s.id, (s.x, s.y), xytext=(2, 2), textcoords="offset points",
-                        fontsize=fontsize, zorder=4)  # fmt: skip
+            ax.annotate(
+                s.id,
+                (s.x, s.y),
+                xytext=(2, 2),
+                textcoords="offset points",
+                fontsize=fontsize,
+                zorder=4,
+            )
     pad = max(2.0, 0.04 * span)
     ax.set_xlim(xs.min() - pad, xs.max() + pad)
     ax.set_ylim(ys.min() - pad, ys.max() + pad)
@@ -56,8 +69,10 @@ def draw_layout(layout: Layout, path: str | Path, labels: bool = True) -> Path:
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     n_bidi = sum(seg.bidirectional for seg in layout.segments)
-    ax.set_title(f"{layout.name}: {len(layout.stations)} stations, {len(layout.segments)} "
-                 f"segments ({n_bidi} bidirectional)")  # fmt: skip
+    ax.set_title(
+        f"{layout.name}: {len(layout.stations)} stations, {len(layout.segments)} "
+        f"segments ({n_bidi} bidirectional)"
+    )
     ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -71,23 +86,39 @@ def _draw_segments(ax, layout: Layout) -> None:
         segs = [s for s in layout.segments if s.bidirectional == bidi]
         for curved in (False, True):
             part = [
-                s for s in segs
+                s
+                for s in segs
                 if (s.length > layout.straight_distance(s.start, s.end) + 1e-6) == curved
-            ]  # fmt: skip
+            ]
             lines = [_ends(layout, s) for s in part]
             if lines:
-                ax.add_collection(LineCollection(lines, colors=colour, linewidths=lw,
-                                                 linestyles="--" if curved else "-", zorder=1))
+                ax.add_collection(
+                    LineCollection(
+                        lines,
+                        colors=colour,
+                        linewidths=lw,
+                        linestyles="--" if curved else "-",
+                        zorder=1,
+                    )
+                )
         for seg in segs:
             (x0, y0), (x1, y1) = _ends(layout, seg)
             directions = [(x0, y0, x1, y1)] + ([(x1, y1, x0, y0)] if bidi else [])
             for ax0, ay0, ax1, ay1 in directions:
                 # head at 65% of the way, pointing along the direction of travel
                 mx, my = ax0 + 0.65 * (ax1 - ax0), ay0 + 0.65 * (ay1 - ay0)
-                ax.annotate("", xy=(mx, my), xytext=(mx - (ax1 - ax0) * 1e-3, my - (ay1 - ay0) * 1e-3),
-                            arrowprops={"arrowstyle": f"-|>,head_length={0.4},head_width={0.2}",
-                                        "color": colour, "lw": 0, "mutation_scale": 12},
-                            zorder=2)  # fmt: skip
+                ax.annotate(
+                    "",
+                    xy=(mx, my),
+                    xytext=(mx - (ax1 - ax0) * 1e-3, my - (ay1 - ay0) * 1e-3),
+                    arrowprops={
+                        "arrowstyle": f"-|>,head_length={0.4},head_width={0.2}",
+                        "color": colour,
+                        "lw": 0,
+                        "mutation_scale": 12,
+                    },
+                    zorder=2,
+                )
 
 
 def _ends(layout: Layout, seg) -> list[tuple[float, float]]:

@@ -114,7 +114,7 @@ class Layout:
     name: str
     stations: dict[str, Station]
     segments: list[Segment]
-    source: str | None = None
+    source: str | None = field(default=None, compare=False)
     lines: dict[tuple, int] = field(default_factory=dict, compare=False, repr=False)
     graph: nx.DiGraph = field(default_factory=nx.DiGraph, compare=False, repr=False)
 
@@ -340,11 +340,15 @@ def parse_layout(text: str | bytes, source: str = "<string>") -> Layout:
         msg = re.sub(r",? ?line \d+(, column \d+)?$", "", msg)
         raise LayoutError(f"not well-formed XML: {msg}", source, exc.lineno) from None
     if root.tag != "layout":
-        raise LayoutError(f"root element is <{root.tag}>, expected <layout>", source, root.sourceline)
+        raise LayoutError(
+            f"root element is <{root.tag}>, expected <layout>", source, root.sourceline
+        )
     _check_attrs(root, _ROOT_ATTRS, source)
     version = root.get("version", "1")
     if version != "1":
-        raise LayoutError(f"layout version {version!r} is not supported (only 1)", source, root.sourceline)
+        raise LayoutError(
+            f"layout version {version!r} is not supported (only 1)", source, root.sourceline
+        )
     name = root.get("name")
     if not name:
         raise LayoutError("<layout> needs a name attribute", source, root.sourceline)

@@ -100,8 +100,9 @@ def routes_xml(layout: Layout, starts: list[str]) -> bytes:
             departSpeed="0",
         )
         etree.SubElement(veh, "route", edges=edge)
-        etree.SubElement(veh, "stop", lane=f"{edge}_0", endPos=f"{length:.4f}",
-                         duration=f"{HOLD_DURATION:g}")  # fmt: skip
+        etree.SubElement(
+            veh, "stop", lane=f"{edge}_0", endPos=f"{length:.4f}", duration=f"{HOLD_DURATION:g}"
+        )
     return etree.tostring(root, pretty_print=True, xml_declaration=True, encoding="UTF-8")
 
 
@@ -205,8 +206,9 @@ def load_scenario(sumocfg: str | Path) -> Scenario:
     net = cfg.parent / net_el.get("value")
     settings_path = cfg.with_name(cfg.name.removesuffix(".sumocfg") + SETTINGS_SUFFIX)
     if not settings_path.is_file():
-        raise ScenarioError(f"no agvsumo settings beside it (expected {settings_path.name})",
-                            str(cfg))  # fmt: skip
+        raise ScenarioError(
+            f"no agvsumo settings beside it (expected {settings_path.name})", str(cfg)
+        )
     try:
         settings = tomllib.loads(settings_path.read_text())
     except tomllib.TOMLDecodeError as exc:

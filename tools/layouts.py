@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-from itertools import combinations
+from itertools import combinations, pairwise
 from pathlib import Path
 
 from agvsumo.convert import convert_layout
@@ -50,7 +50,7 @@ def warehouse_layout(source: str | None = None) -> Layout:
         segments.append(Segment(a, b, None, None, bidirectional))
 
     def chain(ids: list[str]) -> None:
-        for a, b in zip(ids, ids[1:], strict=False):
+        for a, b in pairwise(ids):
             seg(a, b)
 
     east_x = STEP * (SIDINGS + 1)  # 88: the east spine
@@ -103,30 +103,34 @@ def warehouse_layout(source: str | None = None) -> Layout:
     return Layout.build("warehouse", stations, segments, source=source)
 
 
-def grid_layout(n: int = 45, step: float = 8.0, every: int = 4) -> Layout:
-    """A Manhattan grid of ``n`` x ``n`` stations for benchmarks (2,025 stations and
-    2,508 segments at the defaults): one-way rows of alternating direction, and one-way
-    columns of alternating direction at every ``every``-th column. Every 10th station is a
-    pick location, every 10th (shifted by 5) a drop location, every 50th (shifted by 2) a
-    park station.
+def grid_layout(rows: int = 44, cols: int = 46, step: float = 8.0, every: int = 3) -> Layout:
+    """A Manhattan grid for benchmarks (2,024 stations and 2,668 segments at the defaults).
+
+    Rows are one-way, alternating east and west (the bottom one eastbound, the top one
+    westbound, so ``rows`` must be even); every ``every``-th column is one-way, alternating
+    south and north (the first southbound, the last, which must be one of them, northbound).
+    Every 10th station is a pick location, every 10th shifted by 5 a drop location, every
+    50th shifted by 2 a park station.
     """
+    if rows % 2 or (cols - 1) % every or ((cols - 1) // every) % 2 == 0:
+        raise ValueError("the grid would not be strongly connected")
     stations, segments = [], []
-    for i in range(n):
-        for j in range(n):
-            idx = i * n + j
+    for i in range(rows):
+        for j in range(cols):
+            idx = i * cols + j
             types = {"pick"} if idx % 10 == 0 else {"drop"} if idx % 10 == 5 else set()
             if idx % 50 == 2:
                 types.add("park")
             stations.append(Station(f"g{i}_{j}", j * step, i * step, frozenset(types)))
-    for i in range(n):
-        for j in range(n - 1):
-            a, b = (f"g{i}_{j}", f"g{i}_{j + 1}") if i % 2 == 0 else (f"g{i}_{j + 1}", f"g{i}_{j}")
-            segments.append(Segment(a, b))
-    for c, j in enumerate(range(0, n, every)):
-        for i in range(n - 1):
-            a, b = (f"g{i}_{j}", f"g{i + 1}_{j}") if c % 2 == 0 else (f"g{i + 1}_{j}", f"g{i}_{j}")
-            segments.append(Segment(a, b))
-    return Layout.build(f"grid{n * n}", stations, segments)
+    for i in range(rows):
+        for j in range(cols - 1):
+            a, b = f"g{i}_{j}", f"g{i}_{j + 1}"
+            segments.append(Segment(a, b) if i % 2 == 0 else Segment(b, a))
+    for c, j in enumerate(range(0, cols, every)):
+        for i in range(rows - 1):
+            a, b = f"g{i + 1}_{j}", f"g{i}_{j}"
+            segments.append(Segment(a, b) if c % 2 == 0 else Segment(b, a))
+    return Layout.build(f"grid{rows * cols}", stations, segments)
 
 
 def crossings(layout: Layout) -> list[tuple[Segment, Segment]]:
@@ -146,9 +150,11 @@ def crossings(layout: Layout) -> list[tuple[Segment, Segment]]:
         p1, p2 = pts(s)
         q1, q2 = pts(t)
         if (
-            max(p1[0], p2[0]) < min(q1[0], q2[0]) or max(q1[0], q2[0]) < min(p1[0], p2[0])
-            or max(p1[1], p2[1]) < min(q1[1], q2[1]) or max(q1[1], q2[1]) < min(p1[1], p2[1])
-        ):  # fmt: skip
+            max(p1[0], p2[0]) < min(q1[0], q2[0])
+            or max(q1[0], q2[0]) < min(p1[0], p2[0])
+            or max(p1[1], p2[1]) < min(q1[1], q2[1])
+            or max(q1[1], q2[1]) < min(p1[1], p2[1])
+        ):
             continue
         d1, d2 = orient(q1, q2, p1), orient(q1, q2, p2)
         d3, d4 = orient(p1, p2, q1), orient(p1, p2, q2)

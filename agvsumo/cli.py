@@ -54,6 +54,40 @@ def _cmd_show(args: argparse.Namespace) -> int:
     return 0
 
 
+def _setting(text: str) -> tuple[str, str]:
+    name, sep, value = text.partition("=")
+    if not sep or not name.strip() or not value.strip():
+        raise argparse.ArgumentTypeError(f"{text!r} is not name=value")
+    return name.strip(), value.strip()
+
+
+def _duration(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds") from None
+    if not (value > 0 and value < float("inf")):
+        raise argparse.ArgumentTypeError(f"{text!r} must be a positive number of seconds")
+    return value
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from agvsumo.report import print_summary
+    from agvsumo.sim import RunConfig, run, write_outputs
+
+    config = RunConfig(
+        scenario=args.scenario, controller=args.controller, agvs=args.agvs,
+        duration=args.duration, seed=args.seed, settings=tuple(args.set),
+        demand=args.demand, gui=args.gui, progress=not args.quiet,
+    )  # fmt: skip
+    result = run(config)
+    print_summary(result)
+    if args.out is not None:
+        written = write_outputs(result, args.out)
+        print(f"wrote {len(written)} files to {args.out}")
+    return 0 if result.status == "ok" else 3
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="agvsumo", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -80,6 +114,38 @@ def build_parser() -> argparse.ArgumentParser:
         help="default fleet size written to the scenario (default 14)",
     )
     p.set_defaults(func=_cmd_convert)
+
+    p = sub.add_parser("run", help="simulate a scenario and print the report's measures")
+    p.add_argument("scenario", type=Path, help="a .sumocfg with its .agvsumo.toml beside it")
+    p.add_argument("--controller", default="cnet", help="controller name (default cnet)")
+    p.add_argument("--agvs", type=_positive_int, default=None, help="fleet size")
+    p.add_argument(
+        "--duration", type=_duration, default=3600.0, help="simulated seconds (default 3600)"
+    )
+    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument(
+        "--set",
+        type=_setting,
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="change a setting (repeatable); an unknown name lists the known ones",
+    )
+    p.add_argument(
+        "--demand",
+        type=Path,
+        default=None,
+        help="replay transports from a CSV (time,pick,drop,priority)",
+    )
+    p.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help="folder for events, samples, tables, transports.csv and summary.json",
+    )
+    p.add_argument("--gui", action="store_true", help="watch the run in sumo-gui")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_cmd_run)
 
     p = sub.add_parser("show", help="draw a layout into a PNG")
     p.add_argument("layout", type=Path, help="layout XML file")

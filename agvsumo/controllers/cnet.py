@@ -1,0 +1,123 @@
+"""The Contract-Net reference controller (report 6.2.1).
+
+A new transport broadcasts a request (id, pick location) to all AGVs; each AGV not assigned
+to a transport bids its route distance to the pick location (from the station it is
+committed to, plus the metres still to drive there), the others decline; the transport
+awards the smallest bid (ties: the lower AGV index). Assignment is immediate and permanent:
+the AGV drives the shortest route to the pick location, picks up, drives the shortest route
+to the drop location and drops. A transport that every AGV declined waits; waiting
+transports retry, in order of priority (then age), whenever an AGV has become free, until
+one of them is declined again.
+
+Messages: a request is one transmission delivered to every AGV, each AGV's bid or decline
+one unicast, the award one unicast; all are counted. The auction completes within the step
+it starts in, as in the report's simulator, where messages were delivered immediately.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from agvsumo.comms import Channel, Message
+from agvsumo.controllers import Param
+from agvsumo.distances import Distances
+from agvsumo.layout import Layout
+from agvsumo.view import AgvView, Assign, Decision, Drop, PickUp, Reroute, TransportView, View
+
+
+class CnetController:
+    NAME = "cnet"
+    PARAMS: dict[str, Param] = {}
+
+    def __init__(self, layout: Layout, distances: Distances, channel: Channel, params: dict,
+                 rng: np.random.Generator):  # fmt: skip
+        self.distances = distances
+        self.channel = channel
+        self.assigned: dict[str, str] = {}  # agv -> transport
+        self.carrying: dict[str, str] = {}  # agv -> transport, once picked
+        self.known: set[str] = set()
+        self.waiting: list[str] = []
+
+    def decide(self, view: View, inbox: dict[str, list[Message]]) -> list[Decision]:
+        decisions: list[Decision] = []
+        freed = self._free_finished(view)
+        new = [t for tid, t in view.transports.items() if tid not in self.known]
+        self.known.update(t.id for t in new)
+        queue = ([view.transports[tid] for tid in self.waiting if tid in view.transports]
+                 if freed else [])  # fmt: skip
+        order = sorted(queue + new, key=lambda t: (-t.priority, t.created, int(t.id[1:])))
+        new_ids = {t.id for t in new}
+        failed = False
+        for t in order:
+            if failed and t.id not in new_ids:
+                continue  # no AGV is free: waiting transports retry when one becomes free
+            winner = self.auction(view, t)
+            if winner is None:
+                failed = True
+                if t.id not in self.waiting:
+                    self.waiting.append(t.id)
+                continue
+            if t.id in self.waiting:
+                self.waiting.remove(t.id)
+            self.assigned[winner.id] = t.id
+            decisions.append(Assign(winner.id, t.id))
+        decisions.extend(self._drive(view))
+        return decisions
+
+    def bid(self, agv: AgvView, transport: TransportView) -> float | None:
+        """The AGV's bid for a transport: its route distance, or None (decline)."""
+        if agv.id in self.assigned or agv.load is not None:
+            return None
+        return agv.committed_distance + self.distances(agv.committed, transport.pick)
+
+    def auction(self, view: View, transport: TransportView) -> AgvView | None:
+        """One request-bid-award round; returns the winner (None: all declined)."""
+        n = len(view.agvs)
+        self.channel.record("cnet-request", 1, n)
+        self.channel.record("cnet-reply", n, n)
+        bids = [(b, a.index, a) for a in view.agvs if (b := self.bid(a, transport)) is not None]
+        if not bids:
+            return None
+        best = min(bids, key=lambda x: (x[0], x[1]))
+        if not math.isfinite(best[0]):
+            return None
+        self.channel.record("cnet-award", 1, 1)
+        return best[2]
+
+    def _free_finished(self, view: View) -> bool:
+        """Forget AGVs whose transport is done; True if any AGV became free."""
+        freed = False
+        for agv in view.agvs:
+            tid = self.assigned.get(agv.id)
+            if tid is None:
+                continue
+            if agv.load == tid:
+                self.carrying[agv.id] = tid
+            elif self.carrying.get(agv.id) == tid and agv.load is None and agv.task is None:
+                del self.assigned[agv.id], self.carrying[agv.id]
+                freed = True
+        if view.step <= 1:
+            freed = True  # the fleet enters the system: every AGV is free
+        return freed
+
+    def _drive(self, view: View) -> list[Decision]:
+        out: list[Decision] = []
+        for agv in view.agvs:
+            tid = self.assigned.get(agv.id)
+            if tid is None or agv.task is not None:
+                continue
+            if agv.load is None:
+                if tid not in view.transports:
+                    continue  # being picked up this very step
+                target = view.transports[tid].pick
+                action = PickUp(agv.id, tid)
+            else:
+                target = agv.load_drop
+                action = Drop(agv.id)
+            if agv.station == target and not agv.plan:
+                out.append(action)
+            elif (not agv.plan or agv.parking) and agv.committed != target:
+                out.append(Reroute(agv.id, tuple(self.distances.path(agv.committed, target)[1:])))
+        return out

@@ -1,0 +1,593 @@
+"""The AGVs as SUMO drives them, made safe: reservations, hold stops, dwell, deadlocks.
+
+Controllers talk to the fleet (decisions from :mod:`agvsumo.view`), never to SUMO.
+
+Driving. Each AGV's SUMO route runs from its current edge to the end of the last segment it
+is *authorised* to drive, where a hold stop of practically infinite duration waits (a
+vehicle at the end of its route would leave SUMO). Authorising one more station extends the
+route by one edge and moves the hold stop (``shared/SUMO-NOTES.md``). Dwell times and idling
+are simply standing at the hold stop. The fleet keeps the route on the Python side.
+
+Reservations (the rules SUMO lacks):
+
+* a station holds one AGV: an AGV enters a segment only once it holds its end station; it
+  holds the station it stands on and releases a station once its body (length + min gap)
+  has left it;
+* a bidirectional segment, or a chain of them joined at stations where nothing else meets,
+  is one track: an AGV enters it only holding the whole chain, and releases the chain once
+  its body has left it; so two AGVs never meet head-on;
+* an AGV never waits in front of a chain it needs: when its plan enters a chain right after
+  the next station, that station, the chain and the chain's first station are reserved
+  together, or none of them;
+* up to ``reserve_ahead`` stations are authorised ahead of a moving AGV, so it drives
+  through stations without stopping when the way is free.
+
+Idle AGVs. An AGV standing with nothing to do for ``park_after`` seconds off a park station
+drives to the nearest free park station (by route distance; one AGV per park). An idle AGV
+that another AGV waits for makes way at once (to a park, else to a free next station).
+
+Deadlocks. Each step the fleet follows who waits for whom. A cycle is recorded as a
+``deadlock`` event (time, AGVs, stations) and resolved by one documented rule: the first AGV
+of the cycle (by fleet index) that stands, is not busy at its station and has a free next
+station other than the one it waits for is sent there (a ``detour``); its plan is dropped
+and its controller plans again from there. If no AGV of the cycle can move, or an AGV that
+wants to move has not moved for ``stall_timeout`` seconds, the run ends with status
+``deadlock``. SUMO never teleports an AGV (``--time-to-teleport -1``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from types import MappingProxyType
+
+import networkx as nx
+
+from agvsumo.distances import Distances
+from agvsumo.errors import AgvsumoError
+from agvsumo.layout import Layout, edge_id
+from agvsumo.metrics import Recorder
+from agvsumo.sumo import Sumo, VehicleState
+from agvsumo.transports import CARRIED, PICKING, TransportBook
+from agvsumo.view import (
+    DWELLING,
+    IDLE,
+    MOVING,
+    WAITING,
+    AgvView,
+    Append,
+    Assign,
+    Consider,
+    Decision,
+    Drop,
+    PickUp,
+    Reroute,
+    Stay,
+    TransportView,
+    View,
+)
+
+HOLD = 1e9  # s: the hold stop's duration, "forever"
+#: m before a segment's end where the hold stop is: the network stores lengths rounded to
+#: 0.1 mm, and a stop past the lane's end is refused.
+HOLD_SLACK = 1e-3
+
+
+class ControllerError(AgvsumoError):
+    """A controller made a decision the fleet cannot carry out (a bug in the controller)."""
+
+
+@dataclass(frozen=True)
+class FleetSettings:
+    dwell: float = 10.0  # s to pick up or drop (report 5.1: as long as driving 10 m)
+    reserve_ahead: int = 2  # stations authorised ahead of a moving AGV
+    park_after: float = 10.0  # s idle before an AGV drives to a park station
+    stall_timeout: float = 300.0  # s an AGV may want to move without moving
+    clearance: float = 1.5  # m: AGV length + min gap, the body's reach behind its front
+
+
+@dataclass
+class Agv:
+    id: str
+    index: int
+    path: list[tuple[str, str]]  # path[0]: the direction its front is on; then authorised
+    held: set[str] = field(default_factory=set)  # stations and chain ids
+    standing: bool = True
+    plan: list[str] = field(default_factory=list)
+    load: str | None = None
+    assigned: str | None = None
+    task: str | None = None  # pick | drop | wait-drop
+    task_transport: str | None = None
+    task_until: float = math.inf
+    parking: bool = False
+    park_target: str | None = None
+    idle_since: float = 0.0
+    blocked_by: int | None = None  # index of the AGV holding what it waits for
+    blocked_at: tuple[str, ...] = ()
+    waiting_since: float | None = None
+    request: tuple[tuple[str, ...], float] | None = None  # what it waits for, since when
+    detoured: bool = False
+    prev: tuple[str, str] | None = None  # the direction it drove before path[0]
+    tail: list[str] = field(default_factory=list)  # stations its body may still cover
+    state: VehicleState | None = None
+    last_offset: float = 0.0
+    still_since: float = 0.0
+
+
+class Fleet:
+    """All AGVs of a run, between the controller and SUMO."""
+
+    def __init__(
+        self,
+        layout: Layout,
+        distances: Distances,
+        sumo: Sumo,
+        starts: list[str],
+        book: TransportBook,
+        recorder: Recorder,
+        settings: FleetSettings,
+    ):
+        self.layout = layout
+        self.distances = distances
+        self.sumo = sumo
+        self.book = book
+        self.rec = recorder
+        self.settings = settings
+        self.length = distances.length
+        self.chain = _chains(layout)
+        self.parks = layout.parks
+        self.owner: dict[str, int] = {}
+        # who waits for a resource, with (since, index): the earliest waiter goes first
+        self.queue: dict[str, dict[int, tuple[float, int]]] = {}
+        self.agvs: list[Agv] = []
+        for i, station in enumerate(starts):
+            pred = next(iter(layout.graph.predecessors(station)))
+            agv = Agv(f"agv{i}", i, [(pred, station)])
+            self.agvs.append(agv)
+            self._acquire(agv, [station])
+        self.time = 0.0
+        self.status = "ok"
+        self.state_seconds = {IDLE: 0.0, MOVING: 0.0, WAITING: 0.0, DWELLING: 0.0}
+        self.busy_seconds = 0.0
+        self.collisions = 0
+        self.shared_station_steps = 0
+        self.head_on_steps = 0
+        self._cycles: set[frozenset[int]] = set()
+
+    # ------------------------------------------------------------ reading SUMO
+
+    def sync(self, now: float, dt: float) -> None:
+        """Read SUMO's state after a step: progress, releases, arrivals, finished tasks."""
+        self.time = now
+        states = self.sumo.vehicles()
+        if len(states) != len(self.agvs) or self.sumo.arrived():
+            missing = sorted({a.id for a in self.agvs} - set(states))
+            raise AgvsumoError(f"AGVs left the simulation at t={now:g}: {missing}")
+        for agv in self.agvs:
+            st = states[agv.id]
+            agv.detoured = False
+            self._progress(agv, st)
+            agv.state = st
+            self._finish_task(agv, now)
+            self._account(agv, dt)
+        self._check_invariants(states)
+        self.collisions += len(self.sumo.collisions())
+        if self.sumo.teleports():
+            raise AgvsumoError(f"SUMO teleported an AGV at t={now:g}")
+
+    def _progress(self, agv: Agv, st: VehicleState) -> None:
+        while edge_id(*agv.path[0]) != st.edge:
+            if len(agv.path) == 1 or st.edge.startswith(":"):
+                break  # internal lanes do not exist in our networks; never skip past
+            agv.prev = agv.path.pop(0)
+            agv.tail.append(agv.prev[1])
+            agv.standing = False
+        # release what the body has left behind
+        reach = min(self.settings.clearance, self.length[agv.path[0]])
+        clear = st.offset >= reach
+        keep_tail = agv.path[0][0] if not clear else None
+        for s in list(agv.tail):
+            if s != keep_tail and s not in self._ahead(agv):
+                self._release(agv, s)
+                agv.tail.remove(s)
+        needed = {self.chain[d] for d in agv.path if d in self.chain}
+        if not clear and agv.prev in self.chain:
+            needed.add(self.chain[agv.prev])
+        for res in [r for r in agv.held if r.startswith("chain:") and r not in needed]:
+            self._release(agv, res)
+        # arrival at the end of the authorised path
+        last = agv.path[0]
+        at_end = len(agv.path) == 1 and st.offset >= self.length[last] - 10 * HOLD_SLACK
+        if at_end and (st.stopped or st.speed < 1e-3):
+            if not agv.standing:
+                agv.standing = True
+                agv.idle_since = self.time
+        if abs(st.offset - agv.last_offset) > 1e-6 or agv.standing:
+            agv.still_since = self.time
+        agv.last_offset = st.offset
+
+    def _ahead(self, agv: Agv) -> set[str]:
+        return {d[1] for d in agv.path}
+
+    def _finish_task(self, agv: Agv, now: float) -> None:
+        if agv.task == "pick" and now >= agv.task_until - 1e-9:
+            t = self.book.all[agv.task_transport]
+            t.state = CARRIED
+            agv.load = t.id
+            agv.task = agv.task_transport = None
+            self.rec.event(now, "picked", agv.id, t.id, self.station_of(agv))
+            agv.idle_since = now
+        elif agv.task == "wait-drop":
+            station = self.station_of(agv)
+            if station not in self.book.dropped_packets:
+                self._start_drop(agv, now)
+        elif agv.task == "drop" and now >= agv.task_until - 1e-9:
+            t = self.book.all[agv.task_transport]
+            station = self.station_of(agv)
+            t.state = "dropped"
+            self.book.dropped_packets[station] = t.id
+            agv.load = agv.task = agv.task_transport = None
+            if agv.assigned == t.id:
+                agv.assigned = None
+            self.rec.event(now, "dropped", agv.id, t.id, station)
+            self.rec.event(now, "trip", agv.id, None, station, agv.state.odometer)
+            agv.idle_since = now
+
+    def _account(self, agv: Agv, dt: float) -> None:
+        if agv.task in ("pick", "drop"):
+            state = DWELLING
+        elif not agv.standing:
+            state = MOVING
+        elif agv.plan or agv.task == "wait-drop":
+            state = WAITING
+        else:
+            state = IDLE
+        self.state_seconds[state] += dt
+        if agv.load or agv.assigned or agv.task == "pick":
+            self.busy_seconds += dt
+
+    def _check_invariants(self, states: dict[str, VehicleState]) -> None:
+        """Shared stations and head-on meetings, measured from SUMO's positions alone."""
+        seen: dict[str, str] = {}
+        shared = False
+        on_edge: set[tuple[str, str]] = set()
+        body = self.settings.clearance
+        for vid, st in states.items():
+            u, v = st.edge.split("__")
+            on_edge.add((u, v))
+            covered = []
+            if st.offset >= self.length[u, v] - 0.5:
+                covered.append(v)
+            if st.offset - body < 0:
+                covered.append(u)
+            for s in covered:
+                if s in seen and seen[s] != vid:
+                    shared = True
+                seen[s] = vid
+        self.shared_station_steps += shared
+        self.head_on_steps += any((v, u) in on_edge for u, v in on_edge if (u, v) in self.chain)
+
+    # ------------------------------------------------------------ the view
+
+    def station_of(self, agv: Agv) -> str | None:
+        return agv.path[0][1] if agv.standing else None
+
+    def view(self, step: int, step_length: float) -> View:
+        agvs = tuple(self._agv_view(a) for a in self.agvs)
+        transports = {
+            t.id: TransportView(t.id, t.pick, t.drop, t.priority(self.time, self.book.period),
+                                t.initial_priority, t.created, t.state)
+            for t in self.book.open.values()
+        }  # fmt: skip
+        return View(self.time, step, step_length, agvs, MappingProxyType(transports),
+                    self.layout, self.distances, frozenset(self.book.dropped_packets))  # fmt: skip
+
+    def _agv_view(self, agv: Agv) -> AgvView:
+        u, v = agv.path[0]
+        offset = agv.state.offset if agv.state else self.length[u, v]
+        frac = min(1.0, offset / self.length[u, v])
+        a, b = self.layout.stations[u], self.layout.stations[v]
+        remaining = (self.length[u, v] - offset) + sum(self.length[d] for d in agv.path[1:])
+        if agv.standing:
+            state = (
+                DWELLING
+                if agv.task in ("pick", "drop")
+                else (WAITING if agv.plan or agv.task == "wait-drop" else IDLE)
+            )
+        else:
+            state = MOVING
+        return AgvView(
+            id=agv.id, index=agv.index, station=self.station_of(agv), edge=(u, v),
+            offset=offset, x=a.x + frac * (b.x - a.x), y=a.y + frac * (b.y - a.y),
+            state=state, load=agv.load,
+            load_drop=self.book.all[agv.load].drop if agv.load else None, committed=agv.path[-1][1],
+            committed_distance=max(0.0, remaining), plan=tuple(agv.plan), task=agv.task,
+            parking=agv.parking, detoured=agv.detoured,
+        )  # fmt: skip
+
+    # ------------------------------------------------------------ decisions
+
+    def apply(self, decisions: list[Decision]) -> None:
+        for d in decisions:
+            agv = self._agv(d.agv)
+            if isinstance(d, Append):
+                if agv.parking:
+                    self._unpark(agv)
+                self._check_path(agv, agv.plan[-1] if agv.plan else agv.path[-1][1], d.stations)
+                agv.plan.extend(d.stations)
+            elif isinstance(d, Reroute):
+                self._unpark(agv)
+                self._check_path(agv, agv.path[-1][1], d.stations)
+                agv.plan = list(d.stations)
+            elif isinstance(d, Stay):
+                self._unpark(agv)
+                agv.plan.clear()
+            elif isinstance(d, PickUp):
+                self._pick_up(agv, d.transport)
+            elif isinstance(d, Drop):
+                self._drop(agv)
+            elif isinstance(d, Assign):
+                agv.assigned = d.transport
+                self.rec.event(self.time, "considered", agv.id, d.transport, None)
+                self.rec.event(self.time, "assigned", agv.id, d.transport, None)
+            elif isinstance(d, Consider):
+                self.rec.event(self.time, "considered", agv.id, d.transport, None)
+            else:
+                raise ControllerError(f"unknown decision {d!r}")
+
+    def _agv(self, agv_id: str) -> Agv:
+        try:
+            return self.agvs[int(agv_id.removeprefix("agv"))]
+        except (ValueError, IndexError):
+            raise ControllerError(f"no AGV {agv_id!r}") from None
+
+    def _check_path(self, agv: Agv, start: str, stations: tuple[str, ...]) -> None:
+        prev = start
+        for s in stations:
+            if (prev, s) not in self.length:
+                raise ControllerError(f"{agv.id}: no segment {prev!r} -> {s!r} in its plan")
+            prev = s
+
+    def _unpark(self, agv: Agv) -> None:
+        if agv.parking:
+            agv.parking = False
+            agv.park_target = None
+            agv.plan.clear()
+
+    def _standing_free(self, agv: Agv, what: str) -> str:
+        if not agv.standing or agv.plan or len(agv.path) != 1 or agv.task:
+            raise ControllerError(f"{agv.id} cannot {what}: it is not standing free at a station")
+        return agv.path[0][1]
+
+    def _pick_up(self, agv: Agv, tid: str) -> None:
+        station = self._standing_free(agv, "pick up")
+        t = self.book.open.get(tid)
+        if agv.load or t is None or t.pick != station:
+            raise ControllerError(f"{agv.id} cannot pick up {tid} at {station}")
+        del self.book.open[tid]
+        t.state = PICKING
+        t.agv = agv.id
+        agv.task, agv.task_transport = "pick", tid
+        agv.task_until = self.time + self.settings.dwell
+        agv.parking = False
+        self.rec.event(self.time, "pickup", agv.id, tid, station, agv.state.odometer)
+
+    def _drop(self, agv: Agv) -> None:
+        station = self._standing_free(agv, "drop")
+        if agv.load is None or self.book.all[agv.load].drop != station:
+            raise ControllerError(f"{agv.id} cannot drop at {station}")
+        agv.task, agv.task_transport = "wait-drop", agv.load
+        if station not in self.book.dropped_packets:
+            self._start_drop(agv, self.time)
+
+    def _start_drop(self, agv: Agv, now: float) -> None:
+        agv.task = "drop"
+        agv.task_until = now + self.settings.dwell
+        self.rec.event(now, "drop", agv.id, agv.task_transport, self.station_of(agv))
+
+    # ------------------------------------------------------------ moving
+
+    def advance(self) -> None:
+        """Authorise what the plans ask for, park idle AGVs, resolve blocks and deadlocks."""
+        for agv in self.agvs:
+            self._park_if_idle(agv)
+            self._authorise(agv)
+        self._make_way()
+        self._resolve_deadlocks()
+
+    def _authorise(self, agv: Agv) -> None:
+        agv.blocked_by, agv.blocked_at = None, ()
+        if agv.task or not agv.plan:
+            self._dequeue(agv)
+        if agv.task:
+            return
+        changed = False
+        while agv.plan:
+            ahead = len(agv.path) - (1 if agv.standing else 0)
+            if ahead >= self.settings.reserve_ahead:
+                break
+            start = agv.path[-1][1]
+            steps = [agv.plan[0]]
+            if len(agv.plan) > 1 and (agv.plan[0], agv.plan[1]) in self.chain:
+                steps.append(agv.plan[1])  # never wait in front of a chain: take it too
+            dirs = list(zip([start, *steps[:-1]], steps, strict=True))
+            if any(d in agv.path for d in dirs):
+                break  # SUMO would put the hold stop on the first occurrence of the edge
+            need = tuple(steps) + tuple(sorted({self.chain[d] for d in dirs if d in self.chain}))
+            blocker = self._blocker(agv, need)
+            if blocker is not None:
+                agv.blocked_by, agv.blocked_at = blocker, need
+                self._enqueue(agv, need)
+                break
+            self._dequeue(agv)
+            self._acquire(agv, list(need))
+            del agv.plan[: len(steps)]
+            agv.path.extend(dirs)
+            changed = True
+        if changed:
+            self._send_route(agv)
+        # waiting = standing with somewhere to go; blocked further ahead while moving is not
+        if agv.blocked_by is not None and agv.standing and not changed:
+            if agv.waiting_since is None:
+                agv.waiting_since = self.time
+        else:
+            agv.waiting_since = None
+
+    def _blocker(self, agv: Agv, need: tuple[str, ...]) -> int | None:
+        """Who stands in the way of ``need``: a holder, or an earlier waiter (first come,
+        first served, so an AGV merging from a siding is not starved by the aisle)."""
+        mine = agv.request[1] if agv.request and agv.request[0] == need else self.time
+        for r in need:
+            holder = self.owner.get(r, agv.index)
+            if holder != agv.index:
+                return holder
+        for r in need:
+            for other, key in self.queue.get(r, {}).items():
+                if other != agv.index and key < (mine, agv.index):
+                    return other
+        return None
+
+    def _enqueue(self, agv: Agv, need: tuple[str, ...]) -> None:
+        if agv.request is None or agv.request[0] != need:
+            self._dequeue(agv)
+            agv.request = (need, self.time)
+            for r in need:
+                self.queue.setdefault(r, {})[agv.index] = (self.time, agv.index)
+
+    def _dequeue(self, agv: Agv) -> None:
+        if agv.request is not None:
+            for r in agv.request[0]:
+                waiters = self.queue.get(r)
+                if waiters is not None:
+                    waiters.pop(agv.index, None)
+                    if not waiters:
+                        del self.queue[r]
+            agv.request = None
+
+    def _send_route(self, agv: Agv) -> None:
+        last = agv.path[-1]
+        self.sumo.drive(agv.id, [edge_id(*d) for d in agv.path], edge_id(*last),
+                        self.length[last] - HOLD_SLACK, stopped=agv.standing, hold=HOLD)  # fmt: skip
+        agv.standing = False
+
+    def _acquire(self, agv: Agv, resources: list[str]) -> None:
+        for r in resources:
+            self.owner[r] = agv.index
+            agv.held.add(r)
+
+    def _release(self, agv: Agv, resource: str) -> None:
+        if self.owner.get(resource) == agv.index:
+            del self.owner[resource]
+        agv.held.discard(resource)
+
+    def _idle(self, agv: Agv) -> bool:
+        return agv.standing and not agv.plan and not agv.task and len(agv.path) == 1
+
+    def _park_if_idle(self, agv: Agv) -> None:
+        if not self._idle(agv) or agv.load or agv.assigned or not self.parks:
+            return
+        here = agv.path[0][1]
+        if here in self.parks or self.time - agv.idle_since < self.settings.park_after:
+            return
+        self._send_to_park(agv)
+
+    def _send_to_park(self, agv: Agv) -> bool:
+        here = agv.path[0][1]
+        taken = {a.park_target for a in self.agvs if a.parking and a is not agv}
+        free = [p for p in self.parks if p != here and p not in taken
+                and self.owner.get(p, agv.index) == agv.index]  # fmt: skip
+        if not free:
+            return False
+        target = min(free, key=lambda p: (self.distances(here, p), self.parks.index(p)))
+        agv.plan = self.distances.path(here, target)[1:]
+        agv.parking, agv.park_target = True, target
+        self.rec.event(self.time, "park", agv.id, None, target)
+        return True
+
+    def _make_way(self) -> None:
+        for agv in self.agvs:
+            if agv.blocked_by is None:
+                continue
+            other = self.agvs[agv.blocked_by]
+            if not self._idle(other) or other.load or other.assigned:
+                continue
+            if self._send_to_park(other) or self._step_aside(other, avoid=set(agv.blocked_at)):
+                self.rec.event(self.time, "make_way", other.id, None, other.path[0][1])
+                self._authorise(other)
+
+    def _step_aside(self, agv: Agv, avoid: set[str]) -> bool:
+        here = agv.path[0][1]
+        for nxt in sorted(self.layout.graph.successors(here)):
+            if nxt not in avoid and nxt not in self.owner and (here, nxt) not in self.chain:
+                agv.plan = [nxt]
+                return True
+        return False
+
+    def _resolve_deadlocks(self) -> None:
+        active: set[frozenset[int]] = set()
+        for agv in self.agvs:
+            cycle = self._cycle_from(agv)
+            if cycle is None or frozenset(cycle) in active:
+                continue
+            key = frozenset(cycle)
+            active.add(key)
+            members = [self.agvs[i] for i in sorted(cycle)]
+            if key not in self._cycles:
+                stations = sorted({s for m in members for s in m.blocked_at if "chain:" not in s})
+                self.rec.event(self.time, "deadlock", " ".join(m.id for m in members), None,
+                               " ".join(stations))  # fmt: skip
+            for m in members:
+                if m.standing and not m.task and self._step_aside(m, set(m.blocked_at)):
+                    m.parking, m.park_target = False, None
+                    m.detoured = True
+                    self.rec.event(self.time, "detour", m.id, None, m.plan[0])
+                    self._authorise(m)
+                    break
+            else:
+                self.status = "deadlock"
+        self._cycles = active
+        for agv in self.agvs:
+            stalled = agv.waiting_since is not None and (
+                self.time - agv.waiting_since >= self.settings.stall_timeout
+            )
+            stuck = not agv.standing and self.time - agv.still_since >= self.settings.stall_timeout
+            if (stalled or stuck) and self.status == "ok":
+                where = agv.blocked_at or (agv.path[0][1],)
+                self.rec.event(self.time, "deadlock", agv.id, None,
+                               " ".join(s for s in where if "chain:" not in s))  # fmt: skip
+                self.status = "deadlock"
+
+    def _cycle_from(self, agv: Agv) -> list[int] | None:
+        seen: list[int] = []
+        i: int | None = agv.index
+        while i is not None and i not in seen:
+            seen.append(i)
+            i = self.agvs[i].blocked_by
+        if i is None:
+            return None
+        return seen[seen.index(i) :]
+
+    def odometers(self) -> dict[str, float]:
+        return {a.id: a.state.odometer if a.state else 0.0 for a in self.agvs}
+
+
+def _chains(layout: Layout) -> dict[tuple[str, str], str]:
+    """Chain id of each direction of each bidirectional segment (see the module doc)."""
+    bidi = [s for s in layout.segments if s.bidirectional]
+    g = nx.Graph()
+    for i, seg in enumerate(bidi):
+        g.add_node(i)
+    incident: dict[str, list[int]] = {}
+    for i, seg in enumerate(bidi):
+        incident.setdefault(seg.start, []).append(i)
+        incident.setdefault(seg.end, []).append(i)
+    for station, segs in incident.items():
+        # joined only where nothing else meets: exactly two segments, both bidirectional
+        if len(segs) == 2 and layout.graph.degree(station) == 4:
+            g.add_edge(*segs)
+    out = {}
+    for k, comp in enumerate(sorted(nx.connected_components(g), key=min)):
+        for i in comp:
+            seg = bidi[i]
+            out[seg.start, seg.end] = out[seg.end, seg.start] = f"chain:{k}"
+    return out

@@ -1,0 +1,196 @@
+"""Recording what a run did, and the report's measures computed from it afterwards.
+
+Recording only appends rows (events, samples); the pandas frames and the measures are built
+when asked. Every measure comes from these records, which come from the simulation.
+
+Events (one row each: ``time, kind, agv, transport, station, value``):
+
+========== ===========================================================================
+created    a transport appears (``value`` = initial priority)
+assigned   a binding assignment (CNET's award; for the field method, the pick-up)
+considered the AGV's current transport changed (CNET: its assignment; field: its most
+           important transport)
+trip       an AGV starts looking for work: at the start of the run and after each drop
+           (``value`` = its odometer, m)
+pickup     an AGV starts picking a transport up (``value`` = odometer): the end of the wait
+picked     the packet is on board (after the dwell time)
+drop       the AGV starts dropping;  ``dropped``: the transport is done
+removed    a dropped packet left its drop location
+deadlock   AGVs waited on each other (``station`` = the stations, ``agv`` = the AGVs)
+detour     the fleet moved an AGV aside to resolve a deadlock
+odometer   an AGV's odometer at the end of the run
+========== ===========================================================================
+
+Measures (report 6.2.3; seconds and metres, with the report's per-step forms):
+
+* ``wait_s``: mean time from creation to the start of the pick-up, over picked transports;
+* ``waiting``: time-average number of transports not yet picked up;
+* ``distance_ratio``: per pick-up, metres driven since the trip started (start of run or last
+  drop) over the shortest route from the trip's start station to the pick location; trips
+  that start on the pick location itself (route 0 m) are left out;
+* ``considered``: mean number of distinct transports an AGV considered between two of its
+  successive assignments;
+* ``idle_pct``: share of AGV time standing with nothing to do (no plan, no load duty, no
+  dwell): the report's "time steps idle"; ``busy_pct``: share of AGV time with a transport
+  assigned or on board;
+* ``distance_per_transport_m``: all metres driven by all AGVs over the transports dropped;
+* ``throughput_per_100s`` and ``_per_hour``; ``messages_per_100s`` (transmissions);
+* ``wait_steps``, ``throughput_per_100_steps``, ``messages_per_100_steps``: the same in
+  steps of the run's step length.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+
+from agvsumo.distances import Distances
+
+EVENT_COLUMNS = ["time", "kind", "agv", "transport", "station", "value"]
+
+
+@dataclass
+class Recorder:
+    events: list[tuple] = field(default_factory=list)
+    waiting: list[tuple[float, int]] = field(default_factory=list)
+    messages: list[tuple[float, int, int]] = field(default_factory=list)
+
+    def event(self, time, kind, agv=None, transport=None, station=None, value=math.nan):
+        self.events.append((time, kind, agv, transport, station, value))
+
+    def sample(self, time: float, waiting: int, transmitted: int, delivered: int) -> None:
+        self.waiting.append((time, waiting))
+        self.messages.append((time, transmitted, delivered))
+
+    def events_frame(self) -> pd.DataFrame:
+        return pd.DataFrame(self.events, columns=EVENT_COLUMNS)
+
+    def samples_frame(self) -> pd.DataFrame:
+        w = pd.DataFrame(self.waiting, columns=["time", "waiting"])
+        m = pd.DataFrame(self.messages, columns=["time", "transmitted", "delivered"])
+        return w.merge(m, on="time", how="outer")
+
+
+@dataclass(frozen=True)
+class RunInfo:
+    """What the measures need to know about the run besides its records."""
+
+    duration: float  # simulated seconds
+    step_length: float
+    agvs: int
+    state_seconds: dict[str, float]  # idle / moving / waiting / dwelling, over all AGVs
+    busy_seconds: float  # AGV seconds with a transport assigned or on board
+
+
+def measures(
+    events: pd.DataFrame, samples: pd.DataFrame, info: RunInfo, distances: Distances
+) -> dict[str, float]:
+    """The report's measures (6.2.3) of one run; see the module docstring."""
+    ev = events
+    created = ev[ev.kind == "created"].set_index("transport")
+    pickups = ev[ev.kind == "pickup"]
+    dropped = ev[ev.kind == "dropped"]
+    waits = pickups.time.to_numpy() - created.loc[pickups.transport, "time"].to_numpy()
+    agv_time = info.duration * info.agvs
+    odo = ev[ev.kind == "odometer"].value.sum()
+    n_done = len(dropped)
+    transmitted = float(samples.transmitted.iloc[-1]) if len(samples) else 0.0
+    steps = info.duration / info.step_length if info.step_length else math.nan
+    out = {
+        "transports_created": float(len(created)),
+        "transports_picked": float(len(pickups)),
+        "transports_done": float(n_done),
+        "wait_s": _mean(waits),
+        "waiting": _time_average(samples, "waiting", info.duration),
+        "distance_ratio": _mean(_distance_ratios(ev, distances)),
+        "considered": _mean(_considered(ev)),
+        "idle_pct": 100.0 * info.state_seconds.get("idle", 0.0) / agv_time
+        if agv_time
+        else math.nan,
+        "busy_pct": 100.0 * info.busy_seconds / agv_time if agv_time else math.nan,
+        "distance_m": float(odo),
+        "distance_per_transport_m": float(odo) / n_done if n_done else math.nan,
+        "throughput_per_100s": 100.0 * n_done / info.duration if info.duration else math.nan,
+        "throughput_per_hour": 3600.0 * n_done / info.duration if info.duration else math.nan,
+        "messages": transmitted,
+        "messages_per_100s": 100.0 * transmitted / info.duration if info.duration else math.nan,
+        "deadlocks": float((ev.kind == "deadlock").sum()),
+        "detours": float((ev.kind == "detour").sum()),
+    }
+    out["wait_steps"] = out["wait_s"] / info.step_length
+    out["throughput_per_100_steps"] = 100.0 * n_done / steps if steps else math.nan
+    out["messages_per_100_steps"] = 100.0 * transmitted / steps if steps else math.nan
+    return out
+
+
+def _mean(values) -> float:
+    arr = np.asarray(list(values), dtype=float)
+    return float(arr.mean()) if arr.size else math.nan
+
+
+def _time_average(samples: pd.DataFrame, column: str, duration: float) -> float:
+    """Mean of a step-sampled quantity over the run (each sample holds for one step)."""
+    if samples.empty or not duration:
+        return math.nan
+    t = samples.time.to_numpy()
+    v = samples[column].to_numpy(dtype=float)
+    held = np.diff(np.append(t, duration))
+    return float((v * held).sum() / held.sum()) if held.sum() > 0 else math.nan
+
+
+def _distance_ratios(ev: pd.DataFrame, distances: Distances) -> list[float]:
+    out = []
+    trips = ev[ev.kind.isin(["trip", "pickup"])]
+    for _, rows in trips.groupby("agv", sort=False):
+        start = None
+        for kind, station, value in zip(rows.kind, rows.station, rows.value, strict=True):
+            if kind == "trip":
+                start = (station, value)
+            elif start is not None:
+                best = distances(start[0], station)
+                if best > 0:
+                    out.append((value - start[1]) / best)
+                start = None
+    return out
+
+
+def _considered(ev: pd.DataFrame) -> list[int]:
+    """Distinct transports considered by an AGV up to and including each assignment."""
+    out = []
+    rows = ev[ev.kind.isin(["considered", "assigned"])]
+    for _, group in rows.groupby("agv", sort=False):
+        seen: set[str] = set()
+        for kind, transport in zip(group.kind, group.transport, strict=True):
+            if kind == "considered":
+                if isinstance(transport, str):
+                    seen.add(transport)
+            else:
+                seen.add(transport)
+                out.append(len(seen))
+                seen = set()
+    return out
+
+
+def wait_by_pick(events: pd.DataFrame) -> pd.DataFrame:
+    """Mean wait (s) and count of picked transports per pick location (figure 6.4)."""
+    created = events[events.kind == "created"].set_index("transport")
+    pick = events[events.kind == "pickup"].copy()
+    pick["wait_s"] = pick.time.to_numpy() - created.loc[pick.transport, "time"].to_numpy()
+    pick["pick"] = created.loc[pick.transport, "station"].to_numpy()
+    return (pick.groupby("pick").wait_s.agg(["mean", "count"])
+            .rename(columns={"mean": "wait_s", "count": "transports"}).reset_index())  # fmt: skip
+
+
+def wait_by_priority(events: pd.DataFrame) -> pd.DataFrame:
+    """Mean wait per initial priority, and normalised by the largest mean (figure 6.10)."""
+    created = events[events.kind == "created"].set_index("transport")
+    pick = events[events.kind == "pickup"].copy()
+    pick["wait_s"] = pick.time.to_numpy() - created.loc[pick.transport, "time"].to_numpy()
+    pick["priority"] = created.loc[pick.transport, "value"].astype(int).to_numpy()
+    table = pick.groupby("priority").wait_s.mean().rename("wait_s").reset_index()
+    top = table.wait_s.max()
+    table["normalised_wait"] = table.wait_s / top if top > 0 else math.nan
+    return table

@@ -1,0 +1,51 @@
+"""Printing a run's measures as a table people read."""
+
+from __future__ import annotations
+
+import sys
+
+#: (key, label, unit, format) in the order of the report's figure 6.3
+ROWS = [
+    ("wait_s", "average transport wait", "s", "{:.1f}"),
+    ("waiting", "average transports waiting", "", "{:.2f}"),
+    ("distance_ratio", "average distance ratio", "", "{:.3f}"),
+    ("considered", "average transports considered", "", "{:.2f}"),
+    ("idle_pct", "AGV time idle", "%", "{:.1f}"),
+    ("busy_pct", "AGV time busy (assigned or loaded)", "%", "{:.1f}"),
+    ("distance_per_transport_m", "average distance per transport", "m", "{:.1f}"),
+    ("throughput_per_100s", "throughput", "per 100 s", "{:.3f}"),
+    ("throughput_per_hour", "throughput", "per hour", "{:.1f}"),
+    ("messages_per_100s", "messages", "per 100 s", "{:.1f}"),
+    ("wait_steps", "average transport wait", "steps", "{:.1f}"),
+    ("throughput_per_100_steps", "throughput", "per 100 steps", "{:.3f}"),
+    ("messages_per_100_steps", "messages", "per 100 steps", "{:.1f}"),
+    ("transports_created", "transports created", "", "{:.0f}"),
+    ("transports_done", "transports done", "", "{:.0f}"),
+    ("distance_m", "distance driven, all AGVs", "m", "{:.0f}"),
+    ("deadlocks", "deadlocks", "", "{:.0f}"),
+    ("detours", "deadlock detours", "", "{:.0f}"),
+    ("collisions", "collisions", "", "{:.0f}"),
+    ("shared_station_steps", "steps with a shared station", "", "{:.0f}"),
+    ("head_on_steps", "steps with AGVs head-on", "", "{:.0f}"),
+    ("teleports", "teleports", "", "{:.0f}"),
+]
+
+
+def format_measures(measures: dict[str, float]) -> list[str]:
+    width = max(len(f"{label} ({unit})" if unit else label) for _, label, unit, _ in ROWS)
+    lines = []
+    for key, label, unit, fmt in ROWS:
+        name = f"{label} ({unit})" if unit else label
+        value = measures.get(key, float("nan"))
+        text = "n/a" if value != value else fmt.format(value)
+        lines.append(f"  {name:<{width}}  {text:>10}")
+    return lines
+
+
+def print_summary(result, file=sys.stdout) -> None:
+    c = result.config
+    print(f"{c.scenario} | controller {c.controller} | {int(result.measures['agvs'])} AGVs | "
+          f"{result.measures['simulated_s']:.0f} s simulated | seed {c.seed} | "
+          f"status {result.status} | {result.wall_s:.1f} s wall", file=file)  # fmt: skip
+    for line in format_measures(result.measures):
+        print(line, file=file)

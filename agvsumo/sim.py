@@ -1,0 +1,239 @@
+"""One run: a scenario, a controller and settings stepped with SUMO to the report's measures.
+
+Each step flows one way: SUMO steps -> the fleet reads SUMO -> packets are removed and
+transports created -> the controller sees a read-only view and decides -> the fleet turns
+the decisions into safe SUMO commands -> messages sent in the step are delivered -> the
+step is recorded.
+
+Settings come, later ones winning, from the defaults below (:data:`RUN_PARAMS` and the
+controller's ``PARAMS``), the ``[settings]`` table of the scenario's ``.agvsumo.toml``, and
+``--set name=value``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import tempfile
+import time as wallclock
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from tqdm import tqdm
+
+from agvsumo.comms import Channel, Receivers
+from agvsumo.controllers import Param, registry
+from agvsumo.distances import Distances
+from agvsumo.errors import AgvsumoError
+from agvsumo.fleet import Fleet, FleetSettings
+from agvsumo.metrics import Recorder, RunInfo, measures, wait_by_pick, wait_by_priority
+from agvsumo.scenario import AGV_VTYPE, load_scenario, routes_xml
+from agvsumo.sumo import Sumo
+from agvsumo.transports import RandomDemand, ReplayDemand, TransportBook, write_demand
+
+#: Creation rate per simulated second of one empty pick location; see docs/transports.md
+#: for how it was chosen (CNET, 14 AGVs, warehouse: fleet busy 60-80% of the time) and how
+#: it maps to the report's creationPercentage of 0.00007 per step.
+DEFAULT_CREATION_RATE = 0.00035
+
+RUN_PARAMS: dict[str, Param] = {
+    "creation_rate": Param(DEFAULT_CREATION_RATE,
+                           "new transports per simulated second per empty pick location", 0.0),
+    "deletion": Param(0.9, "probability per step that a dropped packet is removed", 0.0),
+    "dwell": Param(10.0, "seconds to pick up or drop a packet", 0.0),
+    "reserve_ahead": Param(2, "stations the fleet authorises ahead of a moving AGV", 1),
+    "park_after": Param(10.0, "idle seconds before an AGV drives to a park station", 0.0),
+    "stall_timeout": Param(300.0, "seconds an AGV may wait without moving: a deadlock", 1.0),
+    "msg_loss": Param(0.0, "probability that a message is lost", 0.0),
+    "msg_delay": Param(0, "steps by which every message is delayed", 0),
+}  # fmt: skip
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    scenario: Path
+    controller: str = "cnet"
+    agvs: int | None = None  # None: the scenario's fleet size
+    duration: float = 3600.0  # simulated seconds
+    seed: int = 0
+    settings: tuple[tuple[str, str], ...] = ()  # --set name=value, in order
+    demand: Path | None = None  # replay CSV instead of random creation
+    gui: bool = False
+    progress: bool = False
+
+
+@dataclass
+class RunResult:
+    config: RunConfig
+    status: str  # ok | deadlock
+    params: dict
+    measures: dict[str, float]
+    events: pd.DataFrame
+    samples: pd.DataFrame
+    transports: list = field(default_factory=list)
+    wall_s: float = 0.0
+
+    def tables(self) -> dict[str, pd.DataFrame]:
+        return {
+            "events": self.events,
+            "samples": self.samples,
+            "wait_by_pick": wait_by_pick(self.events),
+            "wait_by_priority": wait_by_priority(self.events),
+            "measures": pd.DataFrame([self.measures]),
+        }
+
+
+def resolve_params(controller: str, scenario_settings: dict,
+                   overrides: tuple[tuple[str, str], ...]) -> tuple[dict, dict]:  # fmt: skip
+    """Run and controller parameters after defaults, scenario settings and ``--set``."""
+    classes = registry()
+    if controller not in classes:
+        raise AgvsumoError(f"unknown controller {controller!r} (known: {', '.join(classes)})")
+    cparams = classes[controller].PARAMS
+    known = {**RUN_PARAMS, **cparams}
+    values = {name: p.default for name, p in known.items()}
+    sources = [(k, v) for k, v in scenario_settings.items()] + list(overrides)
+    for name, raw in sources:
+        if name not in known:
+            raise AgvsumoError(f"unknown setting {name!r} (known: {', '.join(sorted(known))})")
+        try:
+            values[name] = known[name].parse(name, raw)
+        except ValueError as exc:
+            raise AgvsumoError(f"bad setting {exc}") from None
+    run = {k: values[k] for k in RUN_PARAMS}
+    return run, {k: values[k] for k in cparams}
+
+
+def run(config: RunConfig) -> RunResult:
+    """Simulate ``config`` and compute its measures."""
+    if not (math.isfinite(config.duration) and config.duration > 0):
+        raise AgvsumoError(f"duration {config.duration!r} must be a positive number of seconds")
+    scenario = load_scenario(config.scenario)
+    run_p, ctrl_p = resolve_params(config.controller, scenario.settings.get("settings", {}),
+                                   config.settings)  # fmt: skip
+    layout = scenario.layout
+    n_agvs = config.agvs if config.agvs is not None else scenario.agvs
+    starts = scenario.starts(n_agvs)
+    distances = Distances(layout)
+    seeds = np.random.SeedSequence(config.seed).spawn(4)
+    demand_rng, packet_rng, ctrl_rng, comm_rng = (np.random.default_rng(s) for s in seeds)
+    period = distances.diameter / float(AGV_VTYPE["maxSpeed"])
+    book = TransportBook(layout, period, run_p["deletion"], packet_rng)
+    demand = (ReplayDemand(layout, config.demand) if config.demand is not None
+              else RandomDemand(layout, run_p["creation_rate"], demand_rng))  # fmt: skip
+    rec = Recorder()
+    channel = Channel(comm_rng, run_p["msg_loss"], run_p["msg_delay"])
+    controller = registry()[config.controller](layout, distances, channel, ctrl_p, ctrl_rng)
+    fleet_settings = FleetSettings(
+        dwell=run_p["dwell"], reserve_ahead=run_p["reserve_ahead"],
+        park_after=run_p["park_after"], stall_timeout=run_p["stall_timeout"],
+    )  # fmt: skip
+    wall0 = wallclock.perf_counter()
+    with tempfile.TemporaryDirectory(prefix="agvsumo-run-") as tmp:
+        routes = Path(tmp) / "fleet.rou.xml"
+        routes.write_bytes(routes_xml(layout, starts))
+        sumo = Sumo(scenario.sumocfg, [
+            "--route-files", str(routes), "--seed", str(config.seed),
+            "--end", str(config.duration + 60), "--no-warnings", "--no-step-log",
+            "--time-to-teleport", "-1",
+        ], gui=config.gui)  # fmt: skip
+        try:
+            dt = sumo.api.simulation.getDeltaT()
+            fleet = Fleet(layout, distances, sumo, starts, book, rec, fleet_settings)
+            status = _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt)
+        finally:
+            sumo.close()
+    for agv_id, odo in fleet.odometers().items():
+        rec.event(fleet.time, "odometer", agv_id, None, None, odo)
+    events, samples = rec.events_frame(), rec.samples_frame()
+    info = RunInfo(fleet.time, dt, n_agvs, dict(fleet.state_seconds), fleet.busy_seconds)
+    result_measures = measures(events, samples, info, distances)
+    result_measures.update(
+        collisions=float(fleet.collisions), shared_station_steps=float(fleet.shared_station_steps),
+        head_on_steps=float(fleet.head_on_steps), teleports=0.0, agvs=float(n_agvs),
+        simulated_s=fleet.time,
+    )  # fmt: skip
+    return RunResult(config, status, {**run_p, **ctrl_p}, result_measures, events, samples,
+                     list(book.all.values()), wallclock.perf_counter() - wall0)  # fmt: skip
+
+
+def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt) -> str:
+    n_steps = int(round(config.duration / dt))
+    inbox: dict = {}
+    for agv in fleet.agvs:
+        rec.event(0.0, "trip", agv.id, None, agv.path[0][1], 0.0)
+    layout = fleet.layout
+    bar = tqdm(total=n_steps, unit="step", disable=not config.progress, mininterval=0.5,
+               desc=f"{config.controller} x{len(fleet.agvs)}", leave=False)  # fmt: skip
+    try:
+        for step in range(1, n_steps + 1):
+            sumo.step()
+            now = sumo.time
+            fleet.sync(now, dt)
+            for station, tid in book.remove_packets():
+                rec.event(now, "removed", None, tid, station)
+            for d in demand.due(now, dt, book.busy_picks()):
+                t = book.create(d, now)
+                rec.event(now, "created", None, t.id, t.pick, float(t.initial_priority))
+            view = fleet.view(step, dt)
+            fleet.apply(controller.decide(view, inbox))
+            fleet.advance()
+            inbox = channel.end_step(_receivers(view, layout))
+            rec.sample(now, len(book.open), channel.total_transmitted, channel.total_delivered)
+            if step % 100 == 0:
+                bar.update(100)
+            if fleet.status != "ok":
+                return fleet.status
+    finally:
+        bar.close()
+    return "ok"
+
+
+def _receivers(view, layout) -> dict[str, Receivers]:
+    agvs = Receivers(
+        tuple(a.id for a in view.agvs),
+        np.array([(a.x, a.y) for a in view.agvs], dtype=float).reshape(-1, 2),
+    )
+    ts = list(view.transports.values())
+    st = layout.stations
+    transports = Receivers(tuple(t.id for t in ts),
+                           np.array([(st[t.pick].x, st[t.pick].y) for t in ts],
+                                    dtype=float).reshape(-1, 2))  # fmt: skip
+    return {"agv": agvs, "transport": transports}
+
+
+def write_outputs(result: RunResult, out: Path) -> list[Path]:
+    """Write the events, samples, tables, the demand (replay CSV) and ``summary.json``.
+
+    Each file is written to a temporary name and renamed, so an interrupted write never
+    leaves a half file behind.
+    """
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, frame in result.tables().items():
+        written.append(_atomic(out / f"{name}.csv", lambda p, f=frame: f.to_csv(p, index=False)))
+    written.append(_atomic(out / "transports.csv", lambda p: write_demand(result.transports, p)))
+    summary = {
+        "config": {
+            k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(result.config).items()
+        },
+        "status": result.status,
+        "params": result.params,
+        "measures": result.measures,
+        "wall_s": result.wall_s,
+    }
+    written.append(
+        _atomic(
+            out / "summary.json", lambda p: p.write_text(json.dumps(summary, indent=2, default=str))
+        )
+    )
+    return written
+
+
+def _atomic(path: Path, write) -> Path:
+    tmp = path.with_name(path.name + ".tmp")
+    write(tmp)
+    tmp.replace(path)
+    return path

@@ -1,0 +1,106 @@
+"""The only door to a running SUMO: libsumo headless, traci with sumo-gui.
+
+Both modules share one API, so :class:`Sumo` holds one of them as a handle and the rest of
+agvsumo never knows which: the code path is the same with and without ``--gui``. Vehicle
+state is read through subscriptions (one call per step for all AGVs), which libsumo answers
+in microseconds and traci needs to stay usable over its socket.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import sumo as sumo_wheel
+from traci import constants as tc
+
+from agvsumo.errors import AgvsumoError
+
+SUBSCRIBED = (tc.VAR_ROAD_ID, tc.VAR_LANEPOSITION, tc.VAR_STOPSTATE, tc.VAR_DISTANCE,
+              tc.VAR_SPEED)  # fmt: skip
+
+
+@dataclass(frozen=True)
+class VehicleState:
+    edge: str
+    offset: float  # m along the edge
+    stopped: bool
+    odometer: float  # m driven since departure
+    speed: float
+
+
+class SumoError(AgvsumoError):
+    """SUMO refused to start or failed during the run."""
+
+
+class Sumo:
+    """One SUMO simulation (one per process: libsumo is global state)."""
+
+    def __init__(self, sumocfg: Path, extra_args: list[str], gui: bool = False):
+        if gui:
+            import traci as api
+
+            binary = Path(sumo_wheel.SUMO_HOME) / "bin" / "sumo-gui"
+        else:
+            import libsumo as api
+
+            binary = Path(sumo_wheel.SUMO_HOME) / "bin" / "sumo"
+        self.api = api
+        self.gui = gui
+        cmd = [str(binary), "-c", str(sumocfg), *extra_args]
+        if gui:
+            cmd += ["--start", "--quit-on-end"]
+        try:
+            api.start(cmd)
+        except Exception as exc:  # libsumo raises its own exception types
+            raise SumoError(f"SUMO did not start: {exc}") from None
+        self._subscribed: set[str] = set()
+
+    def step(self) -> None:
+        self.api.simulationStep()
+
+    @property
+    def time(self) -> float:
+        return self.api.simulation.getTime()
+
+    def vehicles(self) -> dict[str, VehicleState]:
+        """The state of every AGV in the simulation (subscribing new ones on the way)."""
+        veh = self.api.vehicle
+        for vid in veh.getIDList():
+            if vid not in self._subscribed:
+                veh.subscribe(vid, SUBSCRIBED)
+                self._subscribed.add(vid)
+        out = {}
+        for vid, r in veh.getAllSubscriptionResults().items():
+            out[vid] = VehicleState(
+                r[tc.VAR_ROAD_ID], r[tc.VAR_LANEPOSITION], bool(r[tc.VAR_STOPSTATE] & 1),
+                r[tc.VAR_DISTANCE], r[tc.VAR_SPEED],
+            )  # fmt: skip
+        return out
+
+    def drive(self, vid: str, edges: list[str], hold_edge: str, hold_pos: float,
+              stopped: bool, hold: float) -> None:  # fmt: skip
+        """Give ``vid`` the route ``edges`` (from its current edge) and move its hold stop
+        to ``hold_pos`` on ``hold_edge``; resume it if it stands at the old one."""
+        veh = self.api.vehicle
+        veh.setRoute(vid, edges)
+        if stopped:
+            veh.resume(vid)
+        else:
+            veh.replaceStop(vid, 0, "")
+        veh.setStop(vid, hold_edge, hold_pos, 0, hold)
+
+    def teleports(self) -> int:
+        return self.api.simulation.getStartingTeleportNumber()
+
+    def collisions(self) -> list[tuple[str, str]]:
+        return [(c.collider, c.victim) for c in self.api.simulation.getCollisions()]
+
+    def arrived(self) -> int:
+        return self.api.simulation.getArrivedNumber()
+
+    def close(self) -> None:
+        try:
+            self.api.close()
+        except Exception:  # already closed, or the GUI window was shut
+            pass

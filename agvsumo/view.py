@@ -1,0 +1,115 @@
+"""What a controller sees (a read-only snapshot of one step) and what it may decide.
+
+Each step the fleet builds a :class:`View`; the controller returns a list of decisions:
+
+* :class:`Append` -- add stations to the end of an AGV's plan (the next station, or more);
+* :class:`Reroute` -- replace the part of the plan the AGV is not yet committed to;
+* :class:`PickUp` / :class:`Drop` -- at a standing AGV's station, with an empty plan;
+* :class:`Stay` -- drop the uncommitted plan: stop at the next committed station;
+* :class:`Assign` / :class:`Consider` -- what the AGV works for, recorded for the measures
+  (a binding assignment, or the field method's current most important transport).
+
+An AGV is *committed* to the stations it holds reservations for (SUMO already drives it
+there): ``AgvView.committed`` is the last of them, or the station it stands on, and
+``AgvView.committed_distance`` the metres still to drive to reach it. Plans continue from
+there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from types import MappingProxyType
+
+from agvsumo.distances import Distances
+from agvsumo.layout import Layout
+
+IDLE, MOVING, WAITING, DWELLING = "idle", "moving", "waiting", "dwelling"
+
+
+@dataclass(frozen=True)
+class AgvView:
+    id: str
+    index: int
+    station: str | None  # the station it stands on, None while driving
+    edge: tuple[str, str]  # the segment direction its front is on
+    offset: float  # m driven along ``edge``
+    x: float
+    y: float
+    state: str  # idle | moving | waiting | dwelling
+    load: str | None  # the transport it carries
+    load_drop: str | None  # that transport's drop location
+    committed: str  # last station it is committed to (see module doc)
+    committed_distance: float  # m to drive to reach ``committed``
+    plan: tuple[str, ...]  # stations after ``committed`` it intends to visit
+    task: str | None  # "pick" | "drop" | "wait-drop" while busy at a station
+    parking: bool  # driving to (or standing on) a park station by the fleet's rule
+    detoured: bool  # the fleet moved it aside to resolve a deadlock this step
+
+
+@dataclass(frozen=True)
+class TransportView:
+    id: str
+    pick: str
+    drop: str
+    priority: int  # current priority, grown with age (report 4.3.2)
+    initial_priority: int
+    created: float
+    state: str  # waiting | picking
+
+
+@dataclass(frozen=True)
+class View:
+    time: float
+    step: int
+    step_length: float
+    agvs: tuple[AgvView, ...]
+    transports: MappingProxyType  # id -> TransportView, those not yet picked up
+    layout: Layout
+    distances: Distances
+    drop_occupied: frozenset[str]  # drop locations still holding a dropped packet
+
+    def agv(self, agv_id: str) -> AgvView:
+        return self.agvs[int(agv_id.removeprefix("agv"))]
+
+
+@dataclass(frozen=True)
+class Append:
+    agv: str
+    stations: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Reroute:
+    agv: str
+    stations: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class PickUp:
+    agv: str
+    transport: str
+
+
+@dataclass(frozen=True)
+class Drop:
+    agv: str
+
+
+@dataclass(frozen=True)
+class Stay:
+    agv: str
+
+
+@dataclass(frozen=True)
+class Assign:
+    agv: str
+    transport: str
+
+
+@dataclass(frozen=True)
+class Consider:
+    agv: str
+    transport: str | None
+
+
+Decision = Append | Reroute | PickUp | Drop | Stay | Assign | Consider

@@ -76,10 +76,16 @@ def _cmd_run(args: argparse.Namespace) -> int:
     from agvsumo.sim import RunConfig, run, write_outputs
 
     config = RunConfig(
-        scenario=args.scenario, controller=args.controller, agvs=args.agvs,
-        duration=args.duration, seed=args.seed, settings=tuple(args.set),
-        demand=args.demand, gui=args.gui, progress=not args.quiet,
-    )  # fmt: skip
+        scenario=args.scenario,
+        controller=args.controller,
+        agvs=args.agvs,
+        duration=args.duration,
+        seed=args.seed,
+        settings=tuple(args.set),
+        demand=args.demand,
+        gui=args.gui,
+        progress=not args.quiet,
+    )
     result = run(config)
     print_summary(result)
     if args.out is not None:

@@ -198,10 +198,9 @@ class Fleet:
         # arrival at the end of the authorised path
         last = agv.path[0]
         at_end = len(agv.path) == 1 and st.offset >= self.length[last] - 10 * HOLD_SLACK
-        if at_end and (st.stopped or st.speed < 1e-3):
-            if not agv.standing:
-                agv.standing = True
-                agv.idle_since = self.time
+        if at_end and (st.stopped or st.speed < 1e-3) and not agv.standing:
+            agv.standing = True
+            agv.idle_since = self.time
         if abs(st.offset - agv.last_offset) > 1e-6 or agv.standing:
             agv.still_since = self.time
         agv.last_offset = st.offset
@@ -275,12 +274,27 @@ class Fleet:
     def view(self, step: int, step_length: float) -> View:
         agvs = tuple(self._agv_view(a) for a in self.agvs)
         transports = {
-            t.id: TransportView(t.id, t.pick, t.drop, t.priority(self.time, self.book.period),
-                                t.initial_priority, t.created, t.state)
+            t.id: TransportView(
+                t.id,
+                t.pick,
+                t.drop,
+                t.priority(self.time, self.book.period),
+                t.initial_priority,
+                t.created,
+                t.state,
+            )
             for t in self.book.open.values()
-        }  # fmt: skip
-        return View(self.time, step, step_length, agvs, MappingProxyType(transports),
-                    self.layout, self.distances, frozenset(self.book.dropped_packets))  # fmt: skip
+        }
+        return View(
+            self.time,
+            step,
+            step_length,
+            agvs,
+            MappingProxyType(transports),
+            self.layout,
+            self.distances,
+            frozenset(self.book.dropped_packets),
+        )
 
     def _agv_view(self, agv: Agv) -> AgvView:
         u, v = agv.path[0]
@@ -297,13 +311,23 @@ class Fleet:
         else:
             state = MOVING
         return AgvView(
-            id=agv.id, index=agv.index, station=self.station_of(agv), edge=(u, v),
-            offset=offset, x=a.x + frac * (b.x - a.x), y=a.y + frac * (b.y - a.y),
-            state=state, load=agv.load,
-            load_drop=self.book.all[agv.load].drop if agv.load else None, committed=agv.path[-1][1],
-            committed_distance=max(0.0, remaining), plan=tuple(agv.plan), task=agv.task,
-            parking=agv.parking, detoured=agv.detoured,
-        )  # fmt: skip
+            id=agv.id,
+            index=agv.index,
+            station=self.station_of(agv),
+            edge=(u, v),
+            offset=offset,
+            x=a.x + frac * (b.x - a.x),
+            y=a.y + frac * (b.y - a.y),
+            state=state,
+            load=agv.load,
+            load_drop=self.book.all[agv.load].drop if agv.load else None,
+            committed=agv.path[-1][1],
+            committed_distance=max(0.0, remaining),
+            plan=tuple(agv.plan),
+            task=agv.task,
+            parking=agv.parking,
+            detoured=agv.detoured,
+        )
 
     # ------------------------------------------------------------ decisions
 
@@ -466,8 +490,14 @@ class Fleet:
 
     def _send_route(self, agv: Agv) -> None:
         last = agv.path[-1]
-        self.sumo.drive(agv.id, [edge_id(*d) for d in agv.path], edge_id(*last),
-                        self.length[last] - HOLD_SLACK, stopped=agv.standing, hold=HOLD)  # fmt: skip
+        self.sumo.drive(
+            agv.id,
+            [edge_id(*d) for d in agv.path],
+            edge_id(*last),
+            self.length[last] - HOLD_SLACK,
+            stopped=agv.standing,
+            hold=HOLD,
+        )
         agv.standing = False
 
     def _acquire(self, agv: Agv, resources: list[str]) -> None:
@@ -494,8 +524,11 @@ class Fleet:
     def _send_to_park(self, agv: Agv) -> bool:
         here = agv.path[0][1]
         taken = {a.park_target for a in self.agvs if a.parking and a is not agv}
-        free = [p for p in self.parks if p != here and p not in taken
-                and self.owner.get(p, agv.index) == agv.index]  # fmt: skip
+        free = [
+            p
+            for p in self.parks
+            if p != here and p not in taken and self.owner.get(p, agv.index) == agv.index
+        ]
         if not free:
             return False
         target = min(free, key=lambda p: (self.distances(here, p), self.parks.index(p)))
@@ -534,8 +567,9 @@ class Fleet:
             members = [self.agvs[i] for i in sorted(cycle)]
             if key not in self._cycles:
                 stations = sorted({s for m in members for s in m.blocked_at if "chain:" not in s})
-                self.rec.event(self.time, "deadlock", " ".join(m.id for m in members), None,
-                               " ".join(stations))  # fmt: skip
+                self.rec.event(
+                    self.time, "deadlock", " ".join(m.id for m in members), None, " ".join(stations)
+                )
             for m in members:
                 if m.standing and not m.task and self._step_aside(m, set(m.blocked_at)):
                     m.parking, m.park_target = False, None
@@ -553,8 +587,13 @@ class Fleet:
             stuck = not agv.standing and self.time - agv.still_since >= self.settings.stall_timeout
             if (stalled or stuck) and self.status == "ok":
                 where = agv.blocked_at or (agv.path[0][1],)
-                self.rec.event(self.time, "deadlock", agv.id, None,
-                               " ".join(s for s in where if "chain:" not in s))  # fmt: skip
+                self.rec.event(
+                    self.time,
+                    "deadlock",
+                    agv.id,
+                    None,
+                    " ".join(s for s in where if "chain:" not in s),
+                )
                 self.status = "deadlock"
 
     def _cycle_from(self, agv: Agv) -> list[int] | None:
@@ -575,8 +614,7 @@ def _chains(layout: Layout) -> dict[tuple[str, str], str]:
     """Chain id of each direction of each bidirectional segment (see the module doc)."""
     bidi = [s for s in layout.segments if s.bidirectional]
     g = nx.Graph()
-    for i, seg in enumerate(bidi):
-        g.add_node(i)
+    g.add_nodes_from(range(len(bidi)))
     incident: dict[str, list[int]] = {}
     for i, seg in enumerate(bidi):
         incident.setdefault(seg.start, []).append(i)

@@ -126,6 +126,10 @@ def measures(
     return out
 
 
+def _pct(part: float, whole: float) -> float:
+    return 100.0 * part / whole if whole else math.nan
+
+
 def _mean(values) -> float:
     arr = np.asarray(list(values), dtype=float)
     return float(arr.mean()) if arr.size else math.nan
@@ -180,8 +184,12 @@ def wait_by_pick(events: pd.DataFrame) -> pd.DataFrame:
     pick = events[events.kind == "pickup"].copy()
     pick["wait_s"] = pick.time.to_numpy() - created.loc[pick.transport, "time"].to_numpy()
     pick["pick"] = created.loc[pick.transport, "station"].to_numpy()
-    return (pick.groupby("pick").wait_s.agg(["mean", "count"])
-            .rename(columns={"mean": "wait_s", "count": "transports"}).reset_index())  # fmt: skip
+    return (
+        pick.groupby("pick")
+        .wait_s.agg(["mean", "count"])
+        .rename(columns={"mean": "wait_s", "count": "transports"})
+        .reset_index()
+    )
 
 
 def wait_by_priority(events: pd.DataFrame) -> pd.DataFrame:

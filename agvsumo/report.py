@@ -44,8 +44,11 @@ def format_measures(measures: dict[str, float]) -> list[str]:
 
 def print_summary(result, file=sys.stdout) -> None:
     c = result.config
-    print(f"{c.scenario} | controller {c.controller} | {int(result.measures['agvs'])} AGVs | "
-          f"{result.measures['simulated_s']:.0f} s simulated | seed {c.seed} | "
-          f"status {result.status} | {result.wall_s:.1f} s wall", file=file)  # fmt: skip
+    print(
+        f"{c.scenario} | controller {c.controller} | {int(result.measures['agvs'])} AGVs | "
+        f"{result.measures['simulated_s']:.0f} s simulated | seed {c.seed} | "
+        f"status {result.status} | {result.wall_s:.1f} s wall",
+        file=file,
+    )
     for line in format_measures(result.measures):
         print(line, file=file)

@@ -39,8 +39,9 @@ from agvsumo.transports import RandomDemand, ReplayDemand, TransportBook, write_
 DEFAULT_CREATION_RATE = 0.00035
 
 RUN_PARAMS: dict[str, Param] = {
-    "creation_rate": Param(DEFAULT_CREATION_RATE,
-                           "new transports per simulated second per empty pick location", 0.0),
+    "creation_rate": Param(
+        DEFAULT_CREATION_RATE, "new transports per simulated second per empty pick location", 0.0
+    ),
     "deletion": Param(0.9, "probability per step that a dropped packet is removed", 0.0),
     "dwell": Param(10.0, "seconds to pick up or drop a packet", 0.0),
     "reserve_ahead": Param(2, "stations the fleet authorises ahead of a moving AGV", 1),
@@ -48,7 +49,7 @@ RUN_PARAMS: dict[str, Param] = {
     "stall_timeout": Param(300.0, "seconds an AGV may wait without moving: a deadlock", 1.0),
     "msg_loss": Param(0.0, "probability that a message is lost", 0.0),
     "msg_delay": Param(0, "steps by which every message is delayed", 0),
-}  # fmt: skip
+}
 
 
 @dataclass(frozen=True)
@@ -85,8 +86,9 @@ class RunResult:
         }
 
 
-def resolve_params(controller: str, scenario_settings: dict,
-                   overrides: tuple[tuple[str, str], ...]) -> tuple[dict, dict]:  # fmt: skip
+def resolve_params(
+    controller: str, scenario_settings: dict, overrides: tuple[tuple[str, str], ...]
+) -> tuple[dict, dict]:
     """Run and controller parameters after defaults, scenario settings and ``--set``."""
     classes = registry()
     if controller not in classes:
@@ -111,8 +113,9 @@ def run(config: RunConfig) -> RunResult:
     if not (math.isfinite(config.duration) and config.duration > 0):
         raise AgvsumoError(f"duration {config.duration!r} must be a positive number of seconds")
     scenario = load_scenario(config.scenario)
-    run_p, ctrl_p = resolve_params(config.controller, scenario.settings.get("settings", {}),
-                                   config.settings)  # fmt: skip
+    run_p, ctrl_p = resolve_params(
+        config.controller, scenario.settings.get("settings", {}), config.settings
+    )
     layout = scenario.layout
     n_agvs = config.agvs if config.agvs is not None else scenario.agvs
     starts = scenario.starts(n_agvs)
@@ -121,24 +124,40 @@ def run(config: RunConfig) -> RunResult:
     demand_rng, packet_rng, ctrl_rng, comm_rng = (np.random.default_rng(s) for s in seeds)
     period = distances.diameter / float(AGV_VTYPE["maxSpeed"])
     book = TransportBook(layout, period, run_p["deletion"], packet_rng)
-    demand = (ReplayDemand(layout, config.demand) if config.demand is not None
-              else RandomDemand(layout, run_p["creation_rate"], demand_rng))  # fmt: skip
+    demand = (
+        ReplayDemand(layout, config.demand)
+        if config.demand is not None
+        else RandomDemand(layout, run_p["creation_rate"], demand_rng)
+    )
     rec = Recorder()
     channel = Channel(comm_rng, run_p["msg_loss"], run_p["msg_delay"])
     controller = registry()[config.controller](layout, distances, channel, ctrl_p, ctrl_rng)
     fleet_settings = FleetSettings(
-        dwell=run_p["dwell"], reserve_ahead=run_p["reserve_ahead"],
-        park_after=run_p["park_after"], stall_timeout=run_p["stall_timeout"],
-    )  # fmt: skip
+        dwell=run_p["dwell"],
+        reserve_ahead=run_p["reserve_ahead"],
+        park_after=run_p["park_after"],
+        stall_timeout=run_p["stall_timeout"],
+    )
     wall0 = wallclock.perf_counter()
     with tempfile.TemporaryDirectory(prefix="agvsumo-run-") as tmp:
         routes = Path(tmp) / "fleet.rou.xml"
         routes.write_bytes(routes_xml(layout, starts))
-        sumo = Sumo(scenario.sumocfg, [
-            "--route-files", str(routes), "--seed", str(config.seed),
-            "--end", str(config.duration + 60), "--no-warnings", "--no-step-log",
-            "--time-to-teleport", "-1",
-        ], gui=config.gui)  # fmt: skip
+        sumo = Sumo(
+            scenario.sumocfg,
+            [
+                "--route-files",
+                str(routes),
+                "--seed",
+                str(config.seed),
+                "--end",
+                str(config.duration + 60),
+                "--no-warnings",
+                "--no-step-log",
+                "--time-to-teleport",
+                "-1",
+            ],
+            gui=config.gui,
+        )
         try:
             dt = sumo.api.simulation.getDeltaT()
             fleet = Fleet(layout, distances, sumo, starts, book, rec, fleet_settings)
@@ -151,22 +170,39 @@ def run(config: RunConfig) -> RunResult:
     info = RunInfo(fleet.time, dt, n_agvs, dict(fleet.state_seconds), fleet.busy_seconds)
     result_measures = measures(events, samples, info, distances)
     result_measures.update(
-        collisions=float(fleet.collisions), shared_station_steps=float(fleet.shared_station_steps),
-        head_on_steps=float(fleet.head_on_steps), teleports=0.0, agvs=float(n_agvs),
+        collisions=float(fleet.collisions),
+        shared_station_steps=float(fleet.shared_station_steps),
+        head_on_steps=float(fleet.head_on_steps),
+        teleports=0.0,
+        agvs=float(n_agvs),
         simulated_s=fleet.time,
-    )  # fmt: skip
-    return RunResult(config, status, {**run_p, **ctrl_p}, result_measures, events, samples,
-                     list(book.all.values()), wallclock.perf_counter() - wall0)  # fmt: skip
+    )
+    return RunResult(
+        config,
+        status,
+        {**run_p, **ctrl_p},
+        result_measures,
+        events,
+        samples,
+        list(book.all.values()),
+        wallclock.perf_counter() - wall0,
+    )
 
 
 def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt) -> str:
-    n_steps = int(round(config.duration / dt))
+    n_steps = round(config.duration / dt)
     inbox: dict = {}
     for agv in fleet.agvs:
         rec.event(0.0, "trip", agv.id, None, agv.path[0][1], 0.0)
     layout = fleet.layout
-    bar = tqdm(total=n_steps, unit="step", disable=not config.progress, mininterval=0.5,
-               desc=f"{config.controller} x{len(fleet.agvs)}", leave=False)  # fmt: skip
+    bar = tqdm(
+        total=n_steps,
+        unit="step",
+        disable=not config.progress,
+        mininterval=0.5,
+        desc=f"{config.controller} x{len(fleet.agvs)}",
+        leave=False,
+    )
     try:
         for step in range(1, n_steps + 1):
             sumo.step()
@@ -198,9 +234,10 @@ def _receivers(view, layout) -> dict[str, Receivers]:
     )
     ts = list(view.transports.values())
     st = layout.stations
-    transports = Receivers(tuple(t.id for t in ts),
-                           np.array([(st[t.pick].x, st[t.pick].y) for t in ts],
-                                    dtype=float).reshape(-1, 2))  # fmt: skip
+    transports = Receivers(
+        tuple(t.id for t in ts),
+        np.array([(st[t.pick].x, st[t.pick].y) for t in ts], dtype=float).reshape(-1, 2),
+    )
     return {"agv": agvs, "transport": transports}
 
 

@@ -8,6 +8,7 @@ in microseconds and traci needs to stay usable over its socket.
 
 from __future__ import annotations
 
+import contextlib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -16,8 +17,7 @@ from traci import constants as tc
 
 from agvsumo.errors import AgvsumoError
 
-SUBSCRIBED = (tc.VAR_ROAD_ID, tc.VAR_LANEPOSITION, tc.VAR_STOPSTATE, tc.VAR_DISTANCE,
-              tc.VAR_SPEED)  # fmt: skip
+SUBSCRIBED = (tc.VAR_ROAD_ID, tc.VAR_LANEPOSITION, tc.VAR_STOPSTATE, tc.VAR_DISTANCE, tc.VAR_SPEED)
 
 
 @dataclass(frozen=True)
@@ -73,13 +73,23 @@ class Sumo:
         out = {}
         for vid, r in veh.getAllSubscriptionResults().items():
             out[vid] = VehicleState(
-                r[tc.VAR_ROAD_ID], r[tc.VAR_LANEPOSITION], bool(r[tc.VAR_STOPSTATE] & 1),
-                r[tc.VAR_DISTANCE], r[tc.VAR_SPEED],
-            )  # fmt: skip
+                r[tc.VAR_ROAD_ID],
+                r[tc.VAR_LANEPOSITION],
+                bool(r[tc.VAR_STOPSTATE] & 1),
+                r[tc.VAR_DISTANCE],
+                r[tc.VAR_SPEED],
+            )
         return out
 
-    def drive(self, vid: str, edges: list[str], hold_edge: str, hold_pos: float,
-              stopped: bool, hold: float) -> None:  # fmt: skip
+    def drive(
+        self,
+        vid: str,
+        edges: list[str],
+        hold_edge: str,
+        hold_pos: float,
+        stopped: bool,
+        hold: float,
+    ) -> None:
         """Give ``vid`` the route ``edges`` (from its current edge) and move its hold stop
         to ``hold_pos`` on ``hold_edge``; resume it if it stands at the old one."""
         veh = self.api.vehicle
@@ -100,7 +110,5 @@ class Sumo:
         return self.api.simulation.getArrivedNumber()
 
     def close(self) -> None:
-        try:
+        with contextlib.suppress(Exception):  # already closed, or the GUI window was shut
             self.api.close()
-        except Exception:  # already closed, or the GUI window was shut
-            pass

@@ -185,8 +185,11 @@ class TransportBook:
             return []
         stations = list(self.dropped_packets)
         draws = self.rng.random(len(stations))
-        gone = [(s, self.dropped_packets[s]) for s, u in zip(stations, draws, strict=True)
-                if u < self.deletion]  # fmt: skip
+        gone = [
+            (s, self.dropped_packets[s])
+            for s, u in zip(stations, draws, strict=True)
+            if u < self.deletion
+        ]
         for s, _ in gone:
             del self.dropped_packets[s]
         return gone

@@ -17,6 +17,7 @@ it starts in, as in the report's simulator, where messages were delivered immedi
 from __future__ import annotations
 
 import math
+from typing import ClassVar
 
 import numpy as np
 
@@ -29,10 +30,16 @@ from agvsumo.view import AgvView, Assign, Decision, Drop, PickUp, Reroute, Trans
 
 class CnetController:
     NAME = "cnet"
-    PARAMS: dict[str, Param] = {}
+    PARAMS: ClassVar[dict[str, Param]] = {}
 
-    def __init__(self, layout: Layout, distances: Distances, channel: Channel, params: dict,
-                 rng: np.random.Generator):  # fmt: skip
+    def __init__(
+        self,
+        layout: Layout,
+        distances: Distances,
+        channel: Channel,
+        params: dict,
+        rng: np.random.Generator,
+    ):
         self.distances = distances
         self.channel = channel
         self.assigned: dict[str, str] = {}  # agv -> transport
@@ -45,8 +52,11 @@ class CnetController:
         freed = self._free_finished(view)
         new = [t for tid, t in view.transports.items() if tid not in self.known]
         self.known.update(t.id for t in new)
-        queue = ([view.transports[tid] for tid in self.waiting if tid in view.transports]
-                 if freed else [])  # fmt: skip
+        queue = (
+            [view.transports[tid] for tid in self.waiting if tid in view.transports]
+            if freed
+            else []
+        )
         order = sorted(queue + new, key=lambda t: (-t.priority, t.created, int(t.id[1:])))
         new_ids = {t.id for t in new}
         failed = False

@@ -24,12 +24,16 @@ Reservations (the rules SUMO lacks):
 
 Idle AGVs. An AGV standing with nothing to do for ``park_after`` seconds off a park station
 drives to the nearest free park station (by route distance; one AGV per park). An idle AGV
-that another AGV waits for makes way at once (to a park, else to a free next station).
+that another AGV waits for makes way at once: to a free park station, else to a free next
+station, else to a next station held by another idle AGV, which then makes way in turn.
 
-Deadlocks. Each step the fleet follows who waits for whom. A cycle is recorded as a
+Deadlocks. Each step the fleet follows who waits for whom. A cycle of standing AGVs (a moving
+one still frees what its body leaves behind) is recorded as a
 ``deadlock`` event (time, AGVs, stations) and resolved by one documented rule: the first AGV
-of the cycle (by fleet index) that stands, is not busy at its station and has a free next
-station other than the one it waits for is sent there (a ``detour``); its plan is dropped
+of the cycle (by fleet index) that is not busy at its station and has a free next station
+other than the one it waits for is sent there (a ``detour``; failing that, the first with a
+next station held by an idle AGV, which then makes way; an AGV of the cycle that only drives
+to a park station gives that trip up first, which needs no move); its plan is dropped
 and its controller plans again from there. If no AGV of the cycle can move, or an AGV that
 wants to move has not moved for ``stall_timeout`` seconds, the run ends with status
 ``deadlock``. SUMO never teleports an AGV (``--time-to-teleport -1``).
@@ -190,7 +194,9 @@ class Fleet:
             if s != keep_tail and s not in self._ahead(agv):
                 self._release(agv, s)
                 agv.tail.remove(s)
-        needed = {self.chain[d] for d in agv.path if d in self.chain}
+        # an AGV standing on a station covers the chain only within that station's zone
+        moving_on = agv.path[1:] if agv.standing else agv.path
+        needed = {self.chain[d] for d in moving_on if d in self.chain}
         if not clear and agv.prev in self.chain:
             needed.add(self.chain[agv.prev])
         for res in [r for r in agv.held if r.startswith("chain:") and r not in needed]:
@@ -467,8 +473,12 @@ class Fleet:
                 return holder
         for r in need:
             for other, key in self.queue.get(r, {}).items():
-                if other != agv.index and key < (mine, agv.index):
-                    return other
+                if other == agv.index or key >= (mine, agv.index):
+                    continue
+                theirs = self.agvs[other].request
+                if theirs and any(self.owner.get(x) == agv.index for x in theirs[0]):
+                    continue  # it waits for me as well: going first is the only way out
+                return other
         return None
 
     def _enqueue(self, agv: Agv, need: tuple[str, ...]) -> None:
@@ -521,7 +531,9 @@ class Fleet:
             return
         self._send_to_park(agv)
 
-    def _send_to_park(self, agv: Agv) -> bool:
+    def _send_to_park(self, agv: Agv, avoid: frozenset[str] = frozenset()) -> bool:
+        """Plan the way to the nearest free park station whose route uses nothing in
+        ``avoid`` (what a waiting AGV needs: driving through it would block it again)."""
         here = agv.path[0][1]
         taken = {a.park_target for a in self.agvs if a.parking and a is not agv}
         free = [
@@ -529,13 +541,22 @@ class Fleet:
             for p in self.parks
             if p != here and p not in taken and self.owner.get(p, agv.index) == agv.index
         ]
-        if not free:
+        routes = {p: self.distances.path(here, p) for p in free}
+        if avoid:
+            routes = {p: r for p, r in routes.items() if not self._uses(r, avoid)}
+        if not routes:
             return False
-        target = min(free, key=lambda p: (self.distances(here, p), self.parks.index(p)))
-        agv.plan = self.distances.path(here, target)[1:]
+        target = min(routes, key=lambda p: (self.distances(here, p), self.parks.index(p)))
+        agv.plan = routes[target][1:]
         agv.parking, agv.park_target = True, target
         self.rec.event(self.time, "park", agv.id, None, target)
         return True
+
+    def _uses(self, route: list[str], resources: frozenset[str]) -> bool:
+        dirs = list(zip(route, route[1:], strict=False))
+        return any(s in resources for s in route[1:]) or any(
+            self.chain.get(d) in resources for d in dirs
+        )
 
     def _make_way(self) -> None:
         for agv in self.agvs:
@@ -544,17 +565,29 @@ class Fleet:
             other = self.agvs[agv.blocked_by]
             if not self._idle(other) or other.load or other.assigned:
                 continue
-            if self._send_to_park(other) or self._step_aside(other, avoid=set(agv.blocked_at)):
+            avoid = frozenset(agv.blocked_at)
+            if self._send_to_park(other, avoid) or self._step_aside(other, avoid, False):
                 self.rec.event(self.time, "make_way", other.id, None, other.path[0][1])
                 self._authorise(other)
 
-    def _step_aside(self, agv: Agv, avoid: set[str]) -> bool:
+    def _step_aside(self, agv: Agv, avoid: set[str], only_free: bool = True) -> bool:
+        """Plan a move to a next station outside ``avoid``: a free one if there is one, else
+        (unless ``only_free``) one whose holder is idle and will make way in turn."""
         here = agv.path[0][1]
+        options = []
         for nxt in sorted(self.layout.graph.successors(here)):
-            if nxt not in avoid and nxt not in self.owner and (here, nxt) not in self.chain:
-                agv.plan = [nxt]
-                return True
-        return False
+            if nxt in avoid:
+                continue
+            need = [nxt] + ([self.chain[here, nxt]] if (here, nxt) in self.chain else [])
+            holders = {self.owner[r] for r in need if r in self.owner} - {agv.index}
+            if not holders:
+                options.append((0, nxt))
+            elif not only_free and all(self._idle(self.agvs[h]) for h in holders):
+                options.append((1, nxt))
+        if not options:
+            return False
+        agv.plan = [min(options)[1]]
+        return True
 
     def _resolve_deadlocks(self) -> None:
         active: set[frozenset[int]] = set()
@@ -562,6 +595,8 @@ class Fleet:
             cycle = self._cycle_from(agv)
             if cycle is None or frozenset(cycle) in active:
                 continue
+            if not all(self.agvs[i].standing for i in cycle):
+                continue  # a moving member still frees what its body leaves behind
             key = frozenset(cycle)
             active.add(key)
             members = [self.agvs[i] for i in sorted(cycle)]
@@ -570,14 +605,7 @@ class Fleet:
                 self.rec.event(
                     self.time, "deadlock", " ".join(m.id for m in members), None, " ".join(stations)
                 )
-            for m in members:
-                if m.standing and not m.task and self._step_aside(m, set(m.blocked_at)):
-                    m.parking, m.park_target = False, None
-                    m.detoured = True
-                    self.rec.event(self.time, "detour", m.id, None, m.plan[0])
-                    self._authorise(m)
-                    break
-            else:
+            if not self._detour(members):
                 self.status = "deadlock"
         self._cycles = active
         for agv in self.agvs:
@@ -595,6 +623,28 @@ class Fleet:
                     " ".join(s for s in where if "chain:" not in s),
                 )
                 self.status = "deadlock"
+
+    def _detour(self, members: list[Agv]) -> bool:
+        """Move one member of a deadlock aside: to a free next station if any member has
+        one, else to one held by an idle AGV (which then makes way). A member that is only
+        driving to a park station simply gives its trip up first: it needs to go nowhere."""
+        for m in members:
+            if m.parking:
+                self._unpark(m)
+                self.rec.event(self.time, "detour", m.id, None, m.path[-1][1])
+                m.blocked_by, m.blocked_at = None, ()
+                self._dequeue(m)
+                return True
+        for only_free in (True, False):
+            for m in members:
+                if m.task or not self._step_aside(m, set(m.blocked_at), only_free):
+                    continue
+                m.parking, m.park_target = False, None
+                m.detoured = True
+                self.rec.event(self.time, "detour", m.id, None, m.plan[0])
+                self._authorise(m)
+                return True
+        return False
 
     def _cycle_from(self, agv: Agv) -> list[int] | None:
         seen: list[int] = []

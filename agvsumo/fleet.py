@@ -41,6 +41,7 @@ wants to move has not moved for ``stall_timeout`` seconds, the run ends with sta
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass, field
 from types import MappingProxyType
@@ -154,6 +155,7 @@ class Fleet:
         self.state_seconds = {IDLE: 0.0, MOVING: 0.0, WAITING: 0.0, DWELLING: 0.0}
         self.busy_seconds = 0.0
         self.collisions = 0
+        self.teleports = 0
         self.shared_station_steps = 0
         self.head_on_steps = 0
         self._cycles: set[frozenset[int]] = set()
@@ -176,8 +178,11 @@ class Fleet:
             self._account(agv, dt)
         self._check_invariants(states)
         self.collisions += len(self.sumo.collisions())
-        if self.sumo.teleports():
-            raise AgvsumoError(f"SUMO teleported an AGV at t={now:g}")
+        teleported = self.sumo.teleports()
+        if teleported:  # never with --time-to-teleport -1; if it happens, it is a deadlock
+            self.teleports += teleported
+            self.rec.event(now, "deadlock", None, None, "teleport")
+            self.status = "deadlock"
 
     def _progress(self, agv: Agv, st: VehicleState) -> None:
         while edge_id(*agv.path[0]) != st.edge:
@@ -553,7 +558,7 @@ class Fleet:
         return True
 
     def _uses(self, route: list[str], resources: frozenset[str]) -> bool:
-        dirs = list(zip(route, route[1:], strict=False))
+        dirs = list(itertools.pairwise(route))
         return any(s in resources for s in route[1:]) or any(
             self.chain.get(d) in resources for d in dirs
         )

@@ -104,7 +104,7 @@ def measures(
         "transports_picked": float(len(pickups)),
         "transports_done": float(n_done),
         "wait_s": _mean(waits),
-        "waiting": _time_average(samples, "waiting", info.duration),
+        "waiting": _step_average(samples, "waiting"),
         "distance_ratio": _mean(_distance_ratios(ev, distances)),
         "considered": _mean(_considered(ev)),
         "idle_pct": 100.0 * info.state_seconds.get("idle", 0.0) / agv_time
@@ -135,14 +135,9 @@ def _mean(values) -> float:
     return float(arr.mean()) if arr.size else math.nan
 
 
-def _time_average(samples: pd.DataFrame, column: str, duration: float) -> float:
-    """Mean of a step-sampled quantity over the run (each sample holds for one step)."""
-    if samples.empty or not duration:
-        return math.nan
-    t = samples.time.to_numpy()
-    v = samples[column].to_numpy(dtype=float)
-    held = np.diff(np.append(t, duration))
-    return float((v * held).sum() / held.sum()) if held.sum() > 0 else math.nan
+def _step_average(samples: pd.DataFrame, column: str) -> float:
+    """Mean of a quantity sampled once per step (equal steps: the time average)."""
+    return float(samples[column].mean()) if len(samples) else math.nan
 
 
 def _distance_ratios(ev: pd.DataFrame, distances: Distances) -> list[float]:

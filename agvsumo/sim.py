@@ -63,6 +63,7 @@ class RunConfig:
     demand: Path | None = None  # replay CSV instead of random creation
     gui: bool = False
     progress: bool = False
+    traci: bool = False  # drive SUMO over traci without the GUI (tests of that path)
 
 
 @dataclass

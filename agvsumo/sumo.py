@@ -36,15 +36,16 @@ class SumoError(AgvsumoError):
 class Sumo:
     """One SUMO simulation (one per process: libsumo is global state)."""
 
-    def __init__(self, sumocfg: Path, extra_args: list[str], gui: bool = False):
-        if gui:
+    def __init__(
+        self, sumocfg: Path, extra_args: list[str], gui: bool = False, traci: bool = False
+    ):
+        """Start SUMO on ``sumocfg``: libsumo, or traci with sumo-gui (``gui``) or, for
+        tests of the traci path, with plain sumo (``traci``)."""
+        if gui or traci:
             import traci as api
-
-            binary = Path(sumo_wheel.SUMO_HOME) / "bin" / "sumo-gui"
         else:
             import libsumo as api
-
-            binary = Path(sumo_wheel.SUMO_HOME) / "bin" / "sumo"
+        binary = Path(sumo_wheel.SUMO_HOME) / "bin" / ("sumo-gui" if gui else "sumo")
         self.api = api
         self.gui = gui
         cmd = [str(binary), "-c", str(sumocfg), *extra_args]
@@ -52,7 +53,7 @@ class Sumo:
             cmd += ["--start", "--quit-on-end"]
         try:
             api.start(cmd)
-        except Exception as exc:  # libsumo raises its own exception types
+        except Exception as exc:  # libsumo and traci raise their own exception types
             raise SumoError(f"SUMO did not start: {exc}") from None
         self._subscribed: set[str] = set()
 

@@ -1,0 +1,36 @@
+import math
+
+import pytest
+from helpers import SPUR_AND_CORRIDOR
+
+from agvsumo.distances import Distances
+from agvsumo.layout import parse_layout
+
+
+@pytest.fixture(scope="module")
+def dist():
+    return Distances(parse_layout(SPUR_AND_CORRIDOR))
+
+
+def test_shortest_distances_by_hand(dist):
+    assert dist("a", "b") == 24
+    assert dist("b", "a") == pytest.approx(24 + 2 * math.hypot(12, 12))  # b c m a
+    assert dist("a", "c") == pytest.approx(2 * math.hypot(12, 12))  # through the corridor
+    assert dist("y", "b") == 32
+    assert dist("a", "a") == 0
+
+
+def test_via_a_direction(dist):
+    # from b towards a pick at y: straight into the spur, or round the square first
+    assert dist.via("b", "x", "y") == 32
+    assert dist.via("b", "c", "y") == pytest.approx(24 + dist("c", "y"))
+
+
+def test_paths(dist):
+    assert dist.path("a", "y") == ["a", "f", "b", "x", "y"]
+    assert dist.path("y", "a") == ["y", "x", "b", "c", "m", "a"]
+    assert dist.path("c", "c") == ["c"]
+
+
+def test_diameter(dist):
+    assert dist.diameter == max(dist(a, b) for a in dist.ids for b in dist.ids)

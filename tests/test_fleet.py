@@ -1,0 +1,107 @@
+"""Fleet invariants in real SUMO runs, checked from SUMO's own positions each step."""
+
+from pathlib import Path
+
+import pytest
+from helpers import SPUR_AND_CORRIDOR, make_scenario
+
+from agvsumo import sumo as sumo_module
+from agvsumo.layout import read_layout
+from agvsumo.scenario import load_scenario
+from agvsumo.sim import RunConfig, run
+
+ROOT = Path(__file__).resolve().parent.parent
+WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"
+BODY = 1.5  # m: AGV length + min gap
+
+
+@pytest.fixture
+def recorded(monkeypatch):
+    """Every step's vehicle states, as SUMO reported them."""
+    steps = []
+    original = sumo_module.Sumo.vehicles
+
+    def vehicles(self):
+        states = original(self)
+        steps.append((self.time, states, self.teleports()))
+        return states
+
+    monkeypatch.setattr(sumo_module.Sumo, "vehicles", vehicles)
+    return steps
+
+
+def check_invariants(steps, layout, n_agvs):
+    length = {(u, v): seg.length for u, v, seg in layout.directions()}
+    bidi = {(u, v) for u, v, seg in layout.directions() if seg.bidirectional}
+    assert steps, "no step was recorded"
+    for time, states, teleports in steps:
+        assert len(states) == n_agvs, f"t={time}: {len(states)} AGVs"
+        assert teleports == 0
+        owner = {}
+        edges = {}
+        for vid, st in states.items():
+            u, v = st.edge.split("__")
+            covered = [v] if st.offset >= length[u, v] - 0.5 else []
+            covered += [u] if st.offset < BODY else []
+            for s in covered:
+                assert owner.setdefault(s, vid) == vid, f"t={time}: {s} shared"
+            edges.setdefault((u, v), []).append(vid)
+        for u, v in edges:
+            if (u, v) in bidi:
+                assert (v, u) not in edges, f"t={time}: head-on on {u}-{v}"
+
+
+def test_warehouse_cnet_keeps_every_invariant(recorded):
+    result = run(RunConfig(WAREHOUSE, duration=2400, seed=3))
+    assert result.status == "ok"
+    check_invariants(recorded, read_layout(ROOT / "networks" / "warehouse.xml"), 14)
+    m = result.measures
+    assert m["collisions"] == 0 and m["shared_station_steps"] == 0 and m["head_on_steps"] == 0
+    assert m["transports_done"] > 10
+    # every AGV moved: nobody is stuck at its start
+    odo = result.events[result.events.kind == "odometer"].value
+    assert (odo > 0).all()
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_spur_and_corridor_keep_every_invariant(tmp_path, recorded, seed):
+    cfg = make_scenario(tmp_path, SPUR_AND_CORRIDOR, agvs=3)
+    result = run(RunConfig(cfg, duration=1800, seed=seed, settings=(("creation_rate", "0.003"),)))
+    check_invariants(recorded, load_scenario(cfg).layout, 3)
+    assert result.measures["transports_done"] >= 3
+    # the tight layout may lock up; then the run ends cleanly and says where
+    assert result.status in ("ok", "deadlock")
+    if result.status == "deadlock":
+        ev = result.events[result.events.kind == "deadlock"]
+        assert len(ev) and ev.iloc[-1].agv and ev.iloc[-1].station
+
+
+def test_agvs_use_the_bidirectional_parts(tmp_path):
+    cfg = make_scenario(tmp_path, SPUR_AND_CORRIDOR, agvs=2)
+    result = run(RunConfig(cfg, duration=1800, seed=0, settings=(("creation_rate", "0.003"),)))
+    picks = result.events[result.events.kind == "pickup"].station
+    assert {"y", "m"} <= set(picks)  # y at the dead end, m inside the corridor
+
+
+def test_idle_agvs_go_to_park_stations(tmp_path, recorded):
+    cfg = make_scenario(tmp_path, SPUR_AND_CORRIDOR, agvs=2)
+    settings = cfg.with_name("spur.agvsumo.toml")
+    settings.write_text(settings.read_text().replace('start = ["a", "c"]', 'start = ["b", "e"]'))
+    assert 'start = ["b", "e"]' in settings.read_text()
+    result = run(RunConfig(cfg, duration=300, settings=(("creation_rate", "0"),)))
+    assert result.status == "ok"
+    parked = result.events[result.events.kind == "park"]
+    assert sorted(parked.agv) == ["agv0", "agv1"]
+    _, last, _ = recorded[-1]
+    ends = sorted(st.edge.split("__")[1] for st in last.values())
+    assert set(ends) <= {"a", "c", "k"} and len(set(ends)) == 2
+
+
+def test_dwell_time_is_spent_at_pick_and_drop():
+    result = run(RunConfig(WAREHOUSE, duration=1800, seed=1, settings=(("dwell", "25"),)))
+    ev = result.events.set_index(["transport", "kind"]).time
+    done = result.events[result.events.kind == "dropped"].transport
+    assert len(done)
+    for t in done:
+        assert ev[t, "picked"] - ev[t, "pickup"] == pytest.approx(25)
+        assert ev[t, "dropped"] - ev[t, "drop"] == pytest.approx(25)

@@ -1,0 +1,98 @@
+"""The report's measures on a scripted event log, against values computed by hand."""
+
+import math
+
+import pandas as pd
+import pytest
+from helpers import SPUR_AND_CORRIDOR
+
+from agvsumo.distances import Distances
+from agvsumo.layout import parse_layout
+from agvsumo.metrics import EVENT_COLUMNS, RunInfo, measures, wait_by_pick, wait_by_priority
+
+DIST = Distances(parse_layout(SPUR_AND_CORRIDOR))
+DIAG = math.hypot(12, 12)
+N = math.nan
+
+EVENTS = pd.DataFrame(
+    [
+        (0.0, "trip", "agv0", None, "a", 0.0),
+        (0.0, "trip", "agv1", None, "b", 0.0),
+        (10.0, "created", None, "t0", "y", 3.0),
+        (10.0, "considered", "agv0", "t0", None, N),
+        (10.0, "assigned", "agv0", "t0", None, N),
+        (15.0, "considered", "agv1", "t1", None, N),
+        (16.0, "considered", "agv1", "t0", None, N),
+        (18.0, "considered", "agv1", "t1", None, N),
+        (20.0, "created", None, "t1", "m", 8.0),
+        (50.0, "pickup", "agv0", "t0", "y", 60.0),
+        (60.0, "picked", "agv0", "t0", "y", N),
+        (79.0, "considered", "agv1", None, None, N),
+        (80.0, "assigned", "agv1", "t1", None, N),
+        (80.0, "pickup", "agv1", "t1", "m", 30.0),
+        (90.0, "dropped", "agv0", "t0", "d", N),
+        (90.0, "trip", "agv0", None, "d", 95.0),
+        (100.0, "odometer", "agv0", None, None, 100.0),
+        (100.0, "odometer", "agv1", None, None, 50.0),
+    ],
+    columns=EVENT_COLUMNS,
+)
+times = list(range(1, 101))
+waiting = [0 if t < 10 else 1 if t < 20 else 2 if t < 50 else 1 if t < 80 else 0 for t in times]
+SAMPLES = pd.DataFrame(
+    {"time": times, "waiting": waiting, "transmitted": [5 * t for t in times], "delivered": times}
+)
+INFO = RunInfo(
+    100.0,
+    1.0,
+    2,
+    {"idle": 50.0, "moving": 100.0, "waiting": 20.0, "dwelling": 30.0},
+    busy_seconds=120.0,
+)
+
+
+@pytest.fixture(scope="module")
+def m():
+    return measures(EVENTS, SAMPLES, INFO, DIST)
+
+
+def test_wait_and_waiting(m):
+    assert m["wait_s"] == pytest.approx((40 + 60) / 2)
+    assert m["wait_steps"] == pytest.approx(50)
+    assert m["waiting"] == pytest.approx((10 * 1 + 30 * 2 + 30 * 1) / 100)
+
+
+def test_distance_ratio(m):
+    # agv0 from a to y: 60 m driven, 56 m shortest; agv1 from b to m: 30 m over 24 + diag
+    assert m["distance_ratio"] == pytest.approx((60 / 56 + 30 / (24 + DIAG)) / 2)
+
+
+def test_considered(m):
+    # agv0 considered t0 only; agv1 t1, t0, t1 again and nothing: two distinct
+    assert m["considered"] == pytest.approx(1.5)
+
+
+def test_idle_busy_distance_throughput_messages(m):
+    assert m["idle_pct"] == pytest.approx(25.0)
+    assert m["busy_pct"] == pytest.approx(60.0)
+    assert m["distance_m"] == 150 and m["distance_per_transport_m"] == 150
+    assert m["throughput_per_100s"] == pytest.approx(1.0)
+    assert m["throughput_per_hour"] == pytest.approx(36.0)
+    assert m["messages_per_100s"] == pytest.approx(500.0)
+    assert m["transports_created"] == 2 and m["transports_picked"] == 2
+    assert m["transports_done"] == 1
+
+
+def test_wait_tables():
+    by_pick = wait_by_pick(EVENTS).set_index("pick")
+    assert by_pick.loc["y", "wait_s"] == 40 and by_pick.loc["m", "wait_s"] == 60
+    by_prio = wait_by_priority(EVENTS).set_index("priority")
+    assert by_prio.loc[3, "normalised_wait"] == pytest.approx(40 / 60)
+    assert by_prio.loc[8, "normalised_wait"] == pytest.approx(1.0)
+
+
+def test_empty_run_gives_nan_not_errors():
+    empty = EVENTS[EVENTS.kind == "trip"]
+    out = measures(empty, SAMPLES.iloc[:0], INFO, DIST)
+    assert math.isnan(out["wait_s"]) and out["transports_done"] == 0
+    assert math.isnan(out["distance_per_transport_m"])

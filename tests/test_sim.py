@@ -1,0 +1,138 @@
+"""Whole runs: determinism, replayed demand, outputs, and the run command's errors."""
+
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from agvsumo.errors import AgvsumoError
+from agvsumo.sim import RunConfig, resolve_params, run, write_outputs
+
+ROOT = Path(__file__).resolve().parent.parent
+WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"
+
+
+def same(a: dict, b: dict) -> bool:
+    return a.keys() == b.keys() and all(
+        (math.isnan(a[k]) and math.isnan(b[k])) or a[k] == b[k] for k in a
+    )
+
+
+def test_same_seed_same_measures_bit_for_bit():
+    a = run(RunConfig(WAREHOUSE, duration=1200, seed=7))
+    b = run(RunConfig(WAREHOUSE, duration=1200, seed=7))
+    assert same(a.measures, b.measures)
+    pd.testing.assert_frame_equal(a.events, b.events)
+    c = run(RunConfig(WAREHOUSE, duration=1200, seed=8))
+    assert not same(a.measures, c.measures)
+
+
+def test_replayed_demand_is_the_same_demand(tmp_path):
+    first = run(RunConfig(WAREHOUSE, duration=900, seed=2))
+    out = tmp_path / "first"
+    write_outputs(first, out)
+    again = run(RunConfig(WAREHOUSE, duration=900, seed=99, demand=out / "transports.csv"))
+    cols = ["time", "station", "value"]
+    made = lambda r: r.events[r.events.kind == "created"][cols].reset_index(drop=True)  # noqa: E731
+    pd.testing.assert_frame_equal(made(first), made(again))
+
+
+def test_outputs(tmp_path):
+    result = run(RunConfig(WAREHOUSE, duration=600, seed=1))
+    files = {p.name for p in write_outputs(result, tmp_path)}
+    assert {
+        "events.csv",
+        "samples.csv",
+        "measures.csv",
+        "wait_by_pick.csv",
+        "wait_by_priority.csv",
+        "transports.csv",
+        "summary.json",
+    } <= files
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["status"] == "ok" and summary["measures"]["agvs"] == 14
+    assert not list(tmp_path.glob("*.tmp"))
+
+
+def test_settings_layering():
+    run_p, ctrl_p = resolve_params("cnet", {"dwell": 5.0}, (("dwell", "7"), ("deletion", "1")))
+    assert run_p["dwell"] == 7.0 and run_p["deletion"] == 1.0 and ctrl_p == {}
+    with pytest.raises(AgvsumoError, match="unknown setting 'dwel'"):
+        resolve_params("cnet", {}, (("dwel", "7"),))
+    with pytest.raises(AgvsumoError, match="dwell='-1'"):
+        resolve_params("cnet", {}, (("dwell", "-1"),))
+    with pytest.raises(AgvsumoError, match="unknown controller 'nope'"):
+        resolve_params("nope", {}, ())
+
+
+def cli(*args):
+    return subprocess.run(
+        [sys.executable, "-m", "agvsumo", *map(str, args)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+
+
+@pytest.mark.parametrize(
+    "args, needle",
+    [
+        (["--controller", "nope"], "unknown controller 'nope'"),
+        (["--set", "creation_rate=fast"], "creation_rate='fast'"),
+        (["--set", "no_such=1"], "unknown setting 'no_such'"),
+        (["--set", "justtext"], "'justtext' is not name=value"),
+        (["--duration", "-5"], "'-5' must be a positive"),
+        (["--duration", "nan"], "'nan'"),
+        (["--agvs", "0"], "'0'"),
+        (["--agvs", "500"], "500 AGVs do not fit"),
+        (["--demand", "missing.csv"], "missing.csv: no such demand file"),
+    ],
+)
+def test_bad_run_input_is_one_line(args, needle):
+    proc = cli("run", WAREHOUSE, "-q", "--duration", "10", *args)
+    assert proc.returncode != 0
+    assert "Traceback" not in proc.stderr and proc.stderr.strip().count("\n") == 0, proc.stderr
+    assert needle in proc.stderr
+
+
+def test_missing_scenario_is_one_line(tmp_path):
+    proc = cli("run", tmp_path / "none.sumocfg", "-q")
+    assert proc.returncode == 1 and "none.sumocfg: no such scenario file" in proc.stderr
+    assert proc.stderr.strip().count("\n") == 0
+
+
+def test_the_main_job_runs_two_hours_cleanly(tmp_path):
+    """The issue's acceptance run: 14 AGVs, CNET, 7,200 s, all measures printed."""
+    proc = cli(
+        "run", WAREHOUSE, "--controller", "cnet", "--duration", "7200", "-q", "--out", tmp_path
+    )
+    assert proc.returncode == 0, proc.stderr
+    for label in (
+        "average transport wait (s)",
+        "average transports waiting",
+        "average distance ratio",
+        "average transports considered",
+        "AGV time idle",
+        "average distance per transport",
+        "throughput (per 100 s)",
+        "messages (per 100 s)",
+        "teleports",
+    ):
+        assert label in proc.stdout
+    m = json.loads((tmp_path / "summary.json").read_text())["measures"]
+    assert m["simulated_s"] == 7200 and m["agvs"] == 14
+    assert m["collisions"] == m["shared_station_steps"] == m["head_on_steps"] == 0
+    assert m["teleports"] == 0 and m["deadlocks"] == 0
+    assert 60 <= m["busy_pct"] <= 80  # the default creation rate's calibration
+
+
+def test_traci_path_gives_the_same_run_as_libsumo():
+    """--gui drives SUMO through traci: the same code must give the same results."""
+    a = run(RunConfig(WAREHOUSE, duration=300, seed=4))
+    b = run(RunConfig(WAREHOUSE, duration=300, seed=4, traci=True))
+    assert same(a.measures, b.measures)

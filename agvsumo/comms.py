@@ -14,6 +14,7 @@ step (broadcasts x receivers), never a Python loop over all pairs.
 from __future__ import annotations
 
 from collections import Counter, defaultdict
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -82,13 +83,18 @@ class Channel:
     def total_delivered(self) -> int:
         return sum(self.delivered.values())
 
-    def end_step(self, receivers: dict[str, Receivers]) -> dict[str, list[Message]]:
+    def end_step(
+        self, receivers: dict[str, Receivers] | Callable[[], dict[str, Receivers]]
+    ) -> dict[str, list[Message]]:
         """Deliver this step's messages (or those whose delay ends now).
 
+        ``receivers`` may be a function, called only when there is a broadcast to place.
         Returns the inbox of every agent that receives something, keyed by agent id;
         messages keep the order they were sent in.
         """
         out: dict[str, list[Message]] = defaultdict(list)
+        if self._broadcasts and callable(receivers):
+            receivers = receivers()
         by_kind: dict[str, list[int]] = defaultdict(list)
         for i, (_, to, *_rest) in enumerate(self._broadcasts):
             by_kind[to].append(i)

@@ -59,7 +59,6 @@ from agvsumo.view import (
     IDLE,
     MOVING,
     WAITING,
-    AgvView,
     Append,
     Assign,
     Consider,
@@ -97,6 +96,7 @@ class Agv:
     index: int
     path: list[tuple[str, str]]  # path[0]: the direction its front is on; then authorised
     held: set[str] = field(default_factory=set)  # stations and chain ids
+    chains: set[str] = field(default_factory=set)  # the chain ids among them
     standing: bool = True
     plan: list[str] = field(default_factory=list)
     load: str | None = None
@@ -117,6 +117,8 @@ class Agv:
     state: VehicleState | None = None
     last_offset: float = 0.0
     still_since: float = 0.0
+    park_retry: float = 0.0  # no free park station before this time
+    covers: tuple = ((), ())  # see Fleet._covers
 
 
 class Fleet:
@@ -141,6 +143,9 @@ class Fleet:
         self.length = distances.length
         self.chain = _chains(layout)
         self.parks = layout.parks
+        self.park_index = {p: distances.index[p] for p in self.parks}
+        self.park_set = frozenset(self.parks)
+        self.edge_dir = {edge_id(u, v): (u, v) for u, v, _ in layout.directions()}
         self.owner: dict[str, int] = {}
         # who waits for a resource, with (since, index): the earliest waiter goes first
         self.queue: dict[str, dict[int, tuple[float, int]]] = {}
@@ -150,6 +155,7 @@ class Fleet:
             agv = Agv(f"agv{i}", i, [(pred, station)])
             self.agvs.append(agv)
             self._acquire(agv, [station])
+        self._views = tuple(LiveAgvView(self, a) for a in self.agvs)
         self.time = 0.0
         self.status = "ok"
         self.state_seconds = {IDLE: 0.0, MOVING: 0.0, WAITING: 0.0, DWELLING: 0.0}
@@ -165,18 +171,41 @@ class Fleet:
     def sync(self, now: float, dt: float) -> None:
         """Read SUMO's state after a step: progress, releases, arrivals, finished tasks."""
         self.time = now
-        states = self.sumo.vehicles()
+        states = self.sumo.vehicles(len(self.agvs))
         if len(states) != len(self.agvs) or self.sumo.arrived():
             missing = sorted({a.id for a in self.agvs} - set(states))
             raise AgvsumoError(f"AGVs left the simulation at t={now:g}: {missing}")
+        counts = dict.fromkeys(self.state_seconds, 0)
+        busy = 0
         for agv in self.agvs:
             st = states[agv.id]
             agv.detoured = False
-            self._progress(agv, st)
-            agv.state = st
-            self._finish_task(agv, now)
-            self._account(agv, dt)
-        self._check_invariants(states)
+            old = agv.state
+            if st != old:
+                if (
+                    old is None
+                    or st.edge != old.edge
+                    or agv.tail
+                    or agv.chains
+                    or st.stopped != old.stopped
+                    or len(agv.path) == 1
+                ):
+                    self._progress(agv, st)
+                else:  # cruising along one segment: only the front moved
+                    agv.still_since = now
+                    agv.last_offset = st.offset
+                agv.state = st
+                agv.covers = self._covers(st)
+            elif agv.standing:
+                agv.still_since = now
+            if agv.task:
+                self._finish_task(agv, now)
+            counts[self._state(agv)] += 1
+            busy += bool(agv.load or agv.assigned or agv.task == "pick")
+        for state, n in counts.items():
+            self.state_seconds[state] += n * dt
+        self.busy_seconds += busy * dt
+        self._check_invariants()
         self.collisions += len(self.sumo.collisions())
         teleported = self.sumo.teleports()
         if teleported:  # never with --time-to-teleport -1; if it happens, it is a deadlock
@@ -185,39 +214,38 @@ class Fleet:
             self.status = "deadlock"
 
     def _progress(self, agv: Agv, st: VehicleState) -> None:
-        while edge_id(*agv.path[0]) != st.edge:
-            if len(agv.path) == 1 or st.edge.startswith(":"):
-                break  # internal lanes do not exist in our networks; never skip past
+        while self.edge_dir[st.edge] != agv.path[0]:
+            if len(agv.path) == 1:
+                break  # never skip past the authorised path
             agv.prev = agv.path.pop(0)
             agv.tail.append(agv.prev[1])
             agv.standing = False
-        # release what the body has left behind
-        reach = min(self.settings.clearance, self.length[agv.path[0]])
-        clear = st.offset >= reach
-        keep_tail = agv.path[0][0] if not clear else None
-        for s in list(agv.tail):
-            if s != keep_tail and s not in self._ahead(agv):
-                self._release(agv, s)
-                agv.tail.remove(s)
-        # an AGV standing on a station covers the chain only within that station's zone
-        moving_on = agv.path[1:] if agv.standing else agv.path
-        needed = {self.chain[d] for d in moving_on if d in self.chain}
-        if not clear and agv.prev in self.chain:
-            needed.add(self.chain[agv.prev])
-        for res in [r for r in agv.held if r.startswith("chain:") and r not in needed]:
-            self._release(agv, res)
-        # arrival at the end of the authorised path
+        # arrival at the end of the authorised path (before releasing: standing matters)
         last = agv.path[0]
         at_end = len(agv.path) == 1 and st.offset >= self.length[last] - 10 * HOLD_SLACK
         if at_end and (st.stopped or st.speed < 1e-3) and not agv.standing:
             agv.standing = True
             agv.idle_since = self.time
+        # release what the body has left behind
+        clear = st.offset >= min(self.settings.clearance, self.length[agv.path[0]])
+        if agv.tail:
+            keep_tail = None if clear else agv.path[0][0]
+            ahead = {d[1] for d in agv.path}
+            for s in list(agv.tail):
+                if s != keep_tail and s not in ahead:
+                    self._release(agv, s)
+                    agv.tail.remove(s)
+        if agv.chains:
+            # an AGV standing on a station covers the chain only within that station's zone
+            moving_on = agv.path[1:] if agv.standing else agv.path
+            needed = {self.chain[d] for d in moving_on if d in self.chain}
+            if not clear and agv.prev in self.chain:
+                needed.add(self.chain[agv.prev])
+            for res in [r for r in agv.chains if r not in needed]:
+                self._release(agv, res)
         if abs(st.offset - agv.last_offset) > 1e-6 or agv.standing:
             agv.still_since = self.time
         agv.last_offset = st.offset
-
-    def _ahead(self, agv: Agv) -> set[str]:
-        return {d[1] for d in agv.path}
 
     def _finish_task(self, agv: Agv, now: float) -> None:
         if agv.task == "pick" and now >= agv.task_until - 1e-9:
@@ -240,40 +268,35 @@ class Fleet:
             if agv.assigned == t.id:
                 agv.assigned = None
             self.rec.event(now, "dropped", agv.id, t.id, station)
-            self.rec.event(now, "trip", agv.id, None, station, agv.state.odometer)
+            self.rec.event(now, "trip", agv.id, None, station, self.sumo.odometer(agv.id))
             agv.idle_since = now
 
-    def _account(self, agv: Agv, dt: float) -> None:
+    @staticmethod
+    def _state(agv: Agv) -> str:
         if agv.task in ("pick", "drop"):
-            state = DWELLING
-        elif not agv.standing:
-            state = MOVING
-        elif agv.plan or agv.task == "wait-drop":
-            state = WAITING
-        else:
-            state = IDLE
-        self.state_seconds[state] += dt
-        if agv.load or agv.assigned or agv.task == "pick":
-            self.busy_seconds += dt
+            return DWELLING
+        if not agv.standing:
+            return MOVING
+        return WAITING if agv.plan or agv.task == "wait-drop" else IDLE
 
-    def _check_invariants(self, states: dict[str, VehicleState]) -> None:
+    def _covers(self, st: VehicleState) -> tuple[tuple[str, str], tuple[str, ...]]:
+        """The segment direction an AGV is on and the stations its body (with its min gap)
+        reaches, from SUMO's position alone."""
+        u, v = self.edge_dir[st.edge]
+        near_end = (v,) if st.offset >= self.length[u, v] - 0.5 else ()
+        return (u, v), near_end + ((u,) if st.offset < self.settings.clearance else ())
+
+    def _check_invariants(self) -> None:
         """Shared stations and head-on meetings, measured from SUMO's positions alone."""
-        seen: dict[str, str] = {}
+        seen: set[str] = set()
         shared = False
         on_edge: set[tuple[str, str]] = set()
-        body = self.settings.clearance
-        for vid, st in states.items():
-            u, v = st.edge.split("__")
-            on_edge.add((u, v))
-            covered = []
-            if st.offset >= self.length[u, v] - 0.5:
-                covered.append(v)
-            if st.offset - body < 0:
-                covered.append(u)
-            for s in covered:
-                if s in seen and seen[s] != vid:
-                    shared = True
-                seen[s] = vid
+        for agv in self.agvs:
+            edge, stations = agv.covers
+            on_edge.add(edge)
+            for s in stations:
+                shared = shared or s in seen
+                seen.add(s)
         self.shared_station_steps += shared
         self.head_on_steps += any((v, u) in on_edge for u, v in on_edge if (u, v) in self.chain)
 
@@ -283,7 +306,7 @@ class Fleet:
         return agv.path[0][1] if agv.standing else None
 
     def view(self, step: int, step_length: float) -> View:
-        agvs = tuple(self._agv_view(a) for a in self.agvs)
+        agvs = self._views
         transports = {
             t.id: TransportView(
                 t.id,
@@ -305,39 +328,6 @@ class Fleet:
             self.layout,
             self.distances,
             frozenset(self.book.dropped_packets),
-        )
-
-    def _agv_view(self, agv: Agv) -> AgvView:
-        u, v = agv.path[0]
-        offset = agv.state.offset if agv.state else self.length[u, v]
-        frac = min(1.0, offset / self.length[u, v])
-        a, b = self.layout.stations[u], self.layout.stations[v]
-        remaining = (self.length[u, v] - offset) + sum(self.length[d] for d in agv.path[1:])
-        if agv.standing:
-            state = (
-                DWELLING
-                if agv.task in ("pick", "drop")
-                else (WAITING if agv.plan or agv.task == "wait-drop" else IDLE)
-            )
-        else:
-            state = MOVING
-        return AgvView(
-            id=agv.id,
-            index=agv.index,
-            station=self.station_of(agv),
-            edge=(u, v),
-            offset=offset,
-            x=a.x + frac * (b.x - a.x),
-            y=a.y + frac * (b.y - a.y),
-            state=state,
-            load=agv.load,
-            load_drop=self.book.all[agv.load].drop if agv.load else None,
-            committed=agv.path[-1][1],
-            committed_distance=max(0.0, remaining),
-            plan=tuple(agv.plan),
-            task=agv.task,
-            parking=agv.parking,
-            detoured=agv.detoured,
         )
 
     # ------------------------------------------------------------ decisions
@@ -405,7 +395,7 @@ class Fleet:
         agv.task, agv.task_transport = "pick", tid
         agv.task_until = self.time + self.settings.dwell
         agv.parking = False
-        self.rec.event(self.time, "pickup", agv.id, tid, station, agv.state.odometer)
+        self.rec.event(self.time, "pickup", agv.id, tid, station, self.sumo.odometer(agv.id))
 
     def _drop(self, agv: Agv) -> None:
         station = self._standing_free(agv, "drop")
@@ -424,13 +414,25 @@ class Fleet:
 
     def advance(self) -> None:
         """Authorise what the plans ask for, park idle AGVs, resolve blocks and deadlocks."""
+        horizon = self.settings.reserve_ahead
         for agv in self.agvs:
-            self._park_if_idle(agv)
-            self._authorise(agv)
+            if agv.standing and not agv.plan and not agv.task:
+                self._park_if_idle(agv)
+            if agv.request is None and len(agv.path) - agv.standing >= horizon:
+                agv.blocked_by = agv.waiting_since = None  # full horizon: nothing to reserve
+            elif agv.plan or agv.request is not None or agv.blocked_by is not None:
+                self._authorise(agv)
         self._make_way()
         self._resolve_deadlocks()
 
     def _authorise(self, agv: Agv) -> None:
+        if (
+            agv.request is None
+            and not agv.task
+            and len(agv.path) - agv.standing >= self.settings.reserve_ahead
+        ):
+            agv.blocked_by, agv.waiting_since = None, None
+            return  # cruising with a full horizon: nothing to reserve yet
         agv.blocked_by, agv.blocked_at = None, ()
         if agv.task or not agv.plan:
             self._dequeue(agv)
@@ -519,11 +521,14 @@ class Fleet:
         for r in resources:
             self.owner[r] = agv.index
             agv.held.add(r)
+            if r.startswith("chain:"):
+                agv.chains.add(r)
 
     def _release(self, agv: Agv, resource: str) -> None:
         if self.owner.get(resource) == agv.index:
             del self.owner[resource]
         agv.held.discard(resource)
+        agv.chains.discard(resource)
 
     def _idle(self, agv: Agv) -> bool:
         return agv.standing and not agv.plan and not agv.task and len(agv.path) == 1
@@ -532,27 +537,31 @@ class Fleet:
         if not self._idle(agv) or agv.load or agv.assigned or not self.parks:
             return
         here = agv.path[0][1]
-        if here in self.parks or self.time - agv.idle_since < self.settings.park_after:
+        if here in self.park_set or self.time - agv.idle_since < self.settings.park_after:
             return
-        self._send_to_park(agv)
+        if self.time >= agv.park_retry and not self._send_to_park(agv):
+            agv.park_retry = self.time + self.settings.park_after  # all taken: look later
 
     def _send_to_park(self, agv: Agv, avoid: frozenset[str] = frozenset()) -> bool:
         """Plan the way to the nearest free park station whose route uses nothing in
         ``avoid`` (what a waiting AGV needs: driving through it would block it again)."""
         here = agv.path[0][1]
         taken = {a.park_target for a in self.agvs if a.parking and a is not agv}
-        free = [
-            p
-            for p in self.parks
+        row = self.distances.matrix[self.distances.index[here]]
+        free = sorted(
+            (row[self.park_index[p]], k, p)
+            for k, p in enumerate(self.parks)
             if p != here and p not in taken and self.owner.get(p, agv.index) == agv.index
-        ]
-        routes = {p: self.distances.path(here, p) for p in free}
-        if avoid:
-            routes = {p: r for p, r in routes.items() if not self._uses(r, avoid)}
-        if not routes:
+        )
+        target = route = None
+        for _, _, p in free:  # nearest first; a route is built only for the candidates
+            route = self.distances.path(here, p)
+            if not avoid or not self._uses(route, avoid):
+                target = p
+                break
+        if target is None:
             return False
-        target = min(routes, key=lambda p: (self.distances(here, p), self.parks.index(p)))
-        agv.plan = routes[target][1:]
+        agv.plan = route[1:]
         agv.parking, agv.park_target = True, target
         self.rec.event(self.time, "park", agv.id, None, target)
         return True
@@ -597,6 +606,8 @@ class Fleet:
     def _resolve_deadlocks(self) -> None:
         active: set[frozenset[int]] = set()
         for agv in self.agvs:
+            if agv.blocked_by is None:
+                continue
             cycle = self._cycle_from(agv)
             if cycle is None or frozenset(cycle) in active:
                 continue
@@ -662,7 +673,99 @@ class Fleet:
         return seen[seen.index(i) :]
 
     def odometers(self) -> dict[str, float]:
-        return {a.id: a.state.odometer if a.state else 0.0 for a in self.agvs}
+        return {a.id: self.sumo.odometer(a.id) for a in self.agvs}
+
+
+class LiveAgvView:
+    """An :class:`~agvsumo.view.AgvView` read straight from the fleet's state: the same
+    fields, computed when asked, read-only. One per AGV for the whole run, so a step costs
+    nothing for the AGVs a controller does not look at."""
+
+    __slots__ = ("_agv", "_fleet", "id", "index")
+
+    def __init__(self, fleet: Fleet, agv: Agv):
+        self.id, self.index, self._fleet = agv.id, agv.index, fleet
+        self._agv = agv  # last: from here on the view is read-only
+
+    def __setattr__(self, name, value):
+        if hasattr(self, "_agv"):
+            raise AttributeError("an AGV view is read-only")
+        object.__setattr__(self, name, value)
+
+    @property
+    def station(self) -> str | None:
+        return self._agv.path[0][1] if self._agv.standing else None
+
+    @property
+    def edge(self) -> tuple[str, str]:
+        return self._agv.path[0]
+
+    @property
+    def offset(self) -> float:
+        agv = self._agv
+        return agv.state.offset if agv.state else self._fleet.length[agv.path[0]]
+
+    @property
+    def xy(self) -> tuple[float, float]:
+        u, v = self._agv.path[0]
+        st = self._fleet.layout.stations
+        frac = min(1.0, self.offset / self._fleet.length[u, v])
+        return st[u].x + frac * (st[v].x - st[u].x), st[u].y + frac * (st[v].y - st[u].y)
+
+    @property
+    def x(self) -> float:
+        return self.xy[0]
+
+    @property
+    def y(self) -> float:
+        return self.xy[1]
+
+    @property
+    def state(self) -> str:
+        agv = self._agv
+        if not agv.standing:
+            return MOVING
+        if agv.task in ("pick", "drop"):
+            return DWELLING
+        return WAITING if agv.plan or agv.task == "wait-drop" else IDLE
+
+    @property
+    def load(self) -> str | None:
+        return self._agv.load
+
+    @property
+    def load_drop(self) -> str | None:
+        load = self._agv.load
+        return self._fleet.book.all[load].drop if load else None
+
+    @property
+    def committed(self) -> str:
+        return self._agv.path[-1][1]
+
+    @property
+    def committed_distance(self) -> float:
+        agv, length = self._agv, self._fleet.length
+        rest = sum(length[d] for d in agv.path[1:])
+        return max(0.0, length[agv.path[0]] - self.offset + rest)
+
+    @property
+    def plan(self) -> tuple[str, ...]:
+        return tuple(self._agv.plan)
+
+    @property
+    def task(self) -> str | None:
+        return self._agv.task
+
+    @property
+    def parking(self) -> bool:
+        return self._agv.parking
+
+    @property
+    def detoured(self) -> bool:
+        return self._agv.detoured
+
+    def __repr__(self) -> str:
+        return f"<AgvView {self.id} at {self.edge} {self.state}>"
 
 
 def _chains(layout: Layout) -> dict[tuple[str, str], str]:

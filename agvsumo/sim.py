@@ -163,10 +163,10 @@ def run(config: RunConfig) -> RunResult:
             dt = sumo.api.simulation.getDeltaT()
             fleet = Fleet(layout, distances, sumo, starts, book, rec, fleet_settings)
             status = _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt)
+            for agv_id, odo in fleet.odometers().items():
+                rec.event(fleet.time, "odometer", agv_id, None, None, odo)
         finally:
             sumo.close()
-    for agv_id, odo in fleet.odometers().items():
-        rec.event(fleet.time, "odometer", agv_id, None, None, odo)
     events, samples = rec.events_frame(), rec.samples_frame()
     info = RunInfo(fleet.time, dt, n_agvs, dict(fleet.state_seconds), fleet.busy_seconds)
     result_measures = measures(events, samples, info, distances)
@@ -217,7 +217,7 @@ def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt) -> st
             view = fleet.view(step, dt)
             fleet.apply(controller.decide(view, inbox))
             fleet.advance()
-            inbox = channel.end_step(_receivers(view, layout))
+            inbox = channel.end_step(lambda v=view: _receivers(v, layout))
             rec.sample(now, len(book.open), channel.total_transmitted, channel.total_delivered)
             if step % 100 == 0:
                 bar.update(100)
@@ -231,7 +231,7 @@ def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt) -> st
 def _receivers(view, layout) -> dict[str, Receivers]:
     agvs = Receivers(
         tuple(a.id for a in view.agvs),
-        np.array([(a.x, a.y) for a in view.agvs], dtype=float).reshape(-1, 2),
+        np.array([a.xy for a in view.agvs], dtype=float).reshape(-1, 2),
     )
     ts = list(view.transports.values())
     st = layout.stations

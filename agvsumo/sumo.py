@@ -9,23 +9,21 @@ in microseconds and traci needs to stay usable over its socket.
 from __future__ import annotations
 
 import contextlib
-from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 import sumo as sumo_wheel
 from traci import constants as tc
 
 from agvsumo.errors import AgvsumoError
 
-SUBSCRIBED = (tc.VAR_ROAD_ID, tc.VAR_LANEPOSITION, tc.VAR_STOPSTATE, tc.VAR_DISTANCE, tc.VAR_SPEED)
+SUBSCRIBED = (tc.VAR_ROAD_ID, tc.VAR_LANEPOSITION, tc.VAR_STOPSTATE, tc.VAR_SPEED)
 
 
-@dataclass(frozen=True)
-class VehicleState:
+class VehicleState(NamedTuple):
     edge: str
     offset: float  # m along the edge
     stopped: bool
-    odometer: float  # m driven since departure
     speed: float
 
 
@@ -64,23 +62,24 @@ class Sumo:
     def time(self) -> float:
         return self.api.simulation.getTime()
 
-    def vehicles(self) -> dict[str, VehicleState]:
-        """The state of every AGV in the simulation (subscribing new ones on the way)."""
+    def vehicles(self, expected: int) -> dict[str, VehicleState]:
+        """The state of every AGV in the simulation (subscribing new ones on the way, until
+        ``expected`` are subscribed)."""
         veh = self.api.vehicle
-        for vid in veh.getIDList():
-            if vid not in self._subscribed:
-                veh.subscribe(vid, SUBSCRIBED)
-                self._subscribed.add(vid)
-        out = {}
-        for vid, r in veh.getAllSubscriptionResults().items():
-            out[vid] = VehicleState(
-                r[tc.VAR_ROAD_ID],
-                r[tc.VAR_LANEPOSITION],
-                bool(r[tc.VAR_STOPSTATE] & 1),
-                r[tc.VAR_DISTANCE],
-                r[tc.VAR_SPEED],
-            )
-        return out
+        if len(self._subscribed) < expected:
+            for vid in veh.getIDList():
+                if vid not in self._subscribed:
+                    veh.subscribe(vid, SUBSCRIBED)
+                    self._subscribed.add(vid)
+        road, pos, stop, speed = SUBSCRIBED
+        return {
+            vid: VehicleState(r[road], r[pos], bool(r[stop] & 1), r[speed])
+            for vid, r in veh.getAllSubscriptionResults().items()
+        }
+
+    def odometer(self, vid: str) -> float:
+        """Metres ``vid`` has driven since it departed."""
+        return self.api.vehicle.getDistance(vid)
 
     def drive(
         self,

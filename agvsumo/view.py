@@ -28,6 +28,9 @@ IDLE, MOVING, WAITING, DWELLING = "idle", "moving", "waiting", "dwelling"
 
 @dataclass(frozen=True)
 class AgvView:
+    """One AGV as a controller sees it. (The fleet serves the same fields live, computed
+    when read: see :class:`agvsumo.fleet.LiveAgvView`.)"""
+
     id: str
     index: int
     station: str | None  # the station it stands on, None while driving
@@ -44,6 +47,10 @@ class AgvView:
     task: str | None  # "pick" | "drop" | "wait-drop" while busy at a station
     parking: bool  # driving to (or standing on) a park station by the fleet's rule
     detoured: bool  # the fleet moved it aside to resolve a deadlock this step
+
+    @property
+    def xy(self) -> tuple[float, float]:
+        return self.x, self.y
 
 
 @dataclass(frozen=True)
@@ -62,7 +69,7 @@ class View:
     time: float
     step: int
     step_length: float
-    agvs: tuple[AgvView, ...]
+    agvs: tuple[AgvView, ...]  # in fleet order: agvs[i].index == i
     transports: MappingProxyType  # id -> TransportView, those not yet picked up
     layout: Layout
     distances: Distances

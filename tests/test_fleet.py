@@ -21,8 +21,8 @@ def recorded(monkeypatch):
     steps = []
     original = sumo_module.Sumo.vehicles
 
-    def vehicles(self):
-        states = original(self)
+    def vehicles(self, expected):
+        states = original(self, expected)
         steps.append((self.time, states, self.teleports()))
         return states
 

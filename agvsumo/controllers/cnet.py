@@ -99,10 +99,8 @@ class CnetController:
     def _free_finished(self, view: View) -> bool:
         """Forget AGVs whose transport is done; True if any AGV became free."""
         freed = False
-        for agv in view.agvs:
-            tid = self.assigned.get(agv.id)
-            if tid is None:
-                continue
+        for agv_id, tid in list(self.assigned.items()):
+            agv = view.agvs[int(agv_id.removeprefix("agv"))]
             if agv.load == tid:
                 self.carrying[agv.id] = tid
             elif self.carrying.get(agv.id) == tid and agv.load is None and agv.task is None:
@@ -114,9 +112,9 @@ class CnetController:
 
     def _drive(self, view: View) -> list[Decision]:
         out: list[Decision] = []
-        for agv in view.agvs:
-            tid = self.assigned.get(agv.id)
-            if tid is None or agv.task is not None:
+        for agv_id, tid in self.assigned.items():
+            agv = view.agvs[int(agv_id.removeprefix("agv"))]
+            if agv.task is not None:
                 continue
             if agv.load is None:
                 if tid not in view.transports:

@@ -1,0 +1,115 @@
+"""Speed of agvsumo runs against bare SUMO, measured in the same process run.
+
+``python tools/bench.py [--duration S] [--controllers cnet field] [--quick]``
+
+For each case it prints simulated seconds per wall second of a full agvsumo run (fleet,
+controller, transports, measures) and of bare SUMO stepping the same number of vehicles on
+the same network for the same number of steps (each vehicle on a long random walk through
+the network, through libsumo, no Python per vehicle), and their ratio. Cases:
+
+* the warehouse with 14 AGVs (goal: at least 1,000 simulated s per wall s);
+* a generated grid of 2,024 stations with 200 AGVs (goal: within 2x of bare SUMO).
+
+Timings on a shared machine are noisy: compare the ratios, which are measured side by side.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import libsumo
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from layouts import grid_layout
+
+from agvsumo.convert import convert_layout
+from agvsumo.layout import edge_id, read_layout, write_layout
+from agvsumo.scenario import AGV_VTYPE, load_scenario
+from agvsumo.sim import RunConfig, run
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def bare_sumo(cfg: Path, agvs: int, duration: float, seed: int = 0) -> float:
+    """Wall seconds for plain SUMO to step ``agvs`` wandering vehicles for ``duration``."""
+    scen = load_scenario(cfg)
+    layout = scen.layout
+    rng = np.random.default_rng(seed)
+    succ = {s: sorted(layout.graph.successors(s)) for s in layout.stations}
+    libsumo.start(["sumo", "-n", str(scen.net), "--no-step-log", "--no-warnings",
+                   "--time-to-teleport", "-1", "--step-length", "1",
+                   "--end", str(duration + 10)])  # fmt: skip
+    try:
+        libsumo.vehicletype.copy("DEFAULT_VEHTYPE", "agv")
+        for key in ("length", "minGap", "accel", "decel", "maxSpeed"):
+            getattr(libsumo.vehicletype, f"set{key[0].upper()}{key[1:]}")(
+                "agv", float(AGV_VTYPE[key])
+            )
+        for i, start in enumerate(scen.starts(agvs)):
+            walk, here = [], start
+            for _ in range(int(duration * 1.2 / 6) + 2):  # more edges than it can drive
+                nxt = succ[here][int(rng.integers(len(succ[here])))]
+                walk.append(edge_id(here, nxt))
+                here = nxt
+            libsumo.route.add(f"r{i}", walk)
+            libsumo.vehicle.add(f"v{i}", f"r{i}", typeID="agv", depart="0", departPos="0")
+        t0 = time.perf_counter()
+        for _ in range(int(duration)):
+            libsumo.simulationStep()
+        return time.perf_counter() - t0
+    finally:
+        libsumo.close()
+
+
+def agvsumo_run(
+    cfg: Path, agvs: int, duration: float, controller: str, rate: str | None
+) -> tuple[float, object]:
+    settings = (("creation_rate", rate),) if rate else ()
+    t0 = time.perf_counter()
+    result = run(
+        RunConfig(cfg, controller=controller, agvs=agvs, duration=duration, settings=settings)
+    )
+    return time.perf_counter() - t0, result
+
+
+def grid_scenario(tmp: Path) -> Path:
+    layout = grid_layout()
+    src = tmp / f"{layout.name}.xml"
+    write_layout(layout, src)
+    _, cfg = convert_layout(read_layout(src), tmp, agvs=200)
+    return cfg
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--duration", type=float, default=3600.0, help="simulated seconds")
+    parser.add_argument("--controllers", nargs="+", default=["cnet"])
+    parser.add_argument("--quick", action="store_true", help="short runs (for CI)")
+    args = parser.parse_args(argv)
+    duration = 300.0 if args.quick else args.duration
+    with tempfile.TemporaryDirectory() as tmp:
+        cases = [
+            ("warehouse", ROOT / "scenarios" / "warehouse.sumocfg", 14),
+            ("grid", grid_scenario(Path(tmp)), 200),
+        ]
+        rates = {"warehouse": None, "grid": "0.002"}  # the grid: 200 AGVs mostly busy  # fmt: skip
+        print(f"{'case':10s} {'controller':10s} {'AGVs':>4s} {'agvsumo sim-s/s':>16s} "
+              f"{'bare SUMO sim-s/s':>18s} {'ratio':>6s}  status")  # fmt: skip
+        for name, cfg, agvs in cases:
+            bare = bare_sumo(cfg, agvs, duration)
+            for controller in args.controllers:
+                wall, result = agvsumo_run(cfg, agvs, duration, controller, rates[name])
+                print(f"{name:10s} {controller:10s} {agvs:4d} {duration / wall:16.0f} "
+                      f"{duration / bare:18.0f} {wall / bare:6.2f}  {result.status}, "
+                      f"busy {result.measures['busy_pct']:.0f}%")  # fmt: skip
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

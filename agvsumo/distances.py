@@ -8,6 +8,8 @@ an O(1) lookup, never a new search.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import shortest_path
@@ -57,8 +59,8 @@ class Distances:
             out.append(prev)
         return [self.ids[i] for i in reversed(out)]
 
-    @property
+    @functools.cached_property
     def diameter(self) -> float:
-        """The longest shortest route between two stations: "the full length" of a layout."""
-        finite = self.matrix[np.isfinite(self.matrix)]
-        return float(finite.max()) if finite.size else 0.0
+        """The longest shortest route between two stations: "the full length" of a layout
+        (finite: a valid layout is strongly connected)."""
+        return float(self.matrix.max()) if self.matrix.size else 0.0

@@ -172,15 +172,16 @@ class Fleet:
         """Read SUMO's state after a step: progress, releases, arrivals, finished tasks."""
         self.time = now
         states = self.sumo.vehicles(len(self.agvs))
-        if len(states) != len(self.agvs) or self.sumo.arrived():
-            missing = sorted({a.id for a in self.agvs} - set(states))
-            raise AgvsumoError(f"AGVs left the simulation at t={now:g}: {missing}")
+        if self.sumo.count() != len(self.agvs) or self.sumo.arrived():
+            raise AgvsumoError(f"AGVs left the simulation at t={now:g}")
         counts = dict.fromkeys(self.state_seconds, 0)
         busy = 0
         for agv in self.agvs:
-            st = states[agv.id]
-            agv.detoured = False
             old = agv.state
+            st = states.get(agv.id, old)  # resting AGVs are not read: nothing changes
+            agv.detoured = False
+            if st is None:
+                raise AgvsumoError(f"{agv.id} did not enter the simulation")
             if st != old:
                 if (
                     old is None
@@ -198,6 +199,8 @@ class Fleet:
                 agv.covers = self._covers(st)
             elif agv.standing:
                 agv.still_since = now
+                if st.stopped:
+                    self.sumo.rest(agv.id)  # held at its stop: no need to read it again
             if agv.task:
                 self._finish_task(agv, now)
             counts[self._state(agv)] += 1
@@ -328,6 +331,7 @@ class Fleet:
             self.layout,
             self.distances,
             frozenset(self.book.dropped_packets),
+            tuple(a.index for a in self.agvs if a.standing and not a.plan and not a.task),
         )
 
     # ------------------------------------------------------------ decisions

@@ -211,7 +211,7 @@ def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt) -> st
             fleet.sync(now, dt)
             for station, tid in book.remove_packets():
                 rec.event(now, "removed", None, tid, station)
-            for d in demand.due(now, dt, book.busy_picks()):
+            for d in demand.due(now, dt, book.busy_picks):
                 t = book.create(d, now)
                 rec.event(now, "created", None, t.id, t.pick, float(t.initial_priority))
             view = fleet.view(step, dt)

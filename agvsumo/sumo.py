@@ -54,6 +54,7 @@ class Sumo:
         except Exception as exc:  # libsumo and traci raise their own exception types
             raise SumoError(f"SUMO did not start: {exc}") from None
         self._subscribed: set[str] = set()
+        self._started = False
 
     def step(self) -> None:
         self.api.simulationStep()
@@ -63,19 +64,31 @@ class Sumo:
         return self.api.simulation.getTime()
 
     def vehicles(self, expected: int) -> dict[str, VehicleState]:
-        """The state of every AGV in the simulation (subscribing new ones on the way, until
-        ``expected`` are subscribed)."""
+        """The state of every watched AGV: all of them once ``expected`` have been
+        inserted, less those put to :meth:`rest` (their state cannot change)."""
         veh = self.api.vehicle
-        if len(self._subscribed) < expected:
-            for vid in veh.getIDList():
-                if vid not in self._subscribed:
+        if not self._started:
+            ids = veh.getIDList()
+            if len(ids) >= expected:
+                for vid in ids:
                     veh.subscribe(vid, SUBSCRIBED)
                     self._subscribed.add(vid)
+                self._started = True
         road, pos, stop, speed = SUBSCRIBED
         return {
             vid: VehicleState(r[road], r[pos], bool(r[stop] & 1), r[speed])
             for vid, r in veh.getAllSubscriptionResults().items()
         }
+
+    def rest(self, vid: str) -> None:
+        """Stop reading ``vid``: it stands at its hold stop until :meth:`drive` moves it."""
+        if vid in self._subscribed:
+            self.api.vehicle.unsubscribe(vid)
+            self._subscribed.discard(vid)
+
+    def count(self) -> int:
+        """Vehicles in the simulation."""
+        return self.api.vehicle.getIDCount()
 
     def odometer(self, vid: str) -> float:
         """Metres ``vid`` has driven since it departed."""
@@ -93,6 +106,9 @@ class Sumo:
         """Give ``vid`` the route ``edges`` (from its current edge) and move its hold stop
         to ``hold_pos`` on ``hold_edge``; resume it if it stands at the old one."""
         veh = self.api.vehicle
+        if vid not in self._subscribed:
+            veh.subscribe(vid, SUBSCRIBED)
+            self._subscribed.add(vid)
         veh.setRoute(vid, edges)
         if stopped:
             veh.resume(vid)

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import csv
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -87,12 +88,18 @@ class RandomDemand:
         self.rate = rate
         self.rng = rng
 
-    def due(self, now: float, dt: float, busy_picks: set[str]) -> list[Demand]:
+    def due(self, now: float, dt: float, busy_picks: Callable[[], set[str]]) -> list[Demand]:
+        """The transports created in the step ending at ``now``; ``busy_picks`` gives the
+        pick locations that already have a waiting transport (asked only when needed)."""
         p = -math.expm1(-self.rate * dt)
-        draws = self.rng.random(len(self.picks))
+        hits = np.flatnonzero(self.rng.random(len(self.picks)) < p)
+        if not hits.size:
+            return []
+        busy = busy_picks()
         out = []
-        for pick, u in zip(self.picks, draws, strict=True):
-            if u < p and pick not in busy_picks:
+        for i in hits:
+            pick = self.picks[i]
+            if pick not in busy:
                 drop = self.drops[int(self.rng.integers(len(self.drops)))]
                 out.append(Demand(now, pick, drop, int(self.rng.integers(1, MAX_PRIORITY + 1))))
         return out
@@ -105,7 +112,7 @@ class ReplayDemand:
         self.rows = read_demand(layout, path)
         self._next = 0
 
-    def due(self, now: float, dt: float, busy_picks: set[str]) -> list[Demand]:
+    def due(self, now: float, dt: float, busy_picks: Callable[[], set[str]]) -> list[Demand]:
         out = []
         while self._next < len(self.rows) and self.rows[self._next].time <= now + 1e-9:
             out.append(self.rows[self._next])

@@ -74,6 +74,7 @@ class View:
     layout: Layout
     distances: Distances
     drop_occupied: frozenset[str]  # drop locations still holding a dropped packet
+    ready: tuple[int, ...]  # indices of AGVs standing at a station with no plan and no task
 
     def agv(self, agv_id: str) -> AgvView:
         return self.agvs[int(agv_id.removeprefix("agv"))]

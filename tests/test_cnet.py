@@ -44,6 +44,7 @@ def transport(tid, pick, drop="d", prio=5, created=0.0):
 
 
 def view(agvs, transports, step=5):
+    ready = tuple(a.index for a in agvs if a.station and not a.plan and a.task is None)
     return View(
         float(step),
         step,
@@ -53,6 +54,7 @@ def view(agvs, transports, step=5):
         LAYOUT,
         DIST,
         frozenset(),
+        ready,
     )
 
 

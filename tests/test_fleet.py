@@ -17,16 +17,17 @@ BODY = 1.5  # m: AGV length + min gap
 
 @pytest.fixture
 def recorded(monkeypatch):
-    """Every step's vehicle states, as SUMO reported them."""
+    """Every step's vehicle positions, read from SUMO directly (not through the fleet)."""
     steps = []
-    original = sumo_module.Sumo.vehicles
+    original = sumo_module.Sumo.step
 
-    def vehicles(self, expected):
-        states = original(self, expected)
+    def step(self):
+        original(self)
+        veh = self.api.vehicle
+        states = {v: (veh.getRoadID(v), veh.getLanePosition(v)) for v in veh.getIDList()}
         steps.append((self.time, states, self.teleports()))
-        return states
 
-    monkeypatch.setattr(sumo_module.Sumo, "vehicles", vehicles)
+    monkeypatch.setattr(sumo_module.Sumo, "step", step)
     return steps
 
 
@@ -39,10 +40,10 @@ def check_invariants(steps, layout, n_agvs):
         assert teleports == 0
         owner = {}
         edges = {}
-        for vid, st in states.items():
-            u, v = st.edge.split("__")
-            covered = [v] if st.offset >= length[u, v] - 0.5 else []
-            covered += [u] if st.offset < BODY else []
+        for vid, (edge, offset) in states.items():
+            u, v = edge.split("__")
+            covered = [v] if offset >= length[u, v] - 0.5 else []
+            covered += [u] if offset < BODY else []
             for s in covered:
                 assert owner.setdefault(s, vid) == vid, f"t={time}: {s} shared"
             edges.setdefault((u, v), []).append(vid)
@@ -93,7 +94,7 @@ def test_idle_agvs_go_to_park_stations(tmp_path, recorded):
     parked = result.events[result.events.kind == "park"]
     assert sorted(parked.agv) == ["agv0", "agv1"]
     _, last, _ = recorded[-1]
-    ends = sorted(st.edge.split("__")[1] for st in last.values())
+    ends = sorted(edge.split("__")[1] for edge, _ in last.values())
     assert set(ends) <= {"a", "c", "k"} and len(set(ends)) == 2
 
 

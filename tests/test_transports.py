@@ -37,14 +37,14 @@ def test_creation_rate_is_per_second_whatever_the_step(dt):
     rate, horizon = 0.01, 20_000.0
     demand = RandomDemand(LAYOUT, rate, np.random.default_rng(3))
     steps = int(horizon / dt)
-    count = sum(len(demand.due(i * dt, dt, set())) for i in range(steps))
+    count = sum(len(demand.due(i * dt, dt, set)) for i in range(steps))
     expected = rate * horizon * len(LAYOUT.picks)  # 400 (picks never busy here)
     assert abs(count - expected) < 4 * expected**0.5
 
 
 def test_no_new_transport_where_one_waits():
     demand = RandomDemand(LAYOUT, 100.0, np.random.default_rng(0))  # p ~ 1 each step
-    made = demand.due(0.0, 1.0, busy_picks={"m"})
+    made = demand.due(0.0, 1.0, lambda: {"m"})
     assert [d.pick for d in made] == ["y"]
     assert all(1 <= d.priority <= 10 and d.drop in LAYOUT.drops for d in made)
 
@@ -59,9 +59,9 @@ def test_replay_round_trip(tmp_path):
         (30.0, "m", "x", 10),
     ]
     replay = ReplayDemand(LAYOUT, path)
-    assert replay.due(10.0, 1.0, set()) == []
-    assert [d.pick for d in replay.due(13.0, 1.0, {"y"})] == ["y"]  # replay ignores busy
-    assert [d.pick for d in replay.due(99.0, 1.0, set())] == ["m"]
+    assert replay.due(10.0, 1.0, set) == []
+    assert [d.pick for d in replay.due(13.0, 1.0, lambda: {"y"})] == ["y"]  # ignores busy
+    assert [d.pick for d in replay.due(99.0, 1.0, set)] == ["m"]
 
 
 @pytest.mark.parametrize(

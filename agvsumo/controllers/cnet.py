@@ -49,17 +49,15 @@ class CnetController:
 
     def decide(self, view: View, inbox: dict[str, list[Message]]) -> list[Decision]:
         decisions: list[Decision] = []
-        freed = self._free_finished(view)
+        ready = [view.agvs[i] for i in view.ready]
+        freed = self._free_finished(ready) or view.step <= 1  # step 1: the fleet enters
         new = [t for tid, t in view.transports.items() if tid not in self.known]
         self.known.update(t.id for t in new)
-        queue = (
-            [view.transports[tid] for tid in self.waiting if tid in view.transports]
-            if freed
-            else []
-        )
+        queue = [view.transports[t] for t in self.waiting if t in view.transports] if freed else []
         order = sorted(queue + new, key=lambda t: (-t.priority, t.created, int(t.id[1:])))
         new_ids = {t.id for t in new}
         failed = False
+        winners = []
         for t in order:
             if failed and t.id not in new_ids:
                 continue  # no AGV is free: waiting transports retry when one becomes free
@@ -73,7 +71,9 @@ class CnetController:
                 self.waiting.remove(t.id)
             self.assigned[winner.id] = t.id
             decisions.append(Assign(winner.id, t.id))
-        decisions.extend(self._drive(view))
+            winners.append(winner)
+        unique = {a.id: a for a in ready + winners}  # a winner may stand ready as well
+        decisions.extend(self._drive(view, list(unique.values())))
         return decisions
 
     def bid(self, agv: AgvView, transport: TransportView) -> float | None:
@@ -96,25 +96,27 @@ class CnetController:
         self.channel.record("cnet-award", 1, 1)
         return best[2]
 
-    def _free_finished(self, view: View) -> bool:
-        """Forget AGVs whose transport is done; True if any AGV became free."""
+    def _free_finished(self, ready: list[AgvView]) -> bool:
+        """Follow the AGVs that stand ready: a pick-up done, or a drop done (the AGV is
+        free again). True if an AGV became free."""
         freed = False
-        for agv_id, tid in list(self.assigned.items()):
-            agv = view.agvs[int(agv_id.removeprefix("agv"))]
+        for agv in ready:
+            tid = self.assigned.get(agv.id)
+            if tid is None:
+                continue
             if agv.load == tid:
                 self.carrying[agv.id] = tid
-            elif self.carrying.get(agv.id) == tid and agv.load is None and agv.task is None:
+            elif self.carrying.get(agv.id) == tid and agv.load is None:
                 del self.assigned[agv.id], self.carrying[agv.id]
                 freed = True
-        if view.step <= 1:
-            freed = True  # the fleet enters the system: every AGV is free
         return freed
 
-    def _drive(self, view: View) -> list[Decision]:
+    def _drive(self, view: View, agvs: list[AgvView]) -> list[Decision]:
+        """Decisions for assigned AGVs that stand ready (or were just awarded)."""
         out: list[Decision] = []
-        for agv_id, tid in self.assigned.items():
-            agv = view.agvs[int(agv_id.removeprefix("agv"))]
-            if agv.task is not None:
+        for agv in agvs:
+            tid = self.assigned.get(agv.id)
+            if tid is None or agv.task is not None:
                 continue
             if agv.load is None:
                 if tid not in view.transports:

@@ -13,6 +13,9 @@ for agvsumo's settings of that scenario:
     agvs = 14                               # fleet size; --agvs overrides it
     start = ["k1", "k2", ...]               # start stations, used in this order
 
+    [settings]                              # any --set name: creation_rate, dwell, ...
+    creation_rate = 0.00035
+
 Paths are relative to the settings file. Command-line options override these values.
 An AGV "at a station" stands with its front at the end of a segment into that station,
 held by a stop (see ``shared/SUMO-NOTES.md``: a vehicle at the end of its route vanishes).
@@ -137,7 +140,10 @@ def settings_toml(layout_ref: str, starts: list[str], scenario: str) -> str:
         f"agvs = {len(starts)}  # fleet size (--agvs)\n"
         "# Start stations, used in this order; a larger fleet continues with the default\n"
         "# rule (parks, plain stations, then charge, drop and pick stations).\n"
-        f"start = [{quoted}]\n"
+        f"start = [{quoted}]\n\n"
+        "[settings]\n"
+        "# Any `--set` name, e.g. creation_rate = 0.00035 or dwell = 10.0;\n"
+        "# `python -m agvsumo run SCENARIO --set no_such=1` lists the known names.\n"
     )
 
 

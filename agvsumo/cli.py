@@ -85,6 +85,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         demand=args.demand,
         gui=args.gui,
         progress=not args.quiet,
+        trace=args.trace,
     )
     result = run(config)
     print_summary(result)
@@ -150,6 +151,12 @@ def build_parser() -> argparse.ArgumentParser:
         help="folder for events, samples, tables, transports.csv and summary.json",
     )
     p.add_argument("--gui", action="store_true", help="watch the run in sumo-gui")
+    p.add_argument(
+        "--trace",
+        metavar="AGV_ID",
+        default=None,
+        help="print each decision of one AGV (the field method's calculated fields)",
+    )
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_run)
 

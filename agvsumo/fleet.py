@@ -747,6 +747,10 @@ class LiveAgvView:
         return self._agv.path[-1][1]
 
     @property
+    def committed_from(self) -> str:
+        return self._agv.path[-1][0]
+
+    @property
     def committed_distance(self) -> float:
         agv, length = self._agv, self._fleet.length
         rest = sum(length[d] for d in agv.path[1:])

@@ -64,6 +64,7 @@ class RunConfig:
     gui: bool = False
     progress: bool = False
     traci: bool = False  # drive SUMO over traci without the GUI (tests of that path)
+    trace: str | None = None  # an AGV whose controller decisions are printed on stderr
 
 
 @dataclass
@@ -132,7 +133,11 @@ def run(config: RunConfig) -> RunResult:
     )
     rec = Recorder()
     channel = Channel(comm_rng, run_p["msg_loss"], run_p["msg_delay"])
-    controller = registry()[config.controller](layout, distances, channel, ctrl_p, ctrl_rng)
+    if config.trace is not None and config.trace not in {f"agv{i}" for i in range(n_agvs)}:
+        raise AgvsumoError(f"--trace {config.trace!r}: no such AGV (agv0 .. agv{n_agvs - 1})")
+    controller = registry()[config.controller](
+        layout, distances, channel, ctrl_p, ctrl_rng, trace=config.trace
+    )
     fleet_settings = FleetSettings(
         dwell=run_p["dwell"],
         reserve_ahead=run_p["reserve_ahead"],

@@ -42,6 +42,7 @@ class AgvView:
     load: str | None  # the transport it carries
     load_drop: str | None  # that transport's drop location
     committed: str  # last station it is committed to (see module doc)
+    committed_from: str  # the station it reaches ``committed`` from
     committed_distance: float  # m to drive to reach ``committed``
     plan: tuple[str, ...]  # stations after ``committed`` it intends to visit
     task: str | None  # "pick" | "drop" | "wait-drop" while busy at a station

@@ -33,8 +33,9 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=5)
     parser.add_argument("--duration", type=float, default=7200.0)
-    parser.add_argument("--rates", type=float, nargs="+",
-                        default=[0.00025, 0.0003, 0.00035, 0.0004, 0.00045])
+    parser.add_argument(
+        "--rates", type=float, nargs="+", default=[0.00025, 0.0003, 0.00035, 0.0004, 0.00045]
+    )
     args = parser.parse_args(argv)
     jobs = list(product(args.rates, range(args.seeds), [args.duration]))
     with ProcessPoolExecutor() as pool:

@@ -4,9 +4,10 @@ A controller is a class with
 
 * ``NAME``: its registry name (``--controller NAME``);
 * ``PARAMS``: ``{name: Param}``, the settings ``--set name=value`` may change;
-* ``__init__(self, layout, distances, channel, params, rng)``: built once per run, with the
-  layout, its :class:`~agvsumo.distances.Distances`, the message
-  :class:`~agvsumo.comms.Channel`, the parameter values and the run's seeded generator;
+* ``__init__(self, layout, distances, channel, params, rng, trace=None)``: built once per
+  run, with the layout, its :class:`~agvsumo.distances.Distances`, the message
+  :class:`~agvsumo.comms.Channel`, the parameter values, the run's seeded generator and
+  the id of an AGV whose decisions to print on stderr (``--trace``);
 * ``decide(self, view, inbox) -> list[Decision]``: called once per step; ``inbox`` holds the
   messages delivered to each agent at the end of the previous step.
 
@@ -64,8 +65,9 @@ class Controller(Protocol):
 def registry() -> dict[str, type]:
     """Controller name -> class."""
     from agvsumo.controllers.cnet import CnetController
+    from agvsumo.controllers.field import FieldController
 
-    return {c.NAME: c for c in (CnetController,)}
+    return {c.NAME: c for c in (CnetController, FieldController)}
 
 
 __all__ = ["Channel", "Controller", "Param", "registry"]

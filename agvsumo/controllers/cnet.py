@@ -39,6 +39,7 @@ class CnetController:
         channel: Channel,
         params: dict,
         rng: np.random.Generator,
+        trace: str | None = None,
     ):
         self.distances = distances
         self.channel = channel

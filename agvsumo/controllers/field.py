@@ -1,0 +1,415 @@
+"""The gradient-field controller (report chapter 4).
+
+Transports emit attractive fields with a growing range; AGVs emit repulsive fields through
+their most important transport; each AGV builds a *calculated field* on the next station
+it must decide for and drives downhill (lower is better, everywhere in this module).
+Assignment happens only at pick-up.
+
+The pure functions (:func:`partial_fields` to :func:`calculated_field`) follow report 4.4
+step by step and are tested without SUMO; :class:`FieldController` holds the transport
+agents (4.3.1, 4.3.2) and the AGV agents (4.3.1, 4.3.3-4.3.5) and talks through the
+:class:`~agvsumo.comms.Channel`.
+
+Choices where the report leaves a detail open (all settable with ``--set``):
+
+* Freshness of a cache entry (report 4.3.1, figure 4.5): ``0.5 ** (age / freshHalfLife)``
+  with the age in seconds since the source's last message was read; an entry is removed
+  when its freshness falls below ``freshThreshold``. Defaults: half-life 5 s, threshold
+  0.1 (an entry lasts about 16 s after its source falls silent).
+* Transport field range (4.3.2): starts at ``transportRange`` (5 m); grows by
+  ``rangeGrowth`` m/s while no interested AGV acknowledged, else by
+  ``rangeGrowthInterested`` / n m/s with n interested AGVs; never beyond the layout's
+  extent (the diagonal of its bounding box), where every AGV is in range.
+* The distance of an AGV to a transport (4.4.2) is measured along its look-ahead buffer to
+  the station it decides for, then along the shortest route to the pick location; a
+  distance below 1 m counts as 1 m (as the report does for a transport on the target
+  station), so the ratio of step 2 extra stays finite.
+* An AGV knows a transport is gone when it stands on the transport's pick location and the
+  packet is not there (local perception); the cache entry is then dropped at once.
+* A routing decision is a request to the fleet: the buffer's stations are committed, so an
+  AGV whose next station is taken waits for it. Only when the fleet moves it aside to
+  resolve a deadlock is its buffer dropped; it then decides again where it stands.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from dataclasses import dataclass, field
+from typing import ClassVar
+
+import numpy as np
+
+from agvsumo.comms import Channel, Message
+from agvsumo.controllers import Param
+from agvsumo.distances import Distances
+from agvsumo.layout import Layout
+from agvsumo.view import Append, Assign, Consider, Decision, Drop, PickUp, Reroute, View
+
+HOLD = None  # the hold-position direction (report 4.3.3, 4.4.3)
+
+
+# ------------------------------------------------------------------ pure functions
+
+
+@dataclass(frozen=True)
+class TransportField:
+    """A transport's cache entry: what its field said, and how fresh that is."""
+
+    id: str
+    pick: str
+    priority: int
+    fresh: float = 1.0
+
+
+@dataclass(frozen=True)
+class AgvField:
+    """Another AGV's cache entry: its most important transport and its distance to it."""
+
+    id: str
+    transport: str | None
+    distance: float
+    fresh: float = 1.0
+
+
+@dataclass(frozen=True)
+class FieldParams:
+    prior: float = 5.0  # paramPrior
+    fresh: float = 1.0  # paramFresh
+    agv: float = 1.0  # paramAGV
+    turn_around: float = 5.0  # paramTurnAround
+    cluster: float = 1.0  # paramCluster
+
+
+def freshness(age: float, half_life: float) -> float:
+    """Freshness of a cache entry of ``age`` seconds (report figure 4.5; our choice).
+
+    >>> freshness(0, 5), freshness(5, 5), round(freshness(10, 5), 2)
+    (1.0, 0.5, 0.25)
+    """
+    return 0.5 ** (max(0.0, age) / half_life)
+
+
+def partial_fields(
+    target: str, directions: list[str], transports: list[TransportField], distances: Distances
+) -> dict[str, dict]:
+    """Step 1 (4.4.1): ``F[i][j]``, the route distance from ``target`` to transport i's pick
+    location leaving by direction j; a transport on ``target`` itself gets only the
+    hold-position direction, with the minimal distance 1 (4.4.3)."""
+    out: dict[str, dict] = {}
+    for t in transports:
+        if t.pick == target:
+            out[t.id] = {HOLD: 1.0}
+        else:
+            out[t.id] = {j: distances.via(target, j, t.pick) for j in directions}
+    return out
+
+
+def apply_priority_and_freshness(
+    fields: dict[str, dict], transports: dict[str, TransportField], p: FieldParams
+) -> None:
+    """Step 2: ``F += F * (paramPrior / prior_i + (1 - fresh_i) * paramFresh)``."""
+    for tid, row in fields.items():
+        t = transports[tid]
+        factor = p.prior / t.priority + (1.0 - t.fresh) * p.fresh
+        for j in row:
+            row[j] += row[j] * factor
+
+
+def apply_repulsion(
+    fields: dict[str, dict], agvs: list[AgvField], my_distance: dict[str, float], p: FieldParams
+) -> None:
+    """Step 2 extra (4.4.2): for each AGV B whose most important transport i is in the
+    field, if this AGV is farther from i than B:
+    ``F[i][j] += F[i][j] * (dist_A / dist_B * fresh_B * paramAGV)``."""
+    for b in agvs:
+        row = fields.get(b.transport) if b.transport is not None else None
+        if row is None:
+            continue
+        dist_a = max(1.0, my_distance[b.transport])
+        dist_b = max(1.0, b.distance)
+        if dist_a > dist_b:
+            factor = dist_a / dist_b * b.fresh * p.agv
+            for j in row:
+                row[j] += row[j] * factor
+
+
+def apply_turn_around(fields: dict[str, dict], came_from: str | None, p: FieldParams) -> None:
+    """Step 3: ``+ paramTurnAround`` in the direction the AGV arrives from."""
+    if came_from is None:
+        return
+    for row in fields.values():
+        if came_from in row:
+            row[came_from] += p.turn_around
+
+
+def combine(fields: dict[str, dict], p: FieldParams) -> dict:
+    """Step 4 (clusters): per direction j, with ``Fmin_j`` its smallest partial value,
+    ``F_j = Fmin_j + Fmin_j * paramCluster / (1 + sum_{i != min} Fmin_j / F[i][j])``;
+    the hold-position direction takes its minimum as it is (4.4.3: no step 3 or 4).
+
+    Returns ``{direction: (value, transport)}``.
+    """
+    by_dir: dict = {}
+    for tid, row in fields.items():
+        for j, value in row.items():
+            by_dir.setdefault(j, []).append((value, tid))
+    out = {}
+    for j, values in by_dir.items():
+        fmin, best = min(values)
+        if j is HOLD:
+            out[j] = (fmin, best)
+            continue
+        rest = sum(fmin / v for v, tid in values if tid != best and v > 0)
+        out[j] = (fmin + fmin * p.cluster / (1.0 + rest), best)
+    return out
+
+
+@dataclass(frozen=True)
+class CalculatedField:
+    station: str
+    came_from: str | None
+    values: dict  # direction (or HOLD) -> (value, transport)
+
+    @property
+    def choice(self) -> tuple[str | None, str | None] | None:
+        """(direction, transport) of the smallest value; None for an empty field.
+        Ties go to hold-position, then to the direction first in name order."""
+        if not self.values:
+            return None
+        j = min(self.values, key=lambda d: (self.values[d][0], d is not HOLD, d or ""))
+        return j, self.values[j][1]
+
+    def describe(self) -> str:
+        parts = [
+            f"{'hold' if j is HOLD else '->' + j} {v:.2f} ({t})"
+            for j, (v, t) in sorted(self.values.items(), key=lambda kv: kv[0] or "")
+        ]
+        choice = self.choice
+        picked = "none" if choice is None else ("hold" if choice[0] is HOLD else choice[0])
+        return (
+            f"field on {self.station} (from {self.came_from}): "
+            + " | ".join(parts)
+            + f" => {picked}, most important {choice[1] if choice else None}"
+        )
+
+
+def calculated_field(
+    target: str,
+    came_from: str | None,
+    transports: list[TransportField],
+    agvs: list[AgvField],
+    my_distance: dict[str, float],
+    distances: Distances,
+    p: FieldParams,
+) -> CalculatedField:
+    """Steps 1 to 4 of report 4.4 on ``target`` (see the functions above)."""
+    directions = sorted(distances.layout.graph.successors(target))
+    fields = partial_fields(target, directions, transports, distances)
+    apply_priority_and_freshness(fields, {t.id: t for t in transports}, p)
+    apply_repulsion(fields, agvs, my_distance, p)
+    apply_turn_around(fields, came_from, p)
+    return CalculatedField(target, came_from, combine(fields, p))
+
+
+# ------------------------------------------------------------------ agents
+
+
+@dataclass
+class TransportAgent:
+    id: str
+    pick: str
+    x: float
+    y: float
+    range: float
+    interested: int = 0
+
+
+@dataclass
+class AgvAgent:
+    id: str
+    transports: dict[str, tuple[str, int, float]] = field(default_factory=dict)  # pick, prio, t
+    agvs: dict[str, tuple[str | None, float, float]] = field(default_factory=dict)  # mit, d, t
+    mit: str | None = None  # most important transport
+    mit_pick: str | None = None
+
+
+class FieldController:
+    """Transport agents and AGV agents of the gradient-field method (report chapter 4)."""
+
+    NAME = "field"
+    PARAMS: ClassVar[dict[str, Param]] = {
+        "paramPrior": Param(5.0, "influence of transport priority (report 4.4, 6.2.2)", 0.0),
+        "paramFresh": Param(1.0, "influence of cache freshness", 0.0),
+        "paramAGV": Param(1.0, "repulsion by other AGVs", 0.0),
+        "paramTurnAround": Param(5.0, "penalty for turning around", 0.0),
+        "paramCluster": Param(1.0, "advantage of clusters of transports", 0.0),
+        "agvRange": Param(25.0, "AGV field range, m", 0.0),
+        "transportRange": Param(5.0, "initial transport field range, m", 0.0),
+        "lookAhead": Param(10.0, "look-ahead, m along the route", 0.0),
+        "rangeGrowth": Param(1.0, "transport range growth with no interested AGV, m/s", 0.0),
+        "rangeGrowthInterested": Param(
+            0.1, "transport range growth with interested AGVs, m/s over their number", 0.0),
+        "freshHalfLife": Param(5.0, "seconds for a cache entry's freshness to halve", 0.001),
+        "freshThreshold": Param(0.1, "freshness below which a cache entry is removed", 0.0),
+    }  # fmt: skip
+
+    def __init__(self, layout: Layout, distances: Distances, channel: Channel, params: dict,
+                 rng: np.random.Generator, trace: str | None = None):  # fmt: skip
+        self.layout = layout
+        self.distances = distances
+        self.channel = channel
+        self.params = {name: p.default for name, p in self.PARAMS.items()} | dict(params)
+        q = self.params
+        self.p = FieldParams(q["paramPrior"], q["paramFresh"], q["paramAGV"],
+                             q["paramTurnAround"], q["paramCluster"])  # fmt: skip
+        xs = [s.x for s in layout]
+        ys = [s.y for s in layout]
+        self.max_range = math.hypot(max(xs) - min(xs), max(ys) - min(ys)) + 1.0
+        self.transports: dict[str, TransportAgent] = {}
+        self.agents: dict[str, AgvAgent] = {}
+        self.trace = trace
+
+    # -------------------------------------------------------------- one step
+
+    def decide(self, view: View, inbox: dict[str, list[Message]]) -> list[Decision]:
+        out: list[Decision] = []
+        self._transport_agents(view, inbox)
+        for agv in view.agvs:
+            agent = self.agents.get(agv.id)
+            if agent is None:
+                agent = self.agents[agv.id] = AgvAgent(agv.id)
+            if agv.load is not None or agv.task is not None:
+                out.extend(self._carry(view, agv))
+                continue
+            self._receive(view, agent, inbox.get(agv.id, ()))
+            out.extend(self._fill_buffer(view, agv, agent))
+            out.extend(self._act(view, agv, agent))
+            if agv.task is None and agv.load is None:
+                self._emit(view, agv, agent)
+        return out
+
+    def _transport_agents(self, view: View, inbox: dict[str, list[Message]]) -> None:
+        """Report 4.3.1-4.3.2: one agent per unassigned transport, ending at pick-up."""
+        for tid in [t for t in self.transports if t not in view.transports]:
+            del self.transports[tid]
+        stations = self.layout.stations
+        q = self.params
+        for tid, t in view.transports.items():
+            agent = self.transports.get(tid)
+            if agent is None:
+                s = stations[t.pick]
+                agent = self.transports[tid] = TransportAgent(tid, t.pick, s.x, s.y,
+                                                              q["transportRange"])  # fmt: skip
+            else:
+                acks = {m.sender for m in inbox.get(tid, ()) if m.kind == "ack"}
+                agent.interested = len(acks)
+                growth = (q["rangeGrowth"] if not acks
+                          else q["rangeGrowthInterested"] / len(acks))  # fmt: skip
+                agent.range = min(self.max_range, agent.range + growth * view.step_length)
+            self.channel.broadcast(Message("transport-field", tid, (tid, t.pick, t.priority)),
+                                   "agv", agent.x, agent.y, agent.range)  # fmt: skip
+
+    def _receive(self, view: View, agent: AgvAgent, messages) -> None:
+        """Store received fields (4.3.1), acknowledge the most important transport, and
+        forget what is stale or seen to be gone."""
+        now = view.time
+        for m in messages:
+            if m.kind == "transport-field":
+                tid, pick, prio = m.payload
+                agent.transports[tid] = (pick, prio, now)
+                if tid == agent.mit:
+                    self.channel.unicast(Message("ack", agent.id, tid, receiver=tid))
+            elif m.kind == "agv-field":
+                agent.agvs[m.sender] = (m.payload[0], m.payload[1], now)
+        half, floor = self.params["freshHalfLife"], self.params["freshThreshold"]
+        for cache in (agent.transports, agent.agvs):
+            for key in [k for k, v in cache.items() if freshness(now - v[-1], half) < floor]:
+                del cache[key]
+
+    def _fields_for(self, view: View, agent: AgvAgent, station: str | None):
+        now, half = view.time, self.params["freshHalfLife"]
+        here = view.transports
+        gone = [tid for tid, v in agent.transports.items() if v[0] == station and tid not in here]
+        for tid in gone:  # standing on its pick location, and the packet is not there
+            del agent.transports[tid]
+        transports = [
+            TransportField(tid, pick, prio, freshness(now - t, half))
+            for tid, (pick, prio, t) in agent.transports.items()
+        ]
+        agvs = [AgvField(a, mit, d, freshness(now - t, half))
+                for a, (mit, d, t) in agent.agvs.items()]  # fmt: skip
+        return transports, agvs
+
+    def _buffer(self, agv) -> tuple[str, str | None, float]:
+        """End of the look-ahead buffer: (station, the station before it, metres to it)."""
+        if agv.parking or not agv.plan:
+            return agv.committed, agv.committed_from, agv.committed_distance
+        plan = agv.plan
+        before = plan[-2] if len(plan) > 1 else agv.committed
+        length = self.distances.length
+        extra = sum(length[a, b] for a, b in zip((agv.committed, *plan[:-1]), plan, strict=True))
+        return plan[-1], before, agv.committed_distance + extra
+
+    def _fill_buffer(self, view: View, agv, agent: AgvAgent) -> list[Decision]:
+        """Report 4.3.3: while the buffer's end lies within the look-ahead, decide for it."""
+        out: list[Decision] = []
+        target, came_from, dist = self._buffer(agv)
+        appended: list[str] = []
+        for _ in range(64):  # each pass adds one station; the look-ahead bounds them
+            if dist > self.params["lookAhead"]:
+                break
+            transports, agvs = self._fields_for(view, agent, agv.station)
+            if not transports:
+                self._set_mit(agent, None, out)
+                break
+            mine = {t.id: dist + self.distances(target, t.pick) for t in transports}
+            cf = calculated_field(target, came_from, transports, agvs, mine, self.distances,
+                                  self.p)  # fmt: skip
+            direction, tid = cf.choice
+            if self.trace == agv.id:
+                print(f"t={view.time:g} {agv.id} {cf.describe()}", file=sys.stderr)
+            self._set_mit(agent, tid, out, pick=next(t.pick for t in transports if t.id == tid))
+            if direction is HOLD:
+                break
+            appended.append(direction)
+            dist += self.distances.length[target, direction]
+            came_from, target = target, direction
+        if appended:
+            out.append(Append(agv.id, tuple(appended)))
+        return out
+
+    def _set_mit(self, agent: AgvAgent, tid: str | None, out: list, pick: str | None = None):
+        if tid != agent.mit:
+            agent.mit, agent.mit_pick = tid, pick
+            out.append(Consider(agent.id, tid))
+
+    def _act(self, view: View, agv, agent: AgvAgent) -> list[Decision]:
+        """Report 4.3.4: with an empty buffer on a station holding a transport, pick up."""
+        if agv.station is None or agv.plan or agv.task is not None:
+            return []
+        here = [t for t in view.transports.values() if t.pick == agv.station]
+        if not here:
+            return []
+        chosen = next((t for t in here if t.id == agent.mit), None) or max(
+            here, key=lambda t: (t.priority, -t.created)
+        )
+        agent.transports.pop(chosen.id, None)
+        self._set_mit(agent, None, [])
+        return [Assign(agv.id, chosen.id), PickUp(agv.id, chosen.id)]
+
+    def _carry(self, view: View, agv) -> list[Decision]:
+        """Report 4.3.5: loaded, no communication; the router leads to the drop location."""
+        if agv.load is None or agv.task is not None or agv.station is None or agv.plan:
+            return []
+        if agv.station == agv.load_drop:
+            return [Drop(agv.id)]
+        return [Reroute(agv.id, tuple(self.distances.path(agv.committed, agv.load_drop)[1:]))]
+
+    def _emit(self, view: View, agv, agent: AgvAgent) -> None:
+        """Report 4.3.1: the AGV field: id, most important transport, distance to it."""
+        target, _, dist = self._buffer(agv)
+        d = dist + self.distances(target, agent.mit_pick) if agent.mit_pick else math.inf
+        x, y = agv.xy
+        self.channel.broadcast(Message("agv-field", agv.id, (agent.mit, d)), "agv", x, y,
+                               self.params["agvRange"])  # fmt: skip

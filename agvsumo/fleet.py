@@ -511,14 +511,8 @@ class Fleet:
 
     def _send_route(self, agv: Agv) -> None:
         last = agv.path[-1]
-        self.sumo.drive(
-            agv.id,
-            [edge_id(*d) for d in agv.path],
-            edge_id(*last),
-            self.length[last] - HOLD_SLACK,
-            stopped=agv.standing,
-            hold=HOLD,
-        )
+        self.sumo.drive(agv.id, [edge_id(*d) for d in agv.path], edge_id(*last),
+                        self.length[last] - HOLD_SLACK, hold=HOLD)  # fmt: skip
         agv.standing = False
 
     def _acquire(self, agv: Agv, resources: list[str]) -> None:

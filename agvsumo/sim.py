@@ -30,7 +30,7 @@ from agvsumo.errors import AgvsumoError
 from agvsumo.fleet import Fleet, FleetSettings
 from agvsumo.metrics import Recorder, RunInfo, measures, wait_by_pick, wait_by_priority
 from agvsumo.scenario import AGV_VTYPE, load_scenario, routes_xml
-from agvsumo.sumo import Sumo
+from agvsumo.sumo import Sumo, SumoError
 from agvsumo.transports import RandomDemand, ReplayDemand, TransportBook, write_demand
 
 #: Creation rate per simulated second of one empty pick location; see docs/transports.md
@@ -167,9 +167,12 @@ def run(config: RunConfig) -> RunResult:
         try:
             dt = sumo.api.simulation.getDeltaT()
             fleet = Fleet(layout, distances, sumo, starts, book, rec, fleet_settings)
-            status = _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt)
-            for agv_id, odo in fleet.odometers().items():
-                rec.event(fleet.time, "odometer", agv_id, None, None, odo)
+            try:
+                status = _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt)
+                for agv_id, odo in fleet.odometers().items():
+                    rec.event(fleet.time, "odometer", agv_id, None, None, odo)
+            except sumo.error as exc:
+                raise SumoError(f"SUMO refused a command at t={fleet.time:g}: {exc}") from None
         finally:
             sumo.close()
     events, samples = rec.events_frame(), rec.samples_frame()

@@ -46,6 +46,8 @@ class Sumo:
         binary = Path(sumo_wheel.SUMO_HOME) / "bin" / ("sumo-gui" if gui else "sumo")
         self.api = api
         self.gui = gui
+        #: what SUMO raises when it refuses a command (the two modules have their own)
+        self.error = (api.TraCIException,) + ((api.FatalTraCIError,) if gui or traci else ())
         cmd = [str(binary), "-c", str(sumocfg), *extra_args]
         if gui:
             cmd += ["--start", "--quit-on-end"]
@@ -95,22 +97,18 @@ class Sumo:
         return self.api.vehicle.getDistance(vid)
 
     def drive(
-        self,
-        vid: str,
-        edges: list[str],
-        hold_edge: str,
-        hold_pos: float,
-        stopped: bool,
-        hold: float,
+        self, vid: str, edges: list[str], hold_edge: str, hold_pos: float, hold: float
     ) -> None:
         """Give ``vid`` the route ``edges`` (from its current edge) and move its hold stop
-        to ``hold_pos`` on ``hold_edge``; resume it if it stands at the old one."""
+        to ``hold_pos`` on ``hold_edge``: resume it if it stands at the old stop (as SUMO
+        sees it: a vehicle can stand at the end of its lane before the stop counts as
+        reached), else delete the old stop."""
         veh = self.api.vehicle
         if vid not in self._subscribed:
             veh.subscribe(vid, SUBSCRIBED)
             self._subscribed.add(vid)
         veh.setRoute(vid, edges)
-        if stopped:
+        if veh.getStopState(vid) & 1:
             veh.resume(vid)
         else:
             veh.replaceStop(vid, 0, "")

@@ -52,8 +52,9 @@ def check_invariants(steps, layout, n_agvs):
                 assert (v, u) not in edges, f"t={time}: head-on on {u}-{v}"
 
 
-def test_warehouse_cnet_keeps_every_invariant(recorded):
-    result = run(RunConfig(WAREHOUSE, duration=2400, seed=3))
+@pytest.mark.parametrize("controller", ["cnet", "field"])
+def test_warehouse_keeps_every_invariant(recorded, controller):
+    result = run(RunConfig(WAREHOUSE, controller=controller, duration=2400, seed=3))
     assert result.status == "ok"
     check_invariants(recorded, read_layout(ROOT / "networks" / "warehouse.xml"), 14)
     m = result.measures

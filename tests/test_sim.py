@@ -22,13 +22,29 @@ def same(a: dict, b: dict) -> bool:
     )
 
 
-def test_same_seed_same_measures_bit_for_bit():
-    a = run(RunConfig(WAREHOUSE, duration=1200, seed=7))
-    b = run(RunConfig(WAREHOUSE, duration=1200, seed=7))
+@pytest.mark.parametrize("controller", ["cnet", "field"])
+def test_same_seed_same_measures_bit_for_bit(controller):
+    a = run(RunConfig(WAREHOUSE, controller=controller, duration=1200, seed=7))
+    b = run(RunConfig(WAREHOUSE, controller=controller, duration=1200, seed=7))
     assert same(a.measures, b.measures)
     pd.testing.assert_frame_equal(a.events, b.events)
-    c = run(RunConfig(WAREHOUSE, duration=1200, seed=8))
+    c = run(RunConfig(WAREHOUSE, controller=controller, duration=1200, seed=8))
     assert not same(a.measures, c.measures)
+
+
+def test_field_method_survives_lost_and_late_messages():
+    base = run(RunConfig(WAREHOUSE, controller="field", duration=1800, seed=5))
+    noisy = run(
+        RunConfig(
+            WAREHOUSE,
+            controller="field",
+            duration=1800,
+            seed=5,
+            settings=(("msg_loss", "0.3"), ("msg_delay", "2")),
+        )
+    )
+    assert noisy.status == "ok" and noisy.measures["transports_done"] > 5
+    assert noisy.measures["messages"] > 0 and not same(base.measures, noisy.measures)
 
 
 def test_replayed_demand_is_the_same_demand(tmp_path):

@@ -31,9 +31,10 @@ Deadlocks. Each step the fleet follows who waits for whom. A cycle of standing A
 one still frees what its body leaves behind) is recorded as a
 ``deadlock`` event (time, AGVs, stations) and resolved by one documented rule: the first AGV
 of the cycle (by fleet index) that is not busy at its station and has a free next station
-other than the one it waits for is sent there (a ``detour``; failing that, the first with a
-next station held by an idle AGV, which then makes way; an AGV of the cycle that only drives
-to a park station gives that trip up first, which needs no move); its plan is dropped
+other than the one it waits for is sent there (a ``detour``); failing that, a member that
+only drives to a park station gives that trip up; failing that, the first member with a
+next station held by an idle AGV is sent there (the idle AGV then makes way); its plan is
+dropped
 and its controller plans again from there. If no AGV of the cycle can move, or an AGV that
 wants to move has not moved for ``stall_timeout`` seconds, the run ends with status
 ``deadlock``. SUMO never teleports an AGV (``--time-to-teleport -1``).
@@ -571,16 +572,28 @@ class Fleet:
         )
 
     def _make_way(self) -> None:
+        """Idle AGVs that others wait for move on. One that cannot (every next station is
+        taken) waits, in the wait-for graph, for the holder of its first next station: a
+        ring of AGVs closed by an idle one is then a cycle, and a deadlock to resolve."""
         for agv in self.agvs:
+            if self._idle(agv) and agv.request is None:
+                agv.blocked_by, agv.blocked_at = None, ()
+        for agv in list(self.agvs):
             if agv.blocked_by is None:
                 continue
             other = self.agvs[agv.blocked_by]
-            if not self._idle(other) or other.load or other.assigned:
+            if not self._idle(other) or other.load or other.assigned or other.blocked_by:
                 continue
             avoid = frozenset(agv.blocked_at)
             if self._send_to_park(other, avoid) or self._step_aside(other, avoid, False):
                 self.rec.event(self.time, "make_way", other.id, None, other.path[0][1])
                 self._authorise(other)
+            else:
+                here = other.path[0][1]
+                nxt = min(self.layout.graph.successors(here))
+                holder = self.owner.get(nxt)
+                if holder is not None and holder != other.index:
+                    other.blocked_by, other.blocked_at = holder, (nxt,)
 
     def _step_aside(self, agv: Agv, avoid: set[str], only_free: bool = True) -> bool:
         """Plan a move to a next station outside ``avoid``: a free one if there is one, else
@@ -639,9 +652,12 @@ class Fleet:
                 self.status = "deadlock"
 
     def _detour(self, members: list[Agv]) -> bool:
-        """Move one member of a deadlock aside: to a free next station if any member has
-        one, else to one held by an idle AGV (which then makes way). A member that is only
-        driving to a park station simply gives its trip up first: it needs to go nowhere."""
+        """Break a deadlock: send the first member with a free next station (other than the
+        one it waits for) there; else let a member that only drives to a park station give
+        that trip up (it needs to go nowhere); else send the first member to a next station
+        held by an idle AGV, which then makes way."""
+        if self._step_member_aside(members, only_free=True):
+            return True
         for m in members:
             if m.parking:
                 self._unpark(m)
@@ -649,15 +665,17 @@ class Fleet:
                 m.blocked_by, m.blocked_at = None, ()
                 self._dequeue(m)
                 return True
-        for only_free in (True, False):
-            for m in members:
-                if m.task or not self._step_aside(m, set(m.blocked_at), only_free):
-                    continue
-                m.parking, m.park_target = False, None
-                m.detoured = True
-                self.rec.event(self.time, "detour", m.id, None, m.plan[0])
-                self._authorise(m)
-                return True
+        return self._step_member_aside(members, only_free=False)
+
+    def _step_member_aside(self, members: list[Agv], only_free: bool) -> bool:
+        for m in members:
+            if m.task or not self._step_aside(m, set(m.blocked_at), only_free):
+                continue
+            m.parking, m.park_target = False, None
+            m.detoured = True
+            self.rec.event(self.time, "detour", m.id, None, m.plan[0])
+            self._authorise(m)
+            return True
         return False
 
     def _cycle_from(self, agv: Agv) -> list[int] | None:

@@ -98,26 +98,37 @@ class Channel:
         by_kind: dict[str, list[int]] = defaultdict(list)
         for i, (_, to, *_rest) in enumerate(self._broadcasts):
             by_kind[to].append(i)
-        hits: list[list[str]] = [[] for _ in self._broadcasts]
+        direct = self.loss == 0.0 and self.delay == 0
+        pairs: list[tuple[np.ndarray, np.ndarray, tuple[str, ...]]] = []
         for kind, idx in by_kind.items():
             rec = receivers.get(kind)
             if rec is None or not rec.ids:
                 continue
-            origin = np.array([(self._broadcasts[i][2], self._broadcasts[i][3]) for i in idx])
-            radius = np.array([self._broadcasts[i][4] for i in idx])
-            d2 = ((origin[:, None, :] - rec.xy[None, :, :]) ** 2).sum(axis=2)
-            finite = np.isfinite(radius)
-            ok = np.where(
-                finite[:, None], d2 <= (np.where(finite, radius, 0.0) ** 2)[:, None], True
-            )
-            for row, i in enumerate(idx):
-                sender = self._broadcasts[i][0].sender
-                hits[i] = [rec.ids[j] for j in np.flatnonzero(ok[row]) if rec.ids[j] != sender]
-        for (msg, *_rest), names in zip(self._broadcasts, hits, strict=True):
-            for name in names:
+            sent = [self._broadcasts[i] for i in idx]
+            ox = np.fromiter((b[2] for b in sent), float, len(sent))
+            oy = np.fromiter((b[3] for b in sent), float, len(sent))
+            r2 = np.fromiter((b[4] for b in sent), float, len(sent)) ** 2
+            d2 = (ox[:, None] - rec.xy[None, :, 0]) ** 2 + (oy[:, None] - rec.xy[None, :, 1]) ** 2
+            rows, cols = np.nonzero(d2 <= r2[:, None])  # an infinite range reaches everyone
+            pairs.append((np.asarray(idx)[rows], cols, rec.ids))
+        # deliver in the order the broadcasts were sent, whatever their kinds
+        flat = [(int(b), int(c), ids) for bs, cs, ids in pairs for b, c in zip(bs, cs, strict=True)]
+        flat.sort(key=lambda p: p[0])
+        for b, col, ids in flat:
+            msg, name = self._broadcasts[b][0], ids[col]
+            if name == msg.sender:
+                continue
+            if direct:
+                out[name].append(msg)
+                self.delivered[msg.kind] += 1
+            else:
                 self._enqueue(name, msg)
         for msg in self._unicasts:
-            self._enqueue(msg.receiver, msg)
+            if direct:
+                out[msg.receiver].append(msg)
+                self.delivered[msg.kind] += 1
+            else:
+                self._enqueue(msg.receiver, msg)
         self._broadcasts.clear()
         self._unicasts.clear()
         due = self._pending.pop(self._step, {})

@@ -120,6 +120,8 @@ class Agv:
     still_since: float = 0.0
     park_retry: float = 0.0  # no free park station before this time
     covers: tuple = ((), ())  # see Fleet._covers
+    xy: tuple[float, float] = (0.0, 0.0)  # position, for the key below
+    xy_key: tuple | None = None
 
 
 class Fleet:
@@ -723,10 +725,15 @@ class LiveAgvView:
 
     @property
     def xy(self) -> tuple[float, float]:
-        u, v = self._agv.path[0]
-        st = self._fleet.layout.stations
-        frac = min(1.0, self.offset / self._fleet.length[u, v])
-        return st[u].x + frac * (st[v].x - st[u].x), st[u].y + frac * (st[v].y - st[u].y)
+        agv = self._agv
+        key = (agv.path[0], agv.state)
+        if agv.xy_key != key:  # most AGVs stand still most of the time: keep the last one
+            u, v = agv.path[0]
+            st = self._fleet.layout.stations
+            frac = min(1.0, self.offset / self._fleet.length[u, v])
+            agv.xy = st[u].x + frac * (st[v].x - st[u].x), st[u].y + frac * (st[v].y - st[u].y)
+            agv.xy_key = key
+        return agv.xy
 
     @property
     def x(self) -> float:

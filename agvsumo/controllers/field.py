@@ -269,12 +269,18 @@ class FieldController:
         self.transports: dict[str, TransportAgent] = {}
         self.agents: dict[str, AgvAgent] = {}
         self.trace = trace
+        # age at which freshness = 0.5 ** (age / half-life) drops below the threshold
+        floor = q["freshThreshold"]
+        self.lifetime = (q["freshHalfLife"] * math.log2(1.0 / floor)) if floor > 0 else math.inf
 
     # -------------------------------------------------------------- one step
 
     def decide(self, view: View, inbox: dict[str, list[Message]]) -> list[Decision]:
         out: list[Decision] = []
         self._transport_agents(view, inbox)
+        at: dict[str, list] = {}  # pick location -> its open transports, this step
+        for t in view.transports.values():
+            at.setdefault(t.pick, []).append(t)
         for agv in view.agvs:
             agent = self.agents.get(agv.id)
             if agent is None:
@@ -282,11 +288,14 @@ class FieldController:
             if agv.load is not None or agv.task is not None:
                 out.extend(self._carry(view, agv))
                 continue
+            station = agv.station
             self._receive(view, agent, inbox.get(agv.id, ()))
-            out.extend(self._fill_buffer(view, agv, agent))
-            out.extend(self._act(view, agv, agent))
-            if agv.task is None and agv.load is None:
-                self._emit(view, agv, agent)
+            buffer = self._buffer(agv)
+            out.extend(self._fill_buffer(view, agv, agent, station, buffer))
+            if station is not None and not agv.plan and station in at:
+                out.extend(self._pick_up(agent, agv, at[station]))
+            else:
+                self._emit(agv, agent, buffer)
         return out
 
     def _transport_agents(self, view: View, inbox: dict[str, list[Message]]) -> None:
@@ -322,12 +331,13 @@ class FieldController:
                     self.channel.unicast(Message("ack", agent.id, tid, receiver=tid))
             elif m.kind == "agv-field":
                 agent.agvs[m.sender] = (m.payload[0], m.payload[1], now)
-        half, floor = self.params["freshHalfLife"], self.params["freshThreshold"]
         for cache in (agent.transports, agent.agvs):
-            for key in [k for k, v in cache.items() if freshness(now - v[-1], half) < floor]:
-                del cache[key]
+            for key in [k for k, v in cache.items() if v[-1] < now - self.lifetime]:
+                del cache[key]  # its freshness fell below the threshold
 
     def _fields_for(self, view: View, agent: AgvAgent, station: str | None):
+        if not agent.transports:
+            return [], []
         now, half = view.time, self.params["freshHalfLife"]
         here = view.transports
         gone = [tid for tid, v in agent.transports.items() if v[0] == station and tid not in here]
@@ -351,15 +361,18 @@ class FieldController:
         extra = sum(length[a, b] for a, b in zip((agv.committed, *plan[:-1]), plan, strict=True))
         return plan[-1], before, agv.committed_distance + extra
 
-    def _fill_buffer(self, view: View, agv, agent: AgvAgent) -> list[Decision]:
+    def _fill_buffer(self, view: View, agv, agent: AgvAgent, station: str | None,
+                     buffer: tuple[str, str | None, float]) -> list[Decision]:  # fmt: skip
         """Report 4.3.3: while the buffer's end lies within the look-ahead, decide for it."""
         out: list[Decision] = []
-        target, came_from, dist = self._buffer(agv)
+        target, came_from, dist = buffer
+        if dist > self.params["lookAhead"]:
+            return out
         appended: list[str] = []
         for _ in range(64):  # each pass adds one station; the look-ahead bounds them
             if dist > self.params["lookAhead"]:
                 break
-            transports, agvs = self._fields_for(view, agent, agv.station)
+            transports, agvs = self._fields_for(view, agent, station)
             if not transports:
                 self._set_mit(agent, None, out)
                 break
@@ -384,13 +397,9 @@ class FieldController:
             agent.mit, agent.mit_pick = tid, pick
             out.append(Consider(agent.id, tid))
 
-    def _act(self, view: View, agv, agent: AgvAgent) -> list[Decision]:
-        """Report 4.3.4: with an empty buffer on a station holding a transport, pick up."""
-        if agv.station is None or agv.plan or agv.task is not None:
-            return []
-        here = [t for t in view.transports.values() if t.pick == agv.station]
-        if not here:
-            return []
+    def _pick_up(self, agent: AgvAgent, agv, here: list) -> list[Decision]:
+        """Report 4.3.4: with an empty buffer on a station holding a transport, pick up
+        (its most important transport if that is the one here, else the most urgent)."""
         chosen = next((t for t in here if t.id == agent.mit), None) or max(
             here, key=lambda t: (t.priority, -t.created)
         )
@@ -406,9 +415,9 @@ class FieldController:
             return [Drop(agv.id)]
         return [Reroute(agv.id, tuple(self.distances.path(agv.committed, agv.load_drop)[1:]))]
 
-    def _emit(self, view: View, agv, agent: AgvAgent) -> None:
+    def _emit(self, agv, agent: AgvAgent, buffer: tuple[str, str | None, float]) -> None:
         """Report 4.3.1: the AGV field: id, most important transport, distance to it."""
-        target, _, dist = self._buffer(agv)
+        target, _, dist = buffer
         d = dist + self.distances(target, agent.mit_pick) if agent.mit_pick else math.inf
         x, y = agv.xy
         self.channel.broadcast(Message("agv-field", agv.id, (agent.mit, d)), "agv", x, y,

@@ -214,10 +214,22 @@ def test_cache_entries_expire():
     far = agv(0, None, committed="S2", edge=("S", "S2"), left=100.0)  # buffer far ahead
     fc.decide(view(1, [far], t), msg)
     assert "t1" in fc.agents["agv0"].transports
+
+    def used(time):
+        return [
+            x.id
+            for x in fc._fields_for(
+                view(time, [far], t),
+                fc.agents["agv0"],
+                None,
+            )[0]
+        ]
+
     fc.decide(view(17, [far], t), {})
-    assert "t1" in fc.agents["agv0"].transports  # freshness 0.5 ** (16 / 5) = 0.109
-    fc.decide(view(18, [far], t), {})
-    assert "t1" not in fc.agents["agv0"].transports  # 0.5 ** (17 / 5) = 0.095 < 0.1
+    assert used(17) == ["t1"]  # freshness 0.5 ** (16 / 5) = 0.109
+    assert used(18) == []  # 0.5 ** (17 / 5) = 0.095 < 0.1: no longer used
+    fc.decide(view(23, [far], t), {})
+    assert "t1" not in fc.agents["agv0"].transports  # and swept from the cache
 
 
 def test_a_vanished_transport_is_forgotten_on_its_pick_location():

@@ -47,6 +47,7 @@ from agvsumo.layout import Layout
 from agvsumo.view import Append, Assign, Consider, Decision, Drop, PickUp, Reroute, View
 
 HOLD = None  # the hold-position direction (report 4.3.3, 4.4.3)
+SWEEP_EVERY = 5.0  # s between removals of stale cache entries (stale ones are never read)
 
 
 # ------------------------------------------------------------------ pure functions
@@ -232,6 +233,7 @@ class AgvAgent:
     agvs: dict[str, tuple[str | None, float, float]] = field(default_factory=dict)  # mit, d, t
     mit: str | None = None  # most important transport
     mit_pick: str | None = None
+    next_sweep: float = 0.0
 
 
 class FieldController:
@@ -331,9 +333,11 @@ class FieldController:
                     self.channel.unicast(Message("ack", agent.id, tid, receiver=tid))
             elif m.kind == "agv-field":
                 agent.agvs[m.sender] = (m.payload[0], m.payload[1], now)
-        for cache in (agent.transports, agent.agvs):
-            for key in [k for k, v in cache.items() if v[-1] < now - self.lifetime]:
-                del cache[key]  # its freshness fell below the threshold
+        if now >= agent.next_sweep:  # stale entries are never read (see _fields_for)
+            agent.next_sweep = now + SWEEP_EVERY
+            for cache in (agent.transports, agent.agvs):
+                for key in [k for k, v in cache.items() if v[-1] < now - self.lifetime]:
+                    del cache[key]  # its freshness fell below the threshold
 
     def _fields_for(self, view: View, agent: AgvAgent, station: str | None):
         if not agent.transports:
@@ -343,12 +347,17 @@ class FieldController:
         gone = [tid for tid, v in agent.transports.items() if v[0] == station and tid not in here]
         for tid in gone:  # standing on its pick location, and the packet is not there
             del agent.transports[tid]
+        oldest = now - self.lifetime  # older entries are below the freshness threshold
         transports = [
             TransportField(tid, pick, prio, freshness(now - t, half))
             for tid, (pick, prio, t) in agent.transports.items()
+            if t >= oldest
         ]
-        agvs = [AgvField(a, mit, d, freshness(now - t, half))
-                for a, (mit, d, t) in agent.agvs.items()]  # fmt: skip
+        agvs = [
+            AgvField(a, mit, d, freshness(now - t, half))
+            for a, (mit, d, t) in agent.agvs.items()
+            if t >= oldest
+        ]
         return transports, agvs
 
     def _buffer(self, agv) -> tuple[str, str | None, float]:

@@ -16,14 +16,13 @@ from __future__ import annotations
 from collections import Counter, defaultdict
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
 
-@dataclass(frozen=True)
-class Message:
-    """One message; ``receiver`` is None for a broadcast."""
+class Message(NamedTuple):
+    """One message (immutable); ``receiver`` is None for a broadcast."""
 
     kind: str
     sender: str

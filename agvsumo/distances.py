@@ -9,34 +9,61 @@ an O(1) lookup, never a new search.
 from __future__ import annotations
 
 import functools
+import hashlib
+import os
+import tempfile
+from pathlib import Path
 
 import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import shortest_path
 
-from agvsumo.layout import Layout
+from agvsumo.layout import Layout, layout_to_xml
+
+CACHE_VERSION = 1
+
+
+def cache_dir() -> Path:
+    """Where distance tables are kept between runs: ``$XDG_CACHE_HOME/agvsumo`` (default
+    ``~/.cache/agvsumo``). Entries are keyed by a hash of the layout, so a changed layout
+    never meets a stale table."""
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "agvsumo"
 
 
 class Distances:
-    """Shortest route distances (m) and paths between the stations of one layout."""
+    """Shortest route distances (m) and paths between the stations of one layout.
 
-    def __init__(self, layout: Layout):
+    The tables are computed once per layout and kept in :func:`cache_dir`, so runs of one
+    scenario (a batch, a benchmark) share them; ``cache=False`` always computes.
+    """
+
+    def __init__(self, layout: Layout, cache: bool = True):
         self.layout = layout
         self.ids: list[str] = list(layout.stations)
         self.index: dict[str, int] = {s: i for i, s in enumerate(self.ids)}
+        path = cache_dir() / f"distances-{_layout_key(layout)}.npz" if cache else None
+        tables = _load(path) if path is not None else None
+        if tables is None:
+            tables = self._compute()
+            if path is not None:
+                _store(path, tables)
+        self.matrix: np.ndarray = tables[0]
+        self._pred: np.ndarray = tables[1]
+        self.length: dict[tuple[str, str], float] = {
+            (u, v): seg.length for u, v, seg in layout.directions()
+        }
+
+    def _compute(self) -> tuple[np.ndarray, np.ndarray]:
         n = len(self.ids)
         rows, cols, vals = [], [], []
-        for u, v, seg in layout.directions():
+        for u, v, seg in self.layout.directions():
             rows.append(self.index[u])
             cols.append(self.index[v])
             vals.append(seg.length)
         graph = csr_matrix((vals, (rows, cols)), shape=(n, n))
         dist, pred = shortest_path(graph, method="D", directed=True, return_predecessors=True)
-        self.matrix: np.ndarray = dist
-        self._pred: np.ndarray = pred
-        self.length: dict[tuple[str, str], float] = {
-            (u, v): seg.length for u, v, seg in layout.directions()
-        }
+        return dist, pred.astype(np.int32)
 
     def __call__(self, a: str, b: str) -> float:
         """Shortest route distance from station ``a`` to station ``b``."""
@@ -64,3 +91,26 @@ class Distances:
         """The longest shortest route between two stations: "the full length" of a layout
         (finite: a valid layout is strongly connected)."""
         return float(self.matrix.max()) if self.matrix.size else 0.0
+
+
+def _layout_key(layout: Layout) -> str:
+    return hashlib.sha256(layout_to_xml(layout) + f"v{CACHE_VERSION}".encode()).hexdigest()[:32]
+
+
+def _load(path: Path) -> tuple[np.ndarray, np.ndarray] | None:
+    try:
+        with np.load(path) as data:
+            return data["dist"], data["pred"]
+    except (OSError, KeyError, ValueError):
+        return None  # absent or unreadable: compute again
+
+
+def _store(path: Path, tables: tuple[np.ndarray, np.ndarray]) -> None:
+    """Write atomically; a cache that cannot be written is simply not kept."""
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with tempfile.NamedTemporaryFile(dir=path.parent, suffix=".npz", delete=False) as fh:
+            np.savez(fh, dist=tables[0], pred=tables[1])
+        os.replace(fh.name, path)
+    except OSError:
+        pass

@@ -34,3 +34,17 @@ def test_paths(dist):
 
 def test_diameter(dist):
     assert dist.diameter == max(dist(a, b) for a in dist.ids for b in dist.ids)
+
+
+def test_tables_are_cached_and_a_bad_cache_is_recomputed(tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    layout = parse_layout(SPUR_AND_CORRIDOR)
+    first = Distances(layout)
+    (entry,) = (tmp_path / "agvsumo").glob("distances-*.npz")
+    second = Distances(layout)
+    assert (second.matrix == first.matrix).all() and second.path("y", "a") == first.path("y", "a")
+    entry.write_bytes(b"not a table")
+    third = Distances(layout)
+    assert (third.matrix == first.matrix).all()
+    fresh = Distances(layout, cache=False)
+    assert (fresh.matrix == first.matrix).all()

@@ -36,7 +36,7 @@ from __future__ import annotations
 import math
 import sys
 from dataclasses import dataclass, field
-from typing import ClassVar
+from typing import ClassVar, NamedTuple
 
 import numpy as np
 
@@ -53,8 +53,7 @@ SWEEP_EVERY = 5.0  # s between removals of stale cache entries (stale ones are n
 # ------------------------------------------------------------------ pure functions
 
 
-@dataclass(frozen=True)
-class TransportField:
+class TransportField(NamedTuple):
     """A transport's cache entry: what its field said, and how fresh that is."""
 
     id: str
@@ -63,8 +62,7 @@ class TransportField:
     fresh: float = 1.0
 
 
-@dataclass(frozen=True)
-class AgvField:
+class AgvField(NamedTuple):
     """Another AGV's cache entry: its most important transport and its distance to it."""
 
     id: str

@@ -95,6 +95,41 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return 0 if result.status == "ok" else 3
 
 
+def _cmd_batch(args: argparse.Namespace) -> int:
+    from agvsumo.batch import read_results, read_spec, run_batch
+
+    spec = read_spec(args.spec)
+    out = run_batch(spec, args.out, args.workers, progress=not args.quiet)
+    frame = read_results(out)
+    mine = frame[frame.key.isin({r.key for r in spec.runs})]
+    failed = int((mine.status == "failed").sum())
+    print(f"{len(mine)} of {len(spec.runs)} runs in {out} ({failed} failed)")
+    return 0
+
+
+def _cmd_summarize(args: argparse.Namespace) -> int:
+    from agvsumo.batch import read_results
+    from agvsumo.summary import DEFAULT_MEASURES, against_baseline, summarize
+
+    frame = read_results(args.results)
+    measures = args.measures or [m for m in DEFAULT_MEASURES if m in frame]
+    table = summarize(frame, measures)
+    if args.baseline:
+        table = against_baseline(table, dict(args.baseline), measures)
+    with pd_options():
+        print(table.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    if args.out is not None:
+        table.to_csv(args.out, index=False)
+        print(f"wrote {args.out}")
+    return 0
+
+
+def pd_options():
+    import pandas as pd
+
+    return pd.option_context("display.width", 200, "display.max_columns", 200)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="agvsumo", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -159,6 +194,32 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_run)
+
+    p = sub.add_parser("batch", help="run a spec of scenarios x controllers x grid x seeds")
+    p.add_argument("spec", type=Path, help="the batch spec (TOML)")
+    p.add_argument("--out", type=Path, default=None, help="results CSV (default: the spec's)")
+    p.add_argument(
+        "--workers",
+        type=_positive_int,
+        default=None,
+        help="runs at once (default: the number of cores)",
+    )
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_cmd_batch)
+
+    p = sub.add_parser("summarize", help="mean and 95%% interval per configuration")
+    p.add_argument("results", type=Path, help="a results CSV written by batch")
+    p.add_argument(
+        "--baseline",
+        type=_setting,
+        action="append",
+        default=[],
+        metavar="COLUMN=VALUE",
+        help="compare against this configuration, in %%",
+    )
+    p.add_argument("--measures", nargs="+", default=None, help="measures to show")
+    p.add_argument("--out", type=Path, default=None, help="write the summary as CSV")
+    p.set_defaults(func=_cmd_summarize)
 
     p = sub.add_parser("show", help="draw a layout into a PNG")
     p.add_argument("layout", type=Path, help="layout XML file")

@@ -1,0 +1,326 @@
+"""Headless batch evaluations: scenarios x controllers x a parameter grid x seeds.
+
+A spec is a TOML file::
+
+    scenarios = ["../scenarios/warehouse.sumocfg"]   # relative to the spec file
+    controllers = ["field", "cnet"]
+    seeds = 5                  # or a list: [0, 1, 2]
+    duration = 7200            # simulated seconds per run
+    results = "results.csv"    # relative to the spec file (--out overrides)
+
+    [grid]                     # every combination of these is run
+    agvs = [7, 14, 28]         # fleet size
+    creation_rate = [0.00035, 0.0007]
+    paramPrior = [0, 5, 10]    # a controller without this parameter runs once, not 3x
+
+    [set]                      # fixed settings for every run
+    park_after = 10
+
+Every run is one process (a fresh libsumo each time); finished runs are appended to the
+results CSV one row at a time (each row ends with a completion mark, so a row cut off by a
+kill is recognised and run again). Running the same spec again skips the runs already in
+the file; a run that fails becomes a row with its error and the batch goes on.
+"""
+
+from __future__ import annotations
+
+import csv
+import itertools
+import json
+import math
+import os
+import time
+import tomllib
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass
+from pathlib import Path
+
+import pandas as pd
+from tqdm import tqdm
+
+from agvsumo.controllers import registry
+from agvsumo.errors import AgvsumoError, ScenarioError
+from agvsumo.sim import RUN_PARAMS, RunConfig, run
+
+#: The columns every results row has, in order, before the parameters and the measures.
+ID_COLUMNS = ["key", "scenario", "controller", "seed", "duration", "agvs"]
+TAIL_COLUMNS = ["status", "error", "wall_s", "complete"]
+MEASURE_COLUMNS = [
+    "wait_s", "waiting", "distance_ratio", "considered", "idle_pct", "busy_pct",
+    "distance_per_transport_m", "throughput_per_100s", "throughput_per_hour",
+    "messages_per_100s", "wait_steps", "throughput_per_100_steps", "messages_per_100_steps",
+    "transports_created", "transports_picked", "transports_done", "distance_m", "messages",
+    "deadlocks", "detours", "collisions", "shared_station_steps", "head_on_steps",
+    "teleports", "simulated_s",
+]  # fmt: skip
+_SPEC_KEYS = {"scenarios", "controllers", "seeds", "duration", "results", "grid", "set"}
+
+
+@dataclass(frozen=True)
+class Run:
+    """One run of a batch: everything needed to repeat it."""
+
+    scenario: str
+    controller: str
+    seed: int
+    duration: float
+    agvs: int | None
+    settings: tuple[tuple[str, str], ...]  # name=value in name order
+
+    @property
+    def key(self) -> str:
+        """A stable identity: the same run always has the same key."""
+        body = {
+            "scenario": self.scenario,
+            "controller": self.controller,
+            "seed": self.seed,
+            "duration": self.duration,
+            "agvs": self.agvs,
+            "settings": list(self.settings),
+        }
+        return json.dumps(body, sort_keys=True, separators=(",", ":"))  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Spec:
+    path: Path
+    runs: list[Run]
+    results: Path
+    parameters: list[str]  # the names of every setting a run may carry, for the columns
+
+
+def read_spec(path: str | Path) -> Spec:
+    """Read and check a spec; every error is one line naming the file and the value."""
+    path = Path(path)
+    where = str(path)
+    if not path.is_file():
+        raise ScenarioError("no such spec file", where)
+    try:
+        spec = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioError(f"not valid TOML: {exc}", where) from None
+    unknown = sorted(set(spec) - _SPEC_KEYS)
+    if unknown:
+        raise ScenarioError(f"unknown key {unknown[0]!r} (known: {', '.join(sorted(_SPEC_KEYS))})",
+                            where)  # fmt: skip
+    base = path.parent
+    scenarios = _list(spec, "scenarios", str, where)
+    for s in scenarios:
+        if not (base / s).is_file():
+            raise ScenarioError(f"scenario {s!r} does not exist", where)
+    classes = registry()
+    controllers = _list(spec, "controllers", str, where)
+    for c in controllers:
+        if c not in classes:
+            raise ScenarioError(f"unknown controller {c!r} (known: {', '.join(classes)})", where)
+    seeds_raw = spec.get("seeds", 1)
+    if isinstance(seeds_raw, int) and not isinstance(seeds_raw, bool) and seeds_raw > 0:
+        seeds = list(range(seeds_raw))
+    else:
+        seeds = _list(spec, "seeds", int, where)
+    duration = spec.get("duration", 3600)
+    if (
+        not isinstance(duration, int | float)
+        or isinstance(duration, bool)
+        or not (math.isfinite(duration) and duration > 0)
+    ):
+        raise ScenarioError(f"duration {duration!r} must be a positive number of seconds", where)
+    grid = spec.get("grid", {})
+    fixed = spec.get("set", {})
+    if not isinstance(grid, dict) or not isinstance(fixed, dict):
+        raise ScenarioError("[grid] and [set] must be tables", where)
+    known_by = {c: {"agvs", *RUN_PARAMS, *classes[c].PARAMS} for c in controllers}
+    for name, values in list(grid.items()) + [(k, [v]) for k, v in fixed.items()]:
+        if not any(name in known for known in known_by.values()):
+            every = sorted(set().union(*known_by.values()))
+            raise ScenarioError(f"unknown parameter {name!r} (known: {', '.join(every)})", where)
+        if not isinstance(values, list) or not values:
+            raise ScenarioError(f"grid.{name} must be a non-empty list", where)
+        for v in values:
+            _check_value(name, v, controllers, known_by, classes, where)
+    runs = []
+    for scenario, controller in itertools.product(scenarios, controllers):
+        names = [n for n in grid if n in known_by[controller]]
+        fixed_here = {k: v for k, v in fixed.items() if k in known_by[controller]}
+        for combo in itertools.product(*(grid[n] for n in names)):
+            values = dict(zip(names, combo, strict=True)) | fixed_here
+            agvs = values.pop("agvs", None)
+            settings = tuple(sorted((k, repr(v) if isinstance(v, float) else str(v))
+                                    for k, v in values.items()))  # fmt: skip
+            for seed in seeds:
+                runs.append(Run(str(base / scenario), controller, seed, float(duration),
+                                agvs, settings))  # fmt: skip
+    results = base / spec.get("results", f"{path.stem}.results.csv")
+    params = sorted({n for n in list(grid) + list(fixed) if n != "agvs"})
+    return Spec(path, runs, results, params)
+
+
+def _list(spec: dict, key: str, kind: type, where: str) -> list:
+    value = spec.get(key)
+    if not isinstance(value, list) or not value:
+        raise ScenarioError(f"{key} must be a non-empty list", where)
+    for v in value:
+        if not isinstance(v, kind) or isinstance(v, bool):
+            raise ScenarioError(f"{key}: {v!r} is not a {kind.__name__}", where)
+    return value
+
+
+def _check_value(name, value, controllers, known_by, classes, where) -> None:
+    if name == "agvs":
+        if not isinstance(value, int) or isinstance(value, bool) or value < 1:
+            raise ScenarioError(f"agvs={value!r} must be a positive integer", where)
+        return
+    for c in controllers:
+        if name in known_by[c]:
+            param = RUN_PARAMS.get(name) or classes[c].PARAMS[name]
+            try:
+                param.parse(name, str(value))
+            except ValueError as exc:
+                raise ScenarioError(f"bad value {exc}", where) from None
+
+
+# ------------------------------------------------------------------ running
+
+
+def one_run(r: Run) -> dict:
+    """Run one configuration (in a worker process); failures become rows."""
+    t0 = time.perf_counter()
+    row = {"key": r.key, "scenario": r.scenario, "controller": r.controller, "seed": r.seed,
+           "duration": r.duration, "agvs": r.agvs, **dict(r.settings)}  # fmt: skip
+    try:
+        result = run(
+            RunConfig(
+                Path(r.scenario),
+                controller=r.controller,
+                agvs=r.agvs,
+                duration=r.duration,
+                seed=r.seed,
+                settings=r.settings,
+            )
+        )
+        row.update(result.measures)
+        row["agvs"] = int(result.measures["agvs"])
+        row.update(status=result.status, error="")
+    except AgvsumoError as exc:
+        row.update(status="failed", error=str(exc))
+    except Exception as exc:  # a bug, or SUMO gave up: the batch goes on
+        row.update(status="failed", error=f"{type(exc).__name__}: {exc}")
+    row["wall_s"] = time.perf_counter() - t0
+    row["complete"] = 1
+    return row
+
+
+def columns(spec: Spec) -> list[str]:
+    return ID_COLUMNS + spec.parameters + MEASURE_COLUMNS + TAIL_COLUMNS
+
+
+def finished_keys(results: Path) -> set[str]:
+    """Keys of the complete rows already in the results file."""
+    return set(read_results(results).key) if results.exists() else set()
+
+
+def read_results(results: str | Path) -> pd.DataFrame:
+    """The complete rows of a results file (a row cut off by a kill is left out)."""
+    path = Path(results)
+    if not path.is_file():
+        raise ScenarioError("no such results file", str(path))
+    frame = pd.read_csv(path, dtype={"key": str, "error": str}, keep_default_na=True,
+                        on_bad_lines="skip", engine="python")  # fmt: skip
+    if "complete" not in frame:
+        raise ScenarioError("not a results file (no 'complete' column)", str(path))
+    return frame[frame.complete == 1].drop_duplicates("key", keep="last").reset_index(drop=True)
+
+
+class _Appender:
+    """Appends one row at a time and flushes it to disk, so a kill loses no finished run."""
+
+    def __init__(self, path: Path, cols: list[str]):
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fresh = not path.exists() or path.stat().st_size == 0
+        if not fresh:
+            with path.open(newline="") as fh:
+                head = next(csv.reader(fh), [])
+            if head != cols:
+                raise ScenarioError("its columns differ from this spec's: use another --out",
+                                    str(path))  # fmt: skip
+            _end_with_newline(path)
+        self.fh = path.open("a", newline="")
+        self.writer = csv.DictWriter(self.fh, fieldnames=cols, extrasaction="ignore")
+        if fresh:
+            self.writer.writeheader()
+            self._flush()
+
+    def write(self, row: dict) -> None:
+        self.writer.writerow(row)
+        self._flush()
+
+    def _flush(self) -> None:
+        self.fh.flush()
+        os.fsync(self.fh.fileno())
+
+    def close(self) -> None:
+        self.fh.close()
+
+
+def _end_with_newline(path: Path) -> None:
+    """A row cut off by a kill must not swallow the next one."""
+    with path.open("rb+") as fh:
+        fh.seek(0, os.SEEK_END)
+        if fh.tell():
+            fh.seek(-1, os.SEEK_END)
+            if fh.read(1) != b"\n":
+                fh.write(b"\n")
+
+
+def run_batch(spec: Spec, out: Path | None = None, workers: int | None = None,
+              progress: bool = True) -> Path:  # fmt: skip
+    """Run every run of ``spec`` not yet in the results file; returns the file."""
+    results = out or spec.results
+    cols = columns(spec)
+    done = finished_keys(results) if results.exists() else set()
+    todo = [r for r in spec.runs if r.key not in done]
+    appender = _Appender(results, cols)
+    workers = workers or os.cpu_count() or 1
+    bar = tqdm(total=len(spec.runs), initial=len(spec.runs) - len(todo), unit="run",
+               disable=not progress, desc=spec.path.stem)  # fmt: skip
+    failed = 0
+    try:
+        pending = list(todo)
+        while pending:
+            pending, new_failed = _run_pool(pending, workers, appender, bar, failed)
+            failed = new_failed
+    finally:
+        bar.close()
+        appender.close()
+    return results
+
+
+def _run_pool(todo: list[Run], workers: int, appender: _Appender, bar, failed: int):
+    """Run ``todo`` in a pool of one-run processes; returns what a broken pool left."""
+    queue = list(todo)
+    with ProcessPoolExecutor(max_workers=workers, max_tasks_per_child=1) as pool:
+        running = {}
+        while queue or running:
+            while queue and len(running) < workers:
+                r = queue.pop(0)
+                running[pool.submit(one_run, r)] = r
+            finished, _ = wait(running, return_when=FIRST_COMPLETED)
+            for fut in finished:
+                r = running.pop(fut)
+                try:
+                    row = fut.result()
+                except BrokenProcessPool:
+                    # a worker died (killed, or SUMO crashed): its run fails, the rest retry
+                    row = {"key": r.key, "scenario": r.scenario, "controller": r.controller,
+                           "seed": r.seed, "duration": r.duration, "agvs": r.agvs,
+                           **dict(r.settings), "status": "failed",
+                           "error": "the worker process died", "complete": 1}  # fmt: skip
+                    appender.write(row)
+                    bar.update(1)
+                    return queue + list(running.values()), failed + 1
+                appender.write(row)
+                failed += row["status"] == "failed"
+                bar.update(1)
+                bar.set_postfix(failed=failed)
+    return [], failed

@@ -80,7 +80,7 @@ def test_spec_errors_are_one_line(tmp_path, body, needle):
 def test_missing_scenario_is_one_line(tmp_path):
     path = tmp_path / "spec.toml"
     path.write_text('scenarios = ["nowhere.sumocfg"]\ncontrollers = ["cnet"]\n')
-    with pytest.raises(ScenarioError, match="scenario 'nowhere.sumocfg' does not exist"):
+    with pytest.raises(ScenarioError, match=r"scenario 'nowhere\.sumocfg' does not exist"):
         read_spec(path)
 
 

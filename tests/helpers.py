@@ -1,9 +1,20 @@
 """Small layouts and scenarios shared by the tests."""
 
+import subprocess
+import sys
 from pathlib import Path
 
 from agvsumo.convert import convert_layout
 from agvsumo.layout import parse_layout, read_layout, write_layout
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def cli(*args, timeout: float = 600) -> subprocess.CompletedProcess:
+    """``python -m agvsumo ARGS`` from the project folder, output captured."""
+    return subprocess.run([sys.executable, "-m", "agvsumo", *map(str, args)], cwd=ROOT,
+                          capture_output=True, text=True, timeout=timeout)  # fmt: skip
+
 
 # a one-way square a -> b -> c -> d -> a, a bidirectional dead-end spur b - x - y and a
 # bidirectional corridor a - m - c across it (m in the middle, a pick location)

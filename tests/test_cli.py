@@ -1,22 +1,11 @@
 """The command line: one-line errors, non-zero exits, the layout picture."""
 
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+from helpers import cli as run
 
 ROOT = Path(__file__).resolve().parent.parent
-
-
-def run(*args, cwd=ROOT):
-    return subprocess.run(
-        [sys.executable, "-m", "agvsumo", *map(str, args)],
-        cwd=cwd,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
 
 
 def one_line_error(proc, code=None):

@@ -2,12 +2,11 @@
 
 import json
 import math
-import subprocess
-import sys
 from pathlib import Path
 
 import pandas as pd
 import pytest
+from helpers import cli
 
 from agvsumo.errors import AgvsumoError
 from agvsumo.sim import RunConfig, resolve_params, run, write_outputs
@@ -83,16 +82,6 @@ def test_settings_layering():
         resolve_params("cnet", {}, (("dwell", "-1"),))
     with pytest.raises(AgvsumoError, match="unknown controller 'nope'"):
         resolve_params("nope", {}, ())
-
-
-def cli(*args):
-    return subprocess.run(
-        [sys.executable, "-m", "agvsumo", *map(str, args)],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
 
 
 @pytest.mark.parametrize(

@@ -45,12 +45,16 @@ from agvsumo.sim import RUN_PARAMS, RunConfig, run
 
 #: The columns every results row has, in order, before the parameters and the measures.
 ID_COLUMNS = ["key", "scenario", "controller", "seed", "duration", "agvs"]
-TAIL_COLUMNS = ["status", "error", "wall_s", "complete"]
+#: Per-run tables, as JSON in one cell each, for the figures that need more than a mean.
+DETAIL_COLUMNS = ["wait_by_pick", "wait_by_priority", "waiting_over_time"]
+TAIL_COLUMNS = [*DETAIL_COLUMNS, "status", "error", "wall_s", "complete"]
+WAITING_BIN = 60.0  # s: transports waiting over time, averaged per minute
 MEASURE_COLUMNS = [
     "wait_s", "waiting", "distance_ratio", "considered", "idle_pct", "busy_pct",
     "distance_per_transport_m", "throughput_per_100s", "throughput_per_hour",
     "messages_per_100s", "wait_steps", "throughput_per_100_steps", "messages_per_100_steps",
     "transports_created", "transports_picked", "transports_done", "distance_m", "messages",
+    "deliveries", "deliveries_per_100_steps",
     "deadlocks", "detours", "collisions", "shared_station_steps", "head_on_steps",
     "teleports", "simulated_s",
 ]  # fmt: skip
@@ -61,12 +65,13 @@ _SPEC_KEYS = {"scenarios", "controllers", "seeds", "duration", "results", "grid"
 class Run:
     """One run of a batch: everything needed to repeat it."""
 
-    scenario: str
+    scenario: str  # as the spec names it (relative to the spec file)
     controller: str
     seed: int
     duration: float
     agvs: int | None
     settings: tuple[tuple[str, str], ...]  # name=value in name order
+    base: str = "."  # the spec's folder: where ``scenario`` is found (not part of the key)
 
     @property
     def key(self) -> str:
@@ -149,8 +154,8 @@ def read_spec(path: str | Path) -> Spec:
             settings = tuple(sorted((k, repr(v) if isinstance(v, float) else str(v))
                                     for k, v in values.items()))  # fmt: skip
             for seed in seeds:
-                runs.append(Run(str(base / scenario), controller, seed, float(duration),
-                                agvs, settings))  # fmt: skip
+                runs.append(Run(scenario, controller, seed, float(duration), agvs, settings,
+                                str(base)))  # fmt: skip
     results = base / spec.get("results", f"{path.stem}.results.csv")
     params = sorted({n for n in list(grid) + list(fixed) if n != "agvs"})
     return Spec(path, runs, results, params)
@@ -186,12 +191,11 @@ def _check_value(name, value, controllers, known_by, classes, where) -> None:
 def one_run(r: Run) -> dict:
     """Run one configuration (in a worker process); failures become rows."""
     t0 = time.perf_counter()
-    row = {"key": r.key, "scenario": r.scenario, "controller": r.controller, "seed": r.seed,
-           "duration": r.duration, "agvs": r.agvs, **dict(r.settings)}  # fmt: skip
+    row = _row_of(r)
     try:
         result = run(
             RunConfig(
-                Path(r.scenario),
+                Path(r.base) / r.scenario,
                 controller=r.controller,
                 agvs=r.agvs,
                 duration=r.duration,
@@ -201,6 +205,7 @@ def one_run(r: Run) -> dict:
         )
         row.update(result.measures)
         row["agvs"] = int(result.measures["agvs"])
+        row.update(detail_columns(result))
         row.update(status=result.status, error="")
     except AgvsumoError as exc:
         row.update(status="failed", error=str(exc))
@@ -209,6 +214,31 @@ def one_run(r: Run) -> dict:
     row["wall_s"] = time.perf_counter() - t0
     row["complete"] = 1
     return row
+
+
+def detail_columns(result) -> dict[str, str]:
+    """The per-run tables behind figures 6.4, 6.5 and 6.10, as JSON."""
+    tables = result.tables()
+    by_pick = tables["wait_by_pick"].set_index("pick").wait_s.round(3).to_dict()
+    by_prio = tables["wait_by_priority"].set_index("priority").wait_s.round(3)
+    samples = tables["samples"]
+    bins = (samples.time // WAITING_BIN) * WAITING_BIN
+    over_time = samples.groupby(bins).waiting.mean().round(3)
+    return {
+        "wait_by_pick": json.dumps(by_pick),
+        "wait_by_priority": json.dumps({str(k): v for k, v in by_prio.items()}),
+        "waiting_over_time": json.dumps({f"{k:g}": v for k, v in over_time.items()}),
+    }
+
+
+def _row_of(r: Run) -> dict:
+    """The identity and parameter columns of a run's row."""
+    return {"key": r.key, "scenario": r.scenario, "controller": r.controller, "seed": r.seed,
+            "duration": r.duration, "agvs": r.agvs, **dict(r.settings)}  # fmt: skip
+
+
+def _failed_row(r: Run, error: str) -> dict:
+    return _row_of(r) | {"status": "failed", "error": error, "complete": 1}
 
 
 def columns(spec: Spec) -> list[str]:
@@ -274,8 +304,13 @@ def _end_with_newline(path: Path) -> None:
 
 
 def run_batch(spec: Spec, out: Path | None = None, workers: int | None = None,
-              progress: bool = True) -> Path:  # fmt: skip
-    """Run every run of ``spec`` not yet in the results file; returns the file."""
+              progress: bool = True, cluster: str | None = None) -> Path:  # fmt: skip
+    """Run every run of ``spec`` not yet in the results file; returns the file.
+
+    Locally, ``workers`` processes at a time (default: the number of cores); with
+    ``cluster`` (a Dask scheduler address such as ``tcp://host:8786``) on that cluster's
+    workers, which need agvsumo installed and the scenario files at the same paths.
+    """
     results = out or spec.results
     cols = columns(spec)
     done = finished_keys(results) if results.exists() else set()
@@ -286,10 +321,12 @@ def run_batch(spec: Spec, out: Path | None = None, workers: int | None = None,
                disable=not progress, desc=spec.path.stem)  # fmt: skip
     failed = 0
     try:
-        pending = list(todo)
-        while pending:
-            pending, new_failed = _run_pool(pending, workers, appender, bar, failed)
-            failed = new_failed
+        if cluster is not None:
+            _run_dask(todo, cluster, appender, bar)
+        else:
+            pending = list(todo)
+            while pending:
+                pending, failed = _run_pool(pending, workers, appender, bar, failed)
     finally:
         bar.close()
         appender.close()
@@ -312,10 +349,7 @@ def _run_pool(todo: list[Run], workers: int, appender: _Appender, bar, failed: i
                     row = fut.result()
                 except BrokenProcessPool:
                     # a worker died (killed, or SUMO crashed): its run fails, the rest retry
-                    row = {"key": r.key, "scenario": r.scenario, "controller": r.controller,
-                           "seed": r.seed, "duration": r.duration, "agvs": r.agvs,
-                           **dict(r.settings), "status": "failed",
-                           "error": "the worker process died", "complete": 1}  # fmt: skip
+                    row = _failed_row(r, "the worker process died")
                     appender.write(row)
                     bar.update(1)
                     return queue + list(running.values()), failed + 1
@@ -324,3 +358,31 @@ def _run_pool(todo: list[Run], workers: int, appender: _Appender, bar, failed: i
                 bar.update(1)
                 bar.set_postfix(failed=failed)
     return [], failed
+
+
+def _run_dask(todo: list[Run], address: str, appender: _Appender, bar) -> None:
+    """Send the runs to a Dask distributed scheduler; rows are appended as they return."""
+    try:
+        from distributed import Client, as_completed
+    except ImportError:
+        raise AgvsumoError("--cluster needs Dask: pip install 'agvsumo[cluster]'") from None
+    try:
+        client = Client(address, timeout=10)
+    except (OSError, TimeoutError) as exc:
+        raise AgvsumoError(f"no Dask scheduler at {address}: {exc}") from None
+    failed = 0
+    try:
+        futures = [client.submit(one_run, r, key=f"agvsumo-{i}-{hash(r.key) & 0xFFFFFFFF:x}",
+                                 pure=False) for i, r in enumerate(todo)]  # fmt: skip
+        runs = dict(zip(futures, todo, strict=True))
+        for fut in as_completed(futures):
+            try:
+                row = fut.result()
+            except Exception as exc:  # the worker died or the task could not run
+                row = _failed_row(runs[fut], f"{type(exc).__name__}: {exc}")
+            appender.write(row)
+            failed += row["status"] == "failed"
+            bar.update(1)
+            bar.set_postfix(failed=failed)
+    finally:
+        client.close()

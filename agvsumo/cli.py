@@ -99,7 +99,7 @@ def _cmd_batch(args: argparse.Namespace) -> int:
     from agvsumo.batch import read_results, read_spec, run_batch
 
     spec = read_spec(args.spec)
-    out = run_batch(spec, args.out, args.workers, progress=not args.quiet)
+    out = run_batch(spec, args.out, args.workers, progress=not args.quiet, cluster=args.cluster)
     frame = read_results(out)
     mine = frame[frame.key.isin({r.key for r in spec.runs})]
     failed = int((mine.status == "failed").sum())
@@ -121,6 +121,18 @@ def _cmd_summarize(args: argparse.Namespace) -> int:
     if args.out is not None:
         table.to_csv(args.out, index=False)
         print(f"wrote {args.out}")
+    return 0
+
+
+def _cmd_plot(args: argparse.Namespace) -> int:
+    from agvsumo.batch import read_results
+    from agvsumo.plots import plot_all
+
+    written = plot_all(read_results(args.results), args.out)
+    for path in written:
+        print(f"wrote {path}")
+    if not written:
+        print("nothing to plot: the results vary no parameter and hold one controller")
     return 0
 
 
@@ -204,6 +216,12 @@ def build_parser() -> argparse.ArgumentParser:
         default=None,
         help="runs at once (default: the number of cores)",
     )
+    p.add_argument(
+        "--cluster",
+        default=None,
+        metavar="tcp://HOST:8786",
+        help="run on a Dask distributed scheduler instead of local processes",
+    )
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_batch)
 
@@ -220,6 +238,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--measures", nargs="+", default=None, help="measures to show")
     p.add_argument("--out", type=Path, default=None, help="write the summary as CSV")
     p.set_defaults(func=_cmd_summarize)
+
+    p = sub.add_parser("plot", help="figures from batch results (PNG)")
+    p.add_argument("results", type=Path, help="a results CSV written by batch")
+    p.add_argument("-o", "--out", type=Path, required=True, help="folder for the PNG files")
+    p.set_defaults(func=_cmd_plot)
 
     p = sub.add_parser("show", help="draw a layout into a PNG")
     p.add_argument("layout", type=Path, help="layout XML file")

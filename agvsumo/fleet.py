@@ -23,7 +23,8 @@ Reservations (the rules SUMO lacks):
   through stations without stopping when the way is free.
 
 Idle AGVs. An AGV standing with nothing to do for ``park_after`` seconds off a park station
-drives to the nearest free park station (by route distance; one AGV per park). An idle AGV
+drives to the nearest free park station (by route distance; one AGV per park; if another
+AGV takes that station meanwhile, it picks the next free one). An idle AGV
 that another AGV waits for makes way at once: to a free park station, else to a free next
 station, else to a next station held by another idle AGV, which then makes way in turn.
 
@@ -168,6 +169,7 @@ class Fleet:
         self.shared_station_steps = 0
         self.head_on_steps = 0
         self._cycles: set[frozenset[int]] = set()
+        self.last_progress = 0.0  # the last time an AGV that wants to move moved
 
     # ------------------------------------------------------------ reading SUMO
 
@@ -423,6 +425,9 @@ class Fleet:
         """Authorise what the plans ask for, park idle AGVs, resolve blocks and deadlocks."""
         horizon = self.settings.reserve_ahead
         for agv in self.agvs:
+            if agv.parking and agv.plan and self.owner.get(agv.park_target, agv.index) != agv.index:
+                self._unpark(agv)  # another AGV took its park station: find another one
+                self._send_to_park(agv)
             if agv.standing and not agv.plan and not agv.task:
                 self._park_if_idle(agv)
             if agv.request is None and len(agv.path) - agv.standing >= horizon:
@@ -545,8 +550,9 @@ class Fleet:
 
     def _send_to_park(self, agv: Agv, avoid: frozenset[str] = frozenset()) -> bool:
         """Plan the way to the nearest free park station whose route uses nothing in
-        ``avoid`` (what a waiting AGV needs: driving through it would block it again)."""
-        here = agv.path[0][1]
+        ``avoid`` (what a waiting AGV needs: driving through it would block it again).
+        The way starts where the AGV is committed to (the end of its authorised path)."""
+        here = agv.path[-1][1]
         taken = {a.park_target for a in self.agvs if a.parking and a is not agv}
         row = self.distances.matrix[self.distances.index[here]]
         free = sorted(
@@ -637,21 +643,33 @@ class Fleet:
             if not self._detour(members):
                 self.status = "deadlock"
         self._cycles = active
-        for agv in self.agvs:
-            stalled = agv.waiting_since is not None and (
-                self.time - agv.waiting_since >= self.settings.stall_timeout
+        self._check_stall()
+
+    def _check_stall(self) -> None:
+        """The issue's rule: AGVs want to move and none of them has moved for
+        ``stall_timeout`` seconds (a slow queue that still moves is no deadlock); or one
+        AGV that SUMO should be driving has not moved for that long."""
+        limit = self.settings.stall_timeout
+        waiting = [a for a in self.agvs if a.waiting_since is not None]
+        moving = [a for a in self.agvs if not a.standing]
+        if waiting or moving:
+            latest = max(
+                [a.still_since for a in moving]
+                + [max(a.waiting_since for a in waiting) if waiting else -math.inf]
             )
-            stuck = not agv.standing and self.time - agv.still_since >= self.settings.stall_timeout
-            if (stalled or stuck) and self.status == "ok":
-                where = agv.blocked_at or (agv.path[0][1],)
-                self.rec.event(
-                    self.time,
-                    "deadlock",
-                    agv.id,
-                    None,
-                    " ".join(s for s in where if "chain:" not in s),
-                )
-                self.status = "deadlock"
+            progress = max(latest, self.last_progress)
+        else:
+            progress = self.time
+        self.last_progress = progress
+        stuck = [a for a in moving if self.time - a.still_since >= limit]
+        if self.status != "ok" or not (stuck or (waiting and self.time - progress >= limit)):
+            return
+        culprits = stuck or waiting
+        where = sorted({s for a in culprits for s in (a.blocked_at or (a.path[0][1],))
+                        if "chain:" not in s})  # fmt: skip
+        self.rec.event(self.time, "deadlock", " ".join(a.id for a in culprits), None,
+                       " ".join(where))  # fmt: skip
+        self.status = "deadlock"
 
     def _detour(self, members: list[Agv]) -> bool:
         """Break a deadlock: send the first member with a free next station (other than the

@@ -34,7 +34,8 @@ Measures (report 6.2.3; seconds and metres, with the report's per-step forms):
   dwell): the report's "time steps idle"; ``busy_pct``: share of AGV time with a transport
   assigned or on board;
 * ``distance_per_transport_m``: all metres driven by all AGVs over the transports dropped;
-* ``throughput_per_100s`` and ``_per_hour``; ``messages_per_100s`` (transmissions);
+* ``throughput_per_100s`` and ``_per_hour``; ``messages_per_100s`` (transmissions: a
+  broadcast counts once) and ``deliveries_per_100_steps`` (every message received);
 * ``wait_steps``, ``throughput_per_100_steps``, ``messages_per_100_steps``: the same in
   steps of the run's step length.
 """
@@ -98,6 +99,7 @@ def measures(
     odo = ev[ev.kind == "odometer"].value.sum()
     n_done = len(dropped)
     transmitted = float(samples.transmitted.iloc[-1]) if len(samples) else 0.0
+    delivered = float(samples.delivered.iloc[-1]) if len(samples) else 0.0
     steps = info.duration / info.step_length if info.step_length else math.nan
     out = {
         "transports_created": float(len(created)),
@@ -117,12 +119,14 @@ def measures(
         "throughput_per_hour": 3600.0 * n_done / info.duration if info.duration else math.nan,
         "messages": transmitted,
         "messages_per_100s": 100.0 * transmitted / info.duration if info.duration else math.nan,
+        "deliveries": delivered,
         "deadlocks": float((ev.kind == "deadlock").sum()),
         "detours": float((ev.kind == "detour").sum()),
     }
     out["wait_steps"] = out["wait_s"] / info.step_length
     out["throughput_per_100_steps"] = 100.0 * n_done / steps if steps else math.nan
     out["messages_per_100_steps"] = 100.0 * transmitted / steps if steps else math.nan
+    out["deliveries_per_100_steps"] = 100.0 * delivered / steps if steps else math.nan
     return out
 
 

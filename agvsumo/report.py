@@ -19,6 +19,7 @@ ROWS = [
     ("wait_steps", "average transport wait", "steps", "{:.1f}"),
     ("throughput_per_100_steps", "throughput", "per 100 steps", "{:.3f}"),
     ("messages_per_100_steps", "messages", "per 100 steps", "{:.1f}"),
+    ("deliveries_per_100_steps", "messages received", "per 100 steps", "{:.1f}"),
     ("transports_created", "transports created", "", "{:.0f}"),
     ("transports_done", "transports done", "", "{:.0f}"),
     ("distance_m", "distance driven, all AGVs", "m", "{:.0f}"),

@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from agvsumo.batch import ID_COLUMNS, MEASURE_COLUMNS, TAIL_COLUMNS
+from agvsumo.batch import DETAIL_COLUMNS, ID_COLUMNS, MEASURE_COLUMNS, TAIL_COLUMNS
 from agvsumo.errors import AgvsumoError
 
 DEFAULT_MEASURES = [
@@ -23,7 +23,7 @@ DEFAULT_MEASURES = [
 
 
 def config_columns(frame: pd.DataFrame) -> list[str]:
-    skip = {"key", "seed", *MEASURE_COLUMNS, *TAIL_COLUMNS}
+    skip = {"key", "seed", *MEASURE_COLUMNS, *TAIL_COLUMNS, *DETAIL_COLUMNS}
     order = [c for c in ID_COLUMNS if c in frame] + [c for c in frame if c not in ID_COLUMNS]
     return [c for c in order if c not in skip and c in frame]
 
@@ -37,13 +37,14 @@ def ci95(values: pd.Series) -> float:
 
 
 def summarize(frame: pd.DataFrame, measures: list[str] | None = None) -> pd.DataFrame:
-    """One row per configuration: ``runs``, ``failed``, and per measure ``M``, ``M_ci95``."""
+    """One row per configuration: ``runs``, ``failed``, ``deadlocked`` and per measure
+    ``M`` and ``M_ci95``, over the runs that ended cleanly."""
     measures = measures or [m for m in DEFAULT_MEASURES if m in frame]
     missing = [m for m in measures if m not in frame]
     if missing:
         raise AgvsumoError(f"no measure {missing[0]!r} in the results")
     keys = config_columns(frame)
-    ok = frame[frame.status != "failed"]
+    ok = frame[frame.status == "ok"]  # a run cut short by a deadlock is counted, not averaged
     rows = []
     for config, group in frame.groupby(keys, dropna=False, sort=True):
         config = config if isinstance(config, tuple) else (config,)
@@ -51,6 +52,7 @@ def summarize(frame: pd.DataFrame, measures: list[str] | None = None) -> pd.Data
         row = dict(zip(keys, config, strict=True))
         row["runs"] = len(group)
         row["failed"] = int((group.status == "failed").sum())
+        row["deadlocked"] = int((group.status == "deadlock").sum())
         for m in measures:
             row[m] = float(good[m].mean()) if len(good) else math.nan
             row[f"{m}_ci95"] = ci95(good[m])
@@ -62,7 +64,7 @@ def against_baseline(summary: pd.DataFrame, baseline: dict[str, str],
                      measures: list[str]) -> pd.DataFrame:  # fmt: skip
     """Add ``M_vs_base_pct``: each configuration's mean against the baseline configuration
     that matches it in every other column (e.g. ``controller=cnet``, or ``paramPrior=5``)."""
-    keys = [c for c in config_columns(summary) if c not in ("runs", "failed")
+    keys = [c for c in config_columns(summary) if c not in ("runs", "failed", "deadlocked")
             and not any(c.startswith(m) for m in measures)]  # fmt: skip
     for name in baseline:
         if name not in keys:

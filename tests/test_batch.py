@@ -183,3 +183,63 @@ def test_summarize_command(tmp_path):
         text=True,
     )
     assert bad.returncode == 1 and "colour" in bad.stderr and bad.stderr.count("\n") == 1
+
+
+def test_runs_on_a_local_dask_cluster(tmp_path):
+    distributed = pytest.importorskip("distributed")
+    spec = read_spec(write_spec(tmp_path, 'controllers = ["cnet", "field"]\nseeds = 2\n'
+                                          'duration = 60\n'))  # fmt: skip
+    local = run_batch(spec, out=tmp_path / "local.csv", progress=False)
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+    ) as cluster:
+        remote = run_batch(spec, out=tmp_path / "dask.csv", progress=False,
+                           cluster=cluster.scheduler_address)  # fmt: skip
+    assert len(read_results(remote)) == 4
+    pd.testing.assert_frame_equal(table_of(local), table_of(remote))
+
+
+def test_no_scheduler_is_one_line(tmp_path):
+    pytest.importorskip("distributed")
+    spec = write_spec(tmp_path, 'controllers = ["cnet"]\nseeds = 1\nduration = 30\n')
+    proc = subprocess.run([sys.executable, "-m", "agvsumo", "batch", str(spec), "-q",
+                           "--cluster", "tcp://127.0.0.1:9"], capture_output=True, text=True,
+                          timeout=120)  # fmt: skip
+    assert proc.returncode == 1 and "no Dask scheduler at tcp://127.0.0.1:9" in proc.stderr
+    assert proc.stderr.strip().count("\n") == 0, proc.stderr
+
+
+def test_plot_command_draws_the_figures(tmp_path):
+    spec = read_spec(
+        write_spec(
+            tmp_path,
+            """
+controllers = ["cnet", "field"]
+seeds = 2
+duration = 300
+[grid]
+agvs = [5, 10]
+creation_rate = [0.0005, 0.001]
+""",
+        )
+    )
+    out = run_batch(spec, progress=False)
+    proc = subprocess.run([sys.executable, "-m", "agvsumo", "plot", str(out), "-o",
+                           str(tmp_path / "png")], capture_output=True, text=True)  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    names = {p.name for p in (tmp_path / "png").glob("*.png")}
+    assert {
+        "wait_s-vs-agvs.png",
+        "wait_s-vs-creation_rate.png",
+        "wait_s-vs-agv-transport-ratio.png",
+    } <= names
+    for p in (tmp_path / "png").glob("*.png"):
+        assert p.read_bytes()[:4] == b"\x89PNG" and p.stat().st_size > 10_000
+    # one configuration per controller: the figure 6.3 comparison and the per-run tables
+    one = run_batch(read_spec(write_spec(tmp_path, 'controllers = ["cnet", "field"]\n'
+                                         'seeds = 2\nduration = 300\n', "one.toml")),
+                    progress=False)  # fmt: skip
+    from agvsumo.plots import plot_all
+
+    written = {p.name for p in plot_all(read_results(one), tmp_path / "png2")}
+    assert {"field-vs-cnet.png", "wait-by-pick.png", "waiting-over-time.png"} <= written

@@ -1,0 +1,196 @@
+"""Figures from batch results (matplotlib, PNG), after the report's chapter 6.
+
+Each function takes the complete rows of a results file (:func:`agvsumo.batch.read_results`)
+and writes one PNG; :func:`plot_all` writes every figure the results can support.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")  # files only, never a window
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+from agvsumo.summary import ci95, config_columns
+
+LABELS = {
+    "wait_s": "average transport wait (s)",
+    "waiting": "average transports waiting",
+    "distance_ratio": "average distance ratio",
+    "considered": "average transports considered",
+    "idle_pct": "AGV time idle (%)",
+    "distance_per_transport_m": "distance per transport (m)",
+    "throughput_per_hour": "throughput (per hour)",
+    "messages_per_100_steps": "messages (per 100 steps)",
+}
+
+
+def _ok(frame: pd.DataFrame) -> pd.DataFrame:
+    """Runs that ended cleanly (failed and deadlocked runs are left out of the figures)."""
+    return frame[frame.status == "ok"]
+
+
+def _save(fig, path: Path) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def measure_vs_parameter(
+    frame: pd.DataFrame,
+    parameter: str,
+    measure: str,
+    path: Path,
+    x: pd.Series | None = None,
+    xlabel: str | None = None,
+) -> Path:
+    """A measure against a parameter, mean with a 95% band per controller."""
+    data = _ok(frame).copy()
+    data["_x"] = x.loc[data.index] if x is not None else data[parameter]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for controller, group in data.groupby("controller"):
+        stats = group.groupby("_x")[measure].agg(["mean", ci95]).sort_index()
+        xs = stats.index.to_numpy(dtype=float)
+        ax.plot(xs, stats["mean"], marker="o", label=controller)
+        ax.fill_between(xs, stats["mean"] - stats["ci95"], stats["mean"] + stats["ci95"],
+                        alpha=0.2)  # fmt: skip
+    ax.set_xlabel(xlabel or parameter)
+    ax.set_ylabel(LABELS.get(measure, measure))
+    ax.legend()
+    ax.grid(alpha=0.3)
+    return _save(fig, path)
+
+
+def field_vs_cnet(frame: pd.DataFrame, path: Path, measures: list[str] | None = None) -> Path:
+    """CNET against the field method on every measure, in percent (figure 6.3)."""
+    measures = measures or [m for m in LABELS if m in frame]
+    means = _ok(frame).groupby("controller")[measures].mean()
+    diff = [100 * (means.loc["cnet", m] - means.loc["field", m]) / means.loc["field", m]
+            for m in measures]  # fmt: skip
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.barh([LABELS[m] for m in measures], diff,
+            color=["#c62828" if d > 0 else "#1565c0" for d in diff])  # fmt: skip
+    ax.axvline(0, color="black", lw=0.8)
+    ax.set_xlabel("CNET against the field method (%)")
+    ax.invert_yaxis()
+    ax.grid(axis="x", alpha=0.3)
+    return _save(fig, path)
+
+
+def _json_table(frame: pd.DataFrame, column: str) -> pd.DataFrame:
+    rows = []
+    for _, row in _ok(frame).iterrows():
+        for k, v in json.loads(row[column]).items():
+            rows.append({"controller": row["controller"], "key": row["key"], "x": k, "y": v})
+    return pd.DataFrame(rows)
+
+
+def wait_by_pick(frame: pd.DataFrame, path: Path) -> Path:
+    """Mean wait per pick location, per controller (figure 6.4)."""
+    table = _json_table(frame, "wait_by_pick")
+    table["n"] = table.x.str.extract(r"(\d+)$", expand=False).astype(float)
+    fig, ax = plt.subplots(figsize=(10, 4))
+    for controller, group in table.groupby("controller"):
+        means = group.groupby("n").y.mean()
+        ax.plot(means.index, means.to_numpy(), marker=".", label=controller)
+    ax.set_xlabel("pick location (p1..p6: the remote ones)")
+    ax.set_ylabel("average wait (s)")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    return _save(fig, path)
+
+
+def waiting_over_time(frame: pd.DataFrame, path: Path) -> Path:
+    """Transports waiting over time, averaged over the runs (figure 6.5)."""
+    table = _json_table(frame, "waiting_over_time")
+    table["t"] = table.x.astype(float)
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for controller, group in table.groupby("controller"):
+        means = group.groupby("t").y.mean()
+        ax.plot(means.index / 60, means.to_numpy(), label=controller)
+    ax.set_xlabel("time (min)")
+    ax.set_ylabel("transports waiting")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    return _save(fig, path)
+
+
+def wait_by_priority(frame: pd.DataFrame, path: Path, parameter: str = "paramPrior") -> Path:
+    """Normalised wait by initial priority for each value of ``parameter`` (figure 6.10)."""
+    data = _ok(frame)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for value, group in data.groupby(parameter):
+        table = _json_table(group, "wait_by_priority")
+        table["p"] = table.x.astype(int)
+        means = table.groupby("p").y.mean()
+        ax.plot(means.index, (means / means.max()).to_numpy(), marker="o",
+                label=f"{parameter} = {value:g}")  # fmt: skip
+    ax.set_xlabel("initial priority")
+    ax.set_ylabel("normalised average wait")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    return _save(fig, path)
+
+
+def percent_vs_default(frame: pd.DataFrame, parameter: str, default: float,
+                       measures: list[str], path: Path) -> Path:  # fmt: skip
+    """Measures in percent difference from the parameter's default (figures 6.11-6.17)."""
+    data = _ok(frame)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    base = data[np.isclose(data[parameter].astype(float), default)]
+    for m in measures:
+        means = data.groupby(parameter)[m].mean()
+        ax.plot(means.index.astype(float), 100 * (means / base[m].mean() - 1), marker="o",
+                label=LABELS.get(m, m))  # fmt: skip
+    ax.axhline(0, color="black", lw=0.8)
+    ax.set_xlabel(parameter)
+    ax.set_ylabel(f"% against {parameter} = {default:g}")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    return _save(fig, path)
+
+
+def plot_all(frame: pd.DataFrame, out: Path) -> list[Path]:
+    """Every figure these results support: per varying parameter, per controller pair."""
+    written = []
+    controllers = set(frame.controller)
+    keys = [c for c in config_columns(frame) if c != "controller"]
+    one_config = all(len(g.groupby(keys, dropna=False)) == 1
+                     for _, g in frame.groupby("controller"))  # fmt: skip
+    if {"field", "cnet"} <= controllers and one_config:
+        written += [field_vs_cnet(frame, out / "field-vs-cnet.png"),
+                    wait_by_pick(frame, out / "wait-by-pick.png"),
+                    waiting_over_time(frame, out / "waiting-over-time.png")]  # fmt: skip
+    varying = [c for c in config_columns(frame)
+               if c not in ("scenario", "controller") and frame[c].nunique() > 1]  # fmt: skip
+    for parameter in varying:
+        for measure in ("wait_s", "distance_per_transport_m", "throughput_per_hour"):
+            written.append(
+                measure_vs_parameter(
+                    frame, parameter, measure, out / f"{measure}-vs-{parameter}.png"
+                )
+            )
+    if {"agvs", "creation_rate"} <= set(varying):  # figures 6.6, 6.7, 6.9
+        ratio = frame.agvs.astype(float) / frame.creation_rate.astype(float)
+        for measure in ("wait_s", "distance_per_transport_m"):
+            written.append(
+                measure_vs_parameter(
+                    frame,
+                    "agvs",
+                    measure,
+                    out / f"{measure}-vs-agv-transport-ratio.png",
+                    x=ratio,
+                    xlabel="AGVs / creation rate (AGV-transport ratio, s)",
+                )
+            )
+    if "paramPrior" in varying:
+        written.append(wait_by_priority(frame, out / "wait-by-priority.png"))
+    return written

@@ -1,0 +1,276 @@
+"""Run the report's studies (``specs/report-*.toml``) and write ``docs/results.md``.
+
+``python tools/report_results.py [--workers N] [--cluster tcp://HOST:8786]``
+
+Each spec is run as a batch (finished runs in ``results/`` are reused, so the script can
+be stopped and started again), then summarised and plotted (``docs/results/``), and each
+study's numbers are set beside the report's finding, saying whether it holds here.
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from scipy import stats
+
+from agvsumo.batch import read_results, read_spec, run_batch
+from agvsumo.plots import (
+    field_vs_cnet,
+    measure_vs_parameter,
+    percent_vs_default,
+    wait_by_pick,
+    wait_by_priority,
+    waiting_over_time,
+)
+from agvsumo.summary import summarize
+
+ROOT = Path(__file__).resolve().parent.parent
+SPECS = ROOT / "specs"
+DOCS = ROOT / "docs"
+FIGS = DOCS / "results"
+SHOWN = ["wait_s", "waiting", "distance_ratio", "considered", "idle_pct",
+         "distance_per_transport_m", "throughput_per_hour", "messages_per_100_steps"]  # fmt: skip
+
+
+def md_table(summary: pd.DataFrame, keys: list[str], measures: list[str]) -> str:
+    head = "| " + " | ".join(keys + measures) + " |"
+    rule = "|" + "---|" * (len(keys) + len(measures))
+    lines = [head, rule]
+    for _, row in summary.iterrows():
+        cells = [f"{row[k]:g}" if isinstance(row[k], float) else str(row[k]) for k in keys]
+        cells += [f"{row[m]:.3g} ± {row[m + '_ci95']:.2g}" for m in measures]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def verdict(ok: bool) -> str:
+    return "**holds here**" if ok else "**does not hold here**"
+
+
+def pct(a: float, b: float) -> float:
+    return 100.0 * (a - b) / b
+
+
+def study_6_2_3(frame: pd.DataFrame, name: str) -> str:
+    s = summarize(frame, SHOWN).set_index("controller")
+    figs = [field_vs_cnet(frame, FIGS / f"{name}-field-vs-cnet.png"),
+            wait_by_pick(frame, FIGS / f"{name}-wait-by-pick.png"),
+            waiting_over_time(frame, FIGS / f"{name}-waiting-over-time.png")]  # fmt: skip
+    lines = [md_table(s.reset_index(), ["controller"], SHOWN), ""]
+    for m, label, report in [("wait_s", "wait", 138), ("waiting", "transports waiting", 79),
+                             ("distance_per_transport_m", "distance per transport", 34),
+                             ("throughput_per_hour", "throughput", -27)]:  # fmt: skip
+        d = pct(s.loc["cnet", m], s.loc["field", m])
+        holds = np.sign(d) == np.sign(report) and abs(d) >= 10
+        lines.append(f"* CNET's {label} {d:+.0f}% against the field method (report "
+                     f"{report:+d}%): {verdict(holds)}.")  # fmt: skip
+    dr = s.loc["field", "distance_ratio"]
+    lines.append(f"* Field distance ratio {dr:.2f} (report 1.15), transports considered "
+                 f"{s.loc['field', 'considered']:.2f} (report 1.9), messages per 100 steps "
+                 f"{s.loc['field', 'messages_per_100_steps']:.0f} (report 1,036).")  # fmt: skip
+    offered = frame.groupby("controller").transports_created.mean() * 3600 / frame.duration.iloc[0]
+    lines.append(
+        f"* Transports created per hour {offered.mean():.1f}, done per hour: field "
+        f"{s.loc['field', 'throughput_per_hour']:.1f}, CNET "
+        f"{s.loc['cnet', 'throughput_per_hour']:.1f}: where both deliver what is "
+        "created, the demand, not the method, sets the throughput "
+        "(docs/field-vs-cnet.md)."
+    )
+    remote = _remote_wait(frame)
+    if remote:
+        lines.append(remote)
+    lines += [""] + [f"![{p.stem}](results/{p.name})" for p in figs]
+    return "\n".join(lines)
+
+
+def _remote_wait(frame: pd.DataFrame) -> str:
+    """Report 6.2.3/figure 6.4: the field method makes p1..p6 wait longer than CNET."""
+    import json
+
+    def mean_remote(controller: str) -> tuple[float, float]:
+        rows = frame[(frame.controller == controller) & (frame.status == "ok")]
+        remote, other = [], []
+        for cell in rows.wait_by_pick:
+            for pick, wait in json.loads(cell).items():
+                (remote if pick in {f"p{i}" for i in range(1, 7)} else other).append(wait)
+        return float(np.mean(remote)) if remote else np.nan, float(np.mean(other))
+
+    f_r, f_o = mean_remote("field")
+    c_r, c_o = mean_remote("cnet")
+    holds = f_r / f_o > c_r / c_o
+    return (
+        f"* Remote picks p1..p6 wait {f_r:.0f} s with the field method ({f_r / f_o:.1f}x its "
+        f"other picks) and {c_r:.0f} s with CNET ({c_r / c_o:.1f}x); the report found the "
+        f"field method's wait less evenly spread (starvation, figure 6.4): {verdict(holds)}."
+    )
+
+
+def study_6_2_4(frame: pd.DataFrame) -> str:
+    frame = frame.copy()
+    frame["ratio"] = frame.agvs / frame.creation_rate
+    s = summarize(frame.drop(columns=["ratio"]), ["wait_s", "distance_per_transport_m"])
+    figs = [measure_vs_parameter(frame, "agvs", m, FIGS / f"6.2.4-{m}-vs-ratio.png",
+                                 x=frame.ratio, xlabel="AGVs / creation rate (s)")
+            for m in ("wait_s", "distance_per_transport_m")]  # fmt: skip
+    piv = s.pivot_table(index=["agvs", "creation_rate"], columns="controller",
+                        values=["wait_s", "distance_per_transport_m"])  # fmt: skip
+    piv = piv.reset_index()
+    ratio = piv.agvs / piv.creation_rate
+    wait_gap = pct(piv[("wait_s", "cnet")], piv[("wait_s", "field")])
+    dist_gap = pct(piv[("distance_per_transport_m", "cnet")],
+                   piv[("distance_per_transport_m", "field")])  # fmt: skip
+    rho = stats.spearmanr(ratio, wait_gap).statistic
+    order = np.argsort(ratio.to_numpy())
+    lo, hi = order[0], order[-1]
+    lines = [md_table(s, ["controller", "agvs", "creation_rate"],
+                      ["wait_s", "distance_per_transport_m"]), ""]  # fmt: skip
+    lines.append(f"* CNET's extra wait shrinks as the AGV-transport ratio grows (Spearman "
+                 f"rho {rho:+.2f} between ratio and CNET's extra wait, from "
+                 f"{wait_gap.iloc[lo]:+.0f}% at the lowest ratio to {wait_gap.iloc[hi]:+.0f}% at "
+                 f"the highest; report figure 6.6): {verdict(rho < 0)}.")  # fmt: skip
+    lines.append(f"* Distance per transport: CNET {dist_gap.iloc[lo]:+.0f}% at the lowest ratio, "
+                 f"{dist_gap.iloc[hi]:+.0f}% at the highest (report figure 6.7: field lower at "
+                 f"low ratios, higher at high ones): "
+                 f"{verdict(dist_gap.iloc[lo] > 0 > dist_gap.iloc[hi])}.")  # fmt: skip
+    lines += [""] + [f"![{p.stem}](results/{p.name})" for p in figs]
+    return "\n".join(lines)
+
+
+def study_6_3(frame: pd.DataFrame, parameter: str, default: float) -> str:
+    s = summarize(
+        frame,
+        [
+            "wait_s",
+            "distance_per_transport_m",
+            "messages_per_100_steps",
+            "deliveries_per_100_steps",
+        ],
+    )
+    s = s.sort_values(parameter)
+    figs = [percent_vs_default(frame, parameter, default,
+                               ["wait_s", "distance_per_transport_m"],
+                               FIGS / f"6.3-{parameter}.png")]  # fmt: skip
+    w = s.set_index(parameter).wait_s
+    d = s.set_index(parameter).distance_per_transport_m
+    msg = s.set_index(parameter).messages_per_100_steps
+    lines = [md_table(s, [parameter], ["wait_s", "distance_per_transport_m",
+                                       "messages_per_100_steps"]), ""]  # fmt: skip
+    lo, hi = w.index.min(), w.index.max()
+    if parameter == "paramPrior":
+        figs.append(wait_by_priority(frame, FIGS / "6.3-paramPrior-wait-by-priority.png"))
+        slopes = _priority_slopes(frame)
+        steeper = slopes[lo] - slopes[default] > 0.1 and slopes[hi] <= slopes[default] + 0.05
+        lines.append(
+            "* Mean wait of priority 10 over that of priority 1, by paramPrior: "
+            + ", ".join(f"{v:g}: {slopes[v]:.2f}" for v in sorted(slopes))
+            + " (report 6.10: flat at 0, steeper as paramPrior grows; here "
+            "'steeper' means a lower ratio, within 0.05 above the default): "
+            f"{verdict(steeper)}."
+        )
+        lines.append(f"* Distance per transport {pct(d[hi], d[default]):+.0f}% at paramPrior "
+                     f"{hi:g} against {default:g} (report 6.11: grows with paramPrior): "
+                     f"{verdict(d[hi] > d[default])}.")  # fmt: skip
+    elif parameter in ("paramCluster", "paramAGV"):
+        better = w[default] < w[lo]
+        worse_high = w[hi] > w.min()
+        lines.append(f"* Wait {pct(w[lo], w[default]):+.0f}% at {parameter} {lo:g} and "
+                     f"{pct(w[hi], w[default]):+.0f}% at {hi:g}, against {default:g} (report: "
+                     f"better than none, worse when too high): "
+                     f"{verdict(better and worse_high)}.")  # fmt: skip
+    elif parameter == "agvRange":
+        lines.append(f"* Wait {pct(w[lo], w[default]):+.0f}% at range {lo:g} m and "
+                     f"{pct(w[hi], w[default]):+.0f}% at {hi:g} m, against {default:g} m "
+                     f"(report 6.15: lower than with none, higher when too large): "
+                     f"{verdict(w[default] < w[lo] and w[hi] > w[default])}.")  # fmt: skip
+        got = s.set_index(parameter).deliveries_per_100_steps
+        lines.append(
+            f"* Messages received {pct(got[hi], got[default]):+.0f}% at {hi:g} m and "
+            f"transmitted {pct(msg[hi], msg[default]):+.0f}% (report 6.16: messages grow "
+            f"dramatically with the range; a broadcast is one transmission here, so "
+            f"the growth shows in the messages received): "
+            f"{verdict(got[hi] > 1.2 * got[default])}."
+        )
+    elif parameter == "lookAhead":
+        lines.append(f"* Wait {pct(w[hi], w[default]):+.0f}% at look-ahead {hi:g} m against "
+                     f"{default:g} m (report 6.17: longer waits with a longer look-ahead): "
+                     f"{verdict(w[hi] > w[default])}.")  # fmt: skip
+    lines += [""] + [f"![{p.stem}](results/{p.name})" for p in figs]
+    return "\n".join(lines)
+
+
+def _priority_slopes(frame: pd.DataFrame) -> dict[float, float]:
+    import json
+
+    out = {}
+    for value, group in frame[frame.status == "ok"].groupby("paramPrior"):
+        waits: dict[int, list[float]] = {}
+        for cell in group.wait_by_priority:
+            for p, w in json.loads(cell).items():
+                waits.setdefault(int(p), []).append(w)
+        means = {p: np.mean(v) for p, v in waits.items()}
+        top = max(means.values())
+        out[float(value)] = means.get(10, np.nan) / top / (means.get(1, np.nan) / top)
+    return out
+
+
+STUDIES = [
+    ("report-6.2.3", "6.2.3: field method against CNET, default parameters and demand",
+     lambda f: study_6_2_3(f, "6.2.3")),
+    ("report-6.2.3-high-demand", "6.2.3 at twice the default demand",
+     lambda f: study_6_2_3(f, "6.2.3-high")),
+    ("report-6.2.4", "6.2.4: varying numbers of AGVs and transports", study_6_2_4),
+    ("report-6.3-paramPrior", "6.3: paramPrior", lambda f: study_6_3(f, "paramPrior", 5.0)),
+    ("report-6.3-paramCluster", "6.3: paramCluster",
+     lambda f: study_6_3(f, "paramCluster", 1.0)),
+    ("report-6.3-paramAGV", "6.3: paramAGV", lambda f: study_6_3(f, "paramAGV", 1.0)),
+    ("report-6.3-agvRange", "6.3: AGV field range", lambda f: study_6_3(f, "agvRange", 25.0)),
+    ("report-6.3-lookAhead", "6.3: look-ahead", lambda f: study_6_3(f, "lookAhead", 10.0)),
+]  # fmt: skip
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--workers", type=int, default=None)
+    parser.add_argument("--cluster", default=None)
+    args = parser.parse_args(argv)
+    FIGS.mkdir(parents=True, exist_ok=True)
+    parts, runs, sim = [], 0, 0.0
+    t0 = time.perf_counter()
+    for stem, title, write in STUDIES:
+        spec = read_spec(SPECS / f"{stem}.toml")
+        results = run_batch(spec, workers=args.workers, cluster=args.cluster)
+        frame = read_results(results)
+        frame = frame[frame.key.isin({r.key for r in spec.runs})]
+        runs += len(frame)
+        sim += frame.simulated_s.sum()
+        seeds = len({r.seed for r in spec.runs})
+        parts.append(f"## {title}\n\n`specs/{stem}.toml`: {len(frame)} runs "
+                     f"({seeds} seeds x {spec.runs[0].duration:.0f} s), "
+                     f"{int((frame.status == 'failed').sum())} failed, "
+                     f"{int((frame.status == 'deadlock').sum())} ended in a deadlock.\n\n"
+                     + write(frame))  # fmt: skip
+    wall = time.perf_counter() - t0
+    head = (
+        "# Results: the report's chapter 6 reproduced\n\n"
+        "Written by `python tools/report_results.py` from the specs in `specs/` (results in "
+        f"`results/`, figures in `docs/results/`). This run: {runs} runs, "
+        f"{sim / 3600:.0f} simulated hours, {wall / 60:.1f} min of wall time for the runs "
+        f"not yet in `results/` on {platform.machine()} with the default workers. Values are "
+        "means ± the half-width of their 95% confidence interval over the seeds, over the "
+        "runs that ended cleanly (a run that ended in a deadlock is counted, not averaged). The "
+        "6.3 studies run at twice the default demand, where the report's comparison with "
+        "CNET holds here (see 6.2.3 and `docs/field-vs-cnet.md`).\n"
+    )
+    (DOCS / "results.md").write_text(head + "\n" + "\n\n".join(parts) + "\n")
+    print(f"wrote {DOCS / 'results.md'} ({runs} runs, {wall:.0f} s)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

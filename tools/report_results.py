@@ -265,7 +265,8 @@ def main(argv: list[str] | None = None) -> int:
         "means ± the half-width of their 95% confidence interval over the seeds, over the "
         "runs that ended cleanly (a run that ended in a deadlock is counted, not averaged). The "
         "6.3 studies run at twice the default demand, where the report's comparison with "
-        "CNET holds here (see 6.2.3 and `docs/field-vs-cnet.md`).\n"
+        "CNET holds here (see 6.2.3 and `docs/field-vs-cnet.md`). With 3 seeds, differences "
+        "of a few percent lie inside the intervals: read the verdicts on them as weak.\n"
     )
     (DOCS / "results.md").write_text(head + "\n" + "\n\n".join(parts) + "\n")
     print(f"wrote {DOCS / 'results.md'} ({runs} runs, {wall:.0f} s)")

@@ -36,9 +36,9 @@ other than the one it waits for is sent there (a ``detour``); failing that, a me
 only drives to a park station gives that trip up; failing that, the first member with a
 next station held by an idle AGV is sent there (the idle AGV then makes way); its plan is
 dropped
-and its controller plans again from there. If no AGV of the cycle can move, or an AGV that
-wants to move has not moved for ``stall_timeout`` seconds, the run ends with status
-``deadlock``. SUMO never teleports an AGV (``--time-to-teleport -1``).
+and its controller plans again from there. If no AGV of the cycle can move, or AGVs want to
+move and none of them has moved for ``stall_timeout`` seconds (a slow queue that still moves
+is no deadlock), the run ends with status ``deadlock``. SUMO never teleports an AGV (``--time-to-teleport -1``).
 """
 
 from __future__ import annotations
@@ -88,7 +88,7 @@ class FleetSettings:
     dwell: float = 10.0  # s to pick up or drop (report 5.1: as long as driving 10 m)
     reserve_ahead: int = 2  # stations authorised ahead of a moving AGV
     park_after: float = 10.0  # s idle before an AGV drives to a park station
-    stall_timeout: float = 300.0  # s an AGV may want to move without moving
+    stall_timeout: float = 300.0  # s with AGVs wanting to move and none moving: a deadlock
     clearance: float = 1.5  # m: AGV length + min gap, the body's reach behind its front
 
 

@@ -46,7 +46,9 @@ RUN_PARAMS: dict[str, Param] = {
     "dwell": Param(10.0, "seconds to pick up or drop a packet", 0.0),
     "reserve_ahead": Param(2, "stations the fleet authorises ahead of a moving AGV", 1),
     "park_after": Param(10.0, "idle seconds before an AGV drives to a park station", 0.0),
-    "stall_timeout": Param(300.0, "seconds an AGV may wait without moving: a deadlock", 1.0),
+    "stall_timeout": Param(
+        300.0, "seconds with AGVs wanting to move and none moving: a deadlock", 1.0
+    ),
     "msg_loss": Param(0.0, "probability that a message is lost", 0.0),
     "msg_delay": Param(0, "steps by which every message is delayed", 0),
 }

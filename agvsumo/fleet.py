@@ -38,7 +38,8 @@ next station held by an idle AGV is sent there (the idle AGV then makes way); it
 dropped
 and its controller plans again from there. If no AGV of the cycle can move, or AGVs want to
 move and none of them has moved for ``stall_timeout`` seconds (a slow queue that still moves
-is no deadlock), the run ends with status ``deadlock``. SUMO never teleports an AGV (``--time-to-teleport -1``).
+is no deadlock), the run ends with status ``deadlock``. SUMO never teleports an AGV
+(``--time-to-teleport -1``).
 """
 
 from __future__ import annotations

@@ -313,7 +313,7 @@ def run_batch(spec: Spec, out: Path | None = None, workers: int | None = None,
     """
     results = out or spec.results
     cols = columns(spec)
-    done = finished_keys(results) if results.exists() else set()
+    done = finished_keys(results)
     todo = [r for r in spec.runs if r.key not in done]
     appender = _Appender(results, cols)
     workers = workers or os.cpu_count() or 1

@@ -91,10 +91,10 @@ def measures(
 ) -> dict[str, float]:
     """The report's measures (6.2.3) of one run; see the module docstring."""
     ev = events
-    created = ev[ev.kind == "created"].set_index("transport")
-    pickups = ev[ev.kind == "pickup"]
+    created = ev[ev.kind == "created"]
+    pickups = _pickups(ev)
     dropped = ev[ev.kind == "dropped"]
-    waits = pickups.time.to_numpy() - created.loc[pickups.transport, "time"].to_numpy()
+    waits = pickups.wait_s.to_numpy()
     agv_time = info.duration * info.agvs
     odo = ev[ev.kind == "odometer"].value.sum()
     n_done = len(dropped)
@@ -177,14 +177,22 @@ def _considered(ev: pd.DataFrame) -> list[int]:
     return out
 
 
-def wait_by_pick(events: pd.DataFrame) -> pd.DataFrame:
-    """Mean wait (s) and count of picked transports per pick location (figure 6.4)."""
+def _pickups(events: pd.DataFrame) -> pd.DataFrame:
+    """The pick-up events with each transport's wait, pick location and initial priority."""
     created = events[events.kind == "created"].set_index("transport")
     pick = events[events.kind == "pickup"].copy()
-    pick["wait_s"] = pick.time.to_numpy() - created.loc[pick.transport, "time"].to_numpy()
-    pick["pick"] = created.loc[pick.transport, "station"].to_numpy()
+    origin = created.loc[pick.transport]
+    pick["wait_s"] = pick.time.to_numpy() - origin.time.to_numpy()
+    pick["pick"] = origin.station.to_numpy()
+    pick["priority"] = origin.value.to_numpy()
+    return pick
+
+
+def wait_by_pick(events: pd.DataFrame) -> pd.DataFrame:
+    """Mean wait (s) and count of picked transports per pick location (figure 6.4)."""
     return (
-        pick.groupby("pick")
+        _pickups(events)
+        .groupby("pick")
         .wait_s.agg(["mean", "count"])
         .rename(columns={"mean": "wait_s", "count": "transports"})
         .reset_index()
@@ -193,10 +201,8 @@ def wait_by_pick(events: pd.DataFrame) -> pd.DataFrame:
 
 def wait_by_priority(events: pd.DataFrame) -> pd.DataFrame:
     """Mean wait per initial priority, and normalised by the largest mean (figure 6.10)."""
-    created = events[events.kind == "created"].set_index("transport")
-    pick = events[events.kind == "pickup"].copy()
-    pick["wait_s"] = pick.time.to_numpy() - created.loc[pick.transport, "time"].to_numpy()
-    pick["priority"] = created.loc[pick.transport, "value"].astype(int).to_numpy()
+    pick = _pickups(events)
+    pick["priority"] = pick.priority.astype(int)
     table = pick.groupby("priority").wait_s.mean().rename("wait_s").reset_index()
     top = table.wait_s.max()
     table["normalised_wait"] = table.wait_s / top if top > 0 else math.nan

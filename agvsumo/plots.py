@@ -85,7 +85,8 @@ def field_vs_cnet(frame: pd.DataFrame, path: Path, measures: list[str] | None = 
     return _save(fig, path)
 
 
-def _json_table(frame: pd.DataFrame, column: str) -> pd.DataFrame:
+def json_table(frame: pd.DataFrame, column: str) -> pd.DataFrame:
+    """A per-run JSON table column in long form: controller, key, x, y (clean runs)."""
     rows = []
     for _, row in _ok(frame).iterrows():
         for k, v in json.loads(row[column]).items():
@@ -95,7 +96,7 @@ def _json_table(frame: pd.DataFrame, column: str) -> pd.DataFrame:
 
 def wait_by_pick(frame: pd.DataFrame, path: Path) -> Path:
     """Mean wait per pick location, per controller (figure 6.4)."""
-    table = _json_table(frame, "wait_by_pick")
+    table = json_table(frame, "wait_by_pick")
     table["n"] = table.x.str.extract(r"(\d+)$", expand=False).astype(float)
     fig, ax = plt.subplots(figsize=(10, 4))
     for controller, group in table.groupby("controller"):
@@ -110,7 +111,7 @@ def wait_by_pick(frame: pd.DataFrame, path: Path) -> Path:
 
 def waiting_over_time(frame: pd.DataFrame, path: Path) -> Path:
     """Transports waiting over time, averaged over the runs (figure 6.5)."""
-    table = _json_table(frame, "waiting_over_time")
+    table = json_table(frame, "waiting_over_time")
     table["t"] = table.x.astype(float)
     fig, ax = plt.subplots(figsize=(7, 4))
     for controller, group in table.groupby("controller"):
@@ -128,7 +129,7 @@ def wait_by_priority(frame: pd.DataFrame, path: Path, parameter: str = "paramPri
     data = _ok(frame)
     fig, ax = plt.subplots(figsize=(6, 4))
     for value, group in data.groupby(parameter):
-        table = _json_table(group, "wait_by_priority")
+        table = json_table(group, "wait_by_priority")
         table["p"] = table.x.astype(int)
         means = table.groupby("p").y.mean()
         ax.plot(means.index, (means / means.max()).to_numpy(), marker="o",

@@ -18,9 +18,10 @@ from itertools import product
 from pathlib import Path
 
 import numpy as np
-from scipy import stats
+import pandas as pd
 
 from agvsumo.sim import RunConfig, run
+from agvsumo.summary import ci95
 
 ROOT = Path(__file__).resolve().parent.parent
 WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"
@@ -54,11 +55,7 @@ def one(job: tuple[str, int, float, tuple]) -> tuple[str, int, dict, str]:
 
 def interval(values: np.ndarray) -> tuple[float, float]:
     """Mean and the half-width of its 95% confidence interval."""
-    mean = float(values.mean())
-    if len(values) < 2:
-        return mean, float("nan")
-    half = stats.t.ppf(0.975, len(values) - 1) * values.std(ddof=1) / np.sqrt(len(values))
-    return mean, float(half)
+    return float(values.mean()), ci95(pd.Series(values))
 
 
 def table(results: list, seeds: int, duration: float, wall: float, settings=()) -> str:

@@ -22,6 +22,7 @@ from scipy import stats
 from agvsumo.batch import read_results, read_spec, run_batch
 from agvsumo.plots import (
     field_vs_cnet,
+    json_table,
     measure_vs_parameter,
     percent_vs_default,
     wait_by_pick,
@@ -91,18 +92,11 @@ def study_6_2_3(frame: pd.DataFrame, name: str) -> str:
 
 def _remote_wait(frame: pd.DataFrame) -> str:
     """Report 6.2.3/figure 6.4: the field method makes p1..p6 wait longer than CNET."""
-    import json
-
-    def mean_remote(controller: str) -> tuple[float, float]:
-        rows = frame[(frame.controller == controller) & (frame.status == "ok")]
-        remote, other = [], []
-        for cell in rows.wait_by_pick:
-            for pick, wait in json.loads(cell).items():
-                (remote if pick in {f"p{i}" for i in range(1, 7)} else other).append(wait)
-        return float(np.mean(remote)) if remote else np.nan, float(np.mean(other))
-
-    f_r, f_o = mean_remote("field")
-    c_r, c_o = mean_remote("cnet")
+    table = json_table(frame, "wait_by_pick")
+    table["remote"] = table.x.isin({f"p{i}" for i in range(1, 7)})
+    means = table.groupby(["controller", "remote"]).y.mean()
+    f_r, f_o = means["field", True], means["field", False]
+    c_r, c_o = means["cnet", True], means["cnet", False]
     holds = f_r / f_o > c_r / c_o
     return (
         f"* Remote picks p1..p6 wait {f_r:.0f} s with the field method ({f_r / f_o:.1f}x its "
@@ -205,17 +199,12 @@ def study_6_3(frame: pd.DataFrame, parameter: str, default: float) -> str:
 
 
 def _priority_slopes(frame: pd.DataFrame) -> dict[float, float]:
-    import json
-
+    """Per paramPrior: the mean wait of priority 10 over that of priority 1."""
     out = {}
-    for value, group in frame[frame.status == "ok"].groupby("paramPrior"):
-        waits: dict[int, list[float]] = {}
-        for cell in group.wait_by_priority:
-            for p, w in json.loads(cell).items():
-                waits.setdefault(int(p), []).append(w)
-        means = {p: np.mean(v) for p, v in waits.items()}
-        top = max(means.values())
-        out[float(value)] = means.get(10, np.nan) / top / (means.get(1, np.nan) / top)
+    for value, group in frame.groupby("paramPrior"):
+        table = json_table(group, "wait_by_priority")
+        means = table.groupby(table.x.astype(int)).y.mean()
+        out[float(value)] = means.get(10, np.nan) / means.get(1, np.nan)
     return out
 
 

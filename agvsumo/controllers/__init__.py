@@ -64,10 +64,20 @@ class Controller(Protocol):
 
 def registry() -> dict[str, type]:
     """Controller name -> class."""
+    from agvsumo.controllers.central import CentralController
     from agvsumo.controllers.cnet import CnetController
+    from agvsumo.controllers.dyncnet import DynCnetController
     from agvsumo.controllers.field import FieldController
+    from agvsumo.controllers.greedy import GreedyController
 
-    return {c.NAME: c for c in (CnetController, FieldController)}
+    controllers = (
+        CnetController,
+        FieldController,
+        GreedyController,
+        CentralController,
+        DynCnetController,
+    )
+    return {c.NAME: c for c in controllers}
 
 
 __all__ = ["Channel", "Controller", "Param", "registry"]

@@ -1,0 +1,107 @@
+"""A central dispatcher with global knowledge that re-optimises (issue 6).
+
+Whenever a transport appears, an AGV becomes free or an AGV enters a segment (reaches a
+station), the server re-solves the assignment of every transport not yet picked up to every
+AGV not carrying, as a minimum-cost bipartite matching (scipy's ``linear_sum_assignment``,
+rectangular: min(AGVs, transports) pairs). An AGV may be re-assigned until it picks up.
+
+Cost of AGV *a* serving transport *t* (metres; lower is better)::
+
+    cost = d(a, t) - priorWeight * priority(t) - ageWeight * age(t) - switchBonus * [a works for t]
+
+* ``d(a, t)``: the route distance from the AGV (where it is committed to) to the pick location;
+* ``priorWeight`` (default 10 m per priority level) and ``ageWeight`` (default 0.5 m per
+  second waited): when transports outnumber AGVs, these choose *which* transports are served
+  now; a bonus that is the same for every AGV never changes *which AGV* serves a transport,
+  so with enough AGVs the matching minimises the total route distance;
+* ``switchBonus`` (default 5 m): the current assignment is kept unless another is better by
+  more than that, so two AGVs closing in on two transports do not swap them back and forth.
+
+Left out of the matching: AGVs carrying, AGVs busy at a station, and an AGV standing ready
+on the pick location of its own transport (it picks up in this step). Messages: those of a
+central server (see :mod:`agvsumo.controllers.dispatch`); a re-assignment is one order to
+the AGV that gets the transport and one cancel to the AGV that loses it.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import ClassVar
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from agvsumo.controllers import Param
+from agvsumo.controllers.dispatch import Dispatcher
+from agvsumo.view import TransportView, View
+
+UNREACHABLE = 1e12  # a finite stand-in for "no route", so the solver always has a matching
+
+
+def matching(cost: np.ndarray) -> list[tuple[int, int]]:
+    """The minimum-cost pairs (row, column) of a cost matrix, leaving out unreachable
+    pairs (``inf``).
+
+    >>> matching(np.array([[1.0, 5.0], [2.0, 9.0]]))
+    [(0, 1), (1, 0)]
+    """
+    if cost.size == 0:
+        return []
+    finite = np.where(np.isfinite(cost), cost, UNREACHABLE)
+    rows, cols = linear_sum_assignment(finite)
+    return [(int(r), int(c)) for r, c in zip(rows, cols, strict=True) if math.isfinite(cost[r, c])]
+
+
+class CentralController(Dispatcher):
+    NAME = "central"
+    BINDING = False
+    PARAMS: ClassVar[dict[str, Param]] = {
+        "priorWeight": Param(10.0, "central: metres of route one priority level is worth", 0.0),
+        "ageWeight": Param(0.5, "central: metres of route one second of waiting is worth", 0.0),
+        "switchBonus": Param(5.0, "central: metres a new assignment must gain to replace one", 0.0),
+    }
+
+    def dispatch(self, view: View, new: list[TransportView]) -> None:
+        if not (new or self.freed or self.moved):
+            return
+        agvs = [
+            a
+            for a in view.agvs
+            if a.load is None and a.task is None and not self._picks_now(view, a)
+        ]
+        held = {self.target[a.id] for a in view.agvs if a.id in self.target and a not in agvs}
+        transports = [
+            t for t in view.transports.values() if t.state == "waiting" and t.id not in held
+        ]
+        transports.sort(key=lambda t: (t.created, int(t.id.removeprefix("t"))))
+        pairs = matching(self.costs(view, agvs, transports))
+        matched = {agvs[i].id: transports[j].id for i, j in pairs}
+        for agv in agvs:  # releases first: a transport may move from one AGV to another
+            if agv.id in self.target and matched.get(agv.id) != self.target[agv.id]:
+                self.release(agv.id)
+        for agv_id, tid in matched.items():
+            self.assign(agv_id, tid)
+
+    def costs(self, view: View, agvs, transports: list[TransportView]) -> np.ndarray:
+        """The cost matrix (AGVs x transports) of the module doc."""
+        p = self.params
+        cost = np.empty((len(agvs), len(transports)))
+        bonus = np.array(
+            [
+                p["priorWeight"] * t.priority + p["ageWeight"] * (view.time - t.created)
+                for t in transports
+            ]
+        )
+        for i, agv in enumerate(agvs):
+            row = self.distances.matrix[self.distances.index[agv.committed]]
+            cost[i] = [row[self.distances.index[t.pick]] for t in transports]
+            cost[i] += agv.committed_distance - bonus
+            mine = self.target.get(agv.id)
+            for j, t in enumerate(transports):
+                if t.id == mine:
+                    cost[i, j] -= p["switchBonus"]
+        return cost
+
+    def _picks_now(self, view: View, agv) -> bool:
+        tid = self.target.get(agv.id)
+        return tid is not None and agv.station == view.transports[tid].pick and not agv.plan

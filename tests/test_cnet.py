@@ -1,62 +1,11 @@
 """CNET (report 6.2.1) on a tiny layout with hand-computed bids, without SUMO."""
 
-import math
-from types import MappingProxyType
-
 import pytest
-from helpers import SPUR_AND_CORRIDOR
+from views import DIAG, DIST, LAYOUT, agv, transport, view
 
 from agvsumo.comms import Channel
 from agvsumo.controllers.cnet import CnetController
-from agvsumo.distances import Distances
-from agvsumo.layout import parse_layout
-from agvsumo.view import AgvView, Assign, Drop, PickUp, Reroute, TransportView, View
-
-LAYOUT = parse_layout(SPUR_AND_CORRIDOR)
-DIST = Distances(LAYOUT)
-DIAG = math.hypot(12, 12)
-
-
-def agv(i, station, *, load=None, load_drop=None, committed=None, left=0.0, plan=(), task=None):
-    s = LAYOUT.stations[committed or station]
-    return AgvView(
-        id=f"agv{i}",
-        index=i,
-        station=station,
-        edge=("a", "f"),
-        offset=0.0,
-        x=s.x,
-        y=s.y,
-        state="idle" if station else "moving",
-        load=load,
-        load_drop=load_drop,
-        committed=committed or station,
-        committed_from="a",
-        committed_distance=left,
-        plan=tuple(plan),
-        task=task,
-        parking=False,
-        detoured=False,
-    )
-
-
-def transport(tid, pick, drop="d", prio=5, created=0.0):
-    return TransportView(tid, pick, drop, prio, prio, created, "waiting")
-
-
-def view(agvs, transports, step=5):
-    ready = tuple(a.index for a in agvs if a.station and not a.plan and a.task is None)
-    return View(
-        float(step),
-        step,
-        1.0,
-        tuple(agvs),
-        MappingProxyType({t.id: t for t in transports}),
-        LAYOUT,
-        DIST,
-        frozenset(),
-        ready,
-    )
+from agvsumo.view import Assign, Drop, PickUp, Reroute
 
 
 @pytest.fixture

@@ -6,6 +6,7 @@ import pytest
 from helpers import SPUR_AND_CORRIDOR, make_scenario
 
 from agvsumo import sumo as sumo_module
+from agvsumo.controllers import registry
 from agvsumo.layout import read_layout
 from agvsumo.scenario import load_scenario
 from agvsumo.sim import RunConfig, run
@@ -52,7 +53,7 @@ def check_invariants(steps, layout, n_agvs):
                 assert (v, u) not in edges, f"t={time}: head-on on {u}-{v}"
 
 
-@pytest.mark.parametrize("controller", ["cnet", "field"])
+@pytest.mark.parametrize("controller", sorted(registry()))
 def test_warehouse_keeps_every_invariant(recorded, controller):
     result = run(RunConfig(WAREHOUSE, controller=controller, duration=2400, seed=3))
     assert result.status == "ok"
@@ -66,9 +67,11 @@ def test_warehouse_keeps_every_invariant(recorded, controller):
 
 
 @pytest.mark.parametrize("seed", [0, 1])
-def test_spur_and_corridor_keep_every_invariant(tmp_path, recorded, seed):
+@pytest.mark.parametrize("controller", sorted(registry()))
+def test_spur_and_corridor_keep_every_invariant(tmp_path, recorded, seed, controller):
     cfg = make_scenario(tmp_path, SPUR_AND_CORRIDOR, agvs=3)
-    result = run(RunConfig(cfg, duration=1800, seed=seed, settings=(("creation_rate", "0.003"),)))
+    settings = (("creation_rate", "0.003"),)
+    result = run(RunConfig(cfg, controller=controller, duration=1800, seed=seed, settings=settings))
     check_invariants(recorded, load_scenario(cfg).layout, 3)
     assert result.measures["transports_done"] >= 3
     # the tight layout may lock up; then the run ends cleanly and says where

@@ -16,6 +16,17 @@ A spec is a TOML file::
     [set]                      # fixed settings for every run
     park_after = 10
 
+    replay = true              # optional: every controller faces the same demand (below)
+
+With ``replay = true`` each run replays a demand CSV generated open-loop
+(:func:`agvsumo.transports.generate_demand`) from the scenario, the run's
+``creation_rate``, the duration and the seed, written once into ``RESULTS.demand/``: runs
+that differ only in the controller (or its parameters) face exactly the same transports.
+It is the demand ``python -m agvsumo demand SCENARIO --rate R --duration D --seed S``
+writes. The controller ``taxi`` (or ``taxi-greedyClosest``, ``taxi-routeExtension``) runs
+SUMO's own taxi dispatcher on that demand (:mod:`agvsumo.taxi`); it needs ``replay``, and
+its rows leave the measures that do not apply to it empty.
+
 Every run is one process (a fresh libsumo each time); finished runs are appended to the
 results CSV one row at a time (each row ends with a completion mark, so a row cut off by a
 kill is recognised and run again). Running the same spec again skips the runs already in
@@ -25,6 +36,7 @@ the file; a run that fails becomes a row with its error and the batch goes on.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import itertools
 import json
 import math
@@ -36,12 +48,16 @@ from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
 from agvsumo.controllers import registry
 from agvsumo.errors import AgvsumoError, ScenarioError
+from agvsumo.scenario import load_scenario
 from agvsumo.sim import RUN_PARAMS, RunConfig, run
+from agvsumo.taxi import TaxiConfig, run_taxi
+from agvsumo.transports import generate_demand, write_demand_rows
 
 #: The columns every results row has, in order, before the parameters and the measures.
 ID_COLUMNS = ["key", "scenario", "controller", "seed", "duration", "agvs"]
@@ -58,7 +74,11 @@ MEASURE_COLUMNS = [
     "deadlocks", "detours", "collisions", "shared_station_steps", "head_on_steps",
     "teleports", "simulated_s",
 ]  # fmt: skip
-_SPEC_KEYS = {"scenarios", "controllers", "seeds", "duration", "results", "grid", "set"}
+_SPEC_KEYS = {"scenarios", "controllers", "seeds", "duration", "results", "grid", "set", "replay"}
+#: the taxi peer's names in a spec, and the settings that apply to it
+TAXI_PEERS = {"taxi": "greedy", "taxi-greedyClosest": "greedyClosest",
+              "taxi-routeExtension": "routeExtension"}  # fmt: skip
+TAXI_SETTINGS = {"agvs", "creation_rate", "dwell", "stall_timeout"}
 
 
 @dataclass(frozen=True)
@@ -72,6 +92,8 @@ class Run:
     agvs: int | None
     settings: tuple[tuple[str, str], ...]  # name=value in name order
     base: str = "."  # the spec's folder: where ``scenario`` is found (not part of the key)
+    replay: bool = False  # face the generated demand of (scenario, rate, duration, seed)
+    demand_dir: str = ""  # where that demand is written (not part of the key)
 
     @property
     def key(self) -> str:
@@ -84,6 +106,8 @@ class Run:
             "agvs": self.agvs,
             "settings": list(self.settings),
         }
+        if self.replay:
+            body["replay"] = True
         return json.dumps(body, sort_keys=True, separators=(",", ":"))  # fmt: skip
 
 
@@ -117,8 +141,14 @@ def read_spec(path: str | Path) -> Spec:
     classes = registry()
     controllers = _list(spec, "controllers", str, where)
     for c in controllers:
-        if c not in classes:
-            raise ScenarioError(f"unknown controller {c!r} (known: {', '.join(classes)})", where)
+        if c not in classes and c not in TAXI_PEERS:
+            known = ", ".join([*classes, *TAXI_PEERS])
+            raise ScenarioError(f"unknown controller {c!r} (known: {known})", where)
+    replay = spec.get("replay", False)
+    if not isinstance(replay, bool):
+        raise ScenarioError(f"replay = {replay!r} must be true or false", where)
+    if not replay and any(c in TAXI_PEERS for c in controllers):
+        raise ScenarioError("the taxi peer needs replay = true (it replays the demand)", where)
     seeds_raw = spec.get("seeds", 1)
     if isinstance(seeds_raw, int) and not isinstance(seeds_raw, bool) and seeds_raw > 0:
         seeds = list(range(seeds_raw))
@@ -135,7 +165,10 @@ def read_spec(path: str | Path) -> Spec:
     fixed = spec.get("set", {})
     if not isinstance(grid, dict) or not isinstance(fixed, dict):
         raise ScenarioError("[grid] and [set] must be tables", where)
-    known_by = {c: {"agvs", *RUN_PARAMS, *classes[c].PARAMS} for c in controllers}
+    known_by = {
+        c: TAXI_SETTINGS if c in TAXI_PEERS else {"agvs", *RUN_PARAMS, *classes[c].PARAMS}
+        for c in controllers
+    }
     for name, values in list(grid.items()) + [(k, [v]) for k, v in fixed.items()]:
         if not any(name in known for known in known_by.values()):
             every = sorted(set().union(*known_by.values()))
@@ -155,8 +188,11 @@ def read_spec(path: str | Path) -> Spec:
                                     for k, v in values.items()))  # fmt: skip
             for seed in seeds:
                 runs.append(Run(scenario, controller, seed, float(duration), agvs, settings,
-                                str(base)))  # fmt: skip
+                                str(base), replay))  # fmt: skip
     results = base / spec.get("results", f"{path.stem}.results.csv")
+    if replay:
+        demand_dir = str(results.parent / f"{results.stem}.demand")
+        runs = [dataclasses.replace(r, demand_dir=demand_dir) for r in runs]
     params = sorted({n for n in list(grid) + list(fixed) if n != "agvs"})
     return Spec(path, runs, results, params)
 
@@ -178,7 +214,7 @@ def _check_value(name, value, controllers, known_by, classes, where) -> None:
         return
     for c in controllers:
         if name in known_by[c]:
-            param = RUN_PARAMS.get(name) or classes[c].PARAMS[name]
+            param = RUN_PARAMS.get(name) or classes[c].PARAMS[name]  # taxi: run params only
             try:
                 param.parse(name, str(value))
             except ValueError as exc:
@@ -193,19 +229,24 @@ def one_run(r: Run) -> dict:
     t0 = time.perf_counter()
     row = _row_of(r)
     try:
-        result = run(
-            RunConfig(
-                Path(r.base) / r.scenario,
-                controller=r.controller,
-                agvs=r.agvs,
-                duration=r.duration,
-                seed=r.seed,
-                settings=r.settings,
+        demand = replay_demand(r) if r.replay else None
+        if r.controller in TAXI_PEERS:
+            result = _taxi_run(r, demand)
+        else:
+            result = run(
+                RunConfig(
+                    Path(r.base) / r.scenario,
+                    controller=r.controller,
+                    agvs=r.agvs,
+                    duration=r.duration,
+                    seed=r.seed,
+                    settings=r.settings,
+                    demand=demand,
+                )
             )
-        )
+            row.update(detail_columns(result))
         row.update(result.measures)
         row["agvs"] = int(result.measures["agvs"])
-        row.update(detail_columns(result))
         row.update(status=result.status, error="")
     except AgvsumoError as exc:
         row.update(status="failed", error=str(exc))
@@ -214,6 +255,34 @@ def one_run(r: Run) -> dict:
     row["wall_s"] = time.perf_counter() - t0
     row["complete"] = 1
     return row
+
+
+def _run_settings(r: Run) -> dict:
+    """The run parameters of ``r`` after defaults, the scenario's settings and the spec."""
+    scenario = load_scenario(Path(r.base) / r.scenario)
+    given = {**scenario.settings.get("settings", {}), **dict(r.settings)}
+    return {n: p.parse(n, given[n]) if n in given else p.default for n, p in RUN_PARAMS.items()}
+
+
+def replay_demand(r: Run) -> Path:
+    """The demand CSV ``r`` replays: generated once per (scenario, rate, duration, seed)."""
+    rate = _run_settings(r)["creation_rate"]
+    scenario_path = Path(r.base) / r.scenario
+    name = f"{scenario_path.stem}-rate{rate!r}-{r.duration:g}s-seed{r.seed}.csv"
+    path = Path(r.demand_dir) / name
+    if not path.is_file():
+        path.parent.mkdir(parents=True, exist_ok=True)
+        layout = load_scenario(scenario_path).layout
+        rows = generate_demand(layout, rate, r.duration, np.random.default_rng(r.seed))
+        write_demand_rows(rows, path)
+    return path
+
+
+def _taxi_run(r: Run, demand: Path):
+    params = _run_settings(r)
+    return run_taxi(TaxiConfig(Path(r.base) / r.scenario, demand, r.agvs, r.duration,
+                               TAXI_PEERS[r.controller], r.seed, params["dwell"],
+                               params["stall_timeout"]))  # fmt: skip
 
 
 def detail_columns(result) -> dict[str, str]:

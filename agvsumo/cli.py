@@ -7,6 +7,7 @@ status 2 (bad options) or 1 (bad input files, failed conversion); never a traceb
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -68,6 +69,16 @@ def _duration(text: str) -> float:
         raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds") from None
     if not (value > 0 and value < float("inf")):
         raise argparse.ArgumentTypeError(f"{text!r} must be a positive number of seconds")
+    return value
+
+
+def _rate(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not math.isfinite(value) or value < 0:
+        raise argparse.ArgumentTypeError(f"{text!r} must be a number >= 0")
     return value
 
 
@@ -134,6 +145,55 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     if not written:
         print("nothing to plot: the results vary no parameter and hold one controller")
     return 0
+
+
+def _cmd_demand(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from agvsumo.scenario import load_scenario
+    from agvsumo.transports import generate_demand, write_demand_rows
+
+    scenario = load_scenario(args.scenario)
+    rows = generate_demand(
+        scenario.layout, args.rate, args.duration, np.random.default_rng(args.seed)
+    )
+    write_demand_rows(rows, args.out)
+    print(f"wrote {args.out} ({len(rows)} transports over {args.duration:g} s)")
+    return 0
+
+
+def _cmd_peer_taxi(args: argparse.Namespace) -> int:
+    import json
+
+    from agvsumo.report import format_measures
+    from agvsumo.taxi import TaxiConfig, run_taxi
+
+    config = TaxiConfig(
+        scenario=args.scenario,
+        demand=args.demand,
+        agvs=args.agvs,
+        duration=args.duration,
+        algorithm=args.algorithm,
+        seed=args.seed,
+    )
+    result = run_taxi(config)
+    m = result.measures
+    print(
+        f"{config.scenario} | SUMO taxi ({config.algorithm}) | {int(m['agvs'])} taxis | "
+        f"{m['simulated_s']:.0f} s simulated | seed {config.seed} | status {result.status} | "
+        f"{result.wall_s:.1f} s wall"
+    )
+    for line in format_measures(m):
+        print(line)
+    if args.out is not None:
+        args.out.mkdir(parents=True, exist_ok=True)
+        path = args.out / "summary.json"
+        part = path.with_name("summary.json.part")
+        summary = {"status": result.status, "algorithm": config.algorithm, "measures": m}
+        part.write_text(json.dumps(summary, indent=2, allow_nan=True))
+        part.replace(path)
+        print(f"wrote {path}")
+    return 0 if result.status == "ok" else 3
 
 
 def pd_options():
@@ -244,6 +304,40 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--out", type=Path, required=True, help="folder for the PNG files")
     p.set_defaults(func=_cmd_plot)
 
+    p = sub.add_parser("demand", help="write a replay demand CSV (the same for every controller)")
+    p.add_argument("scenario", type=Path, help="a .sumocfg with its .agvsumo.toml beside it")
+    p.add_argument("-o", "--out", type=Path, required=True, help="the CSV to write")
+    p.add_argument(
+        "--rate",
+        type=_rate,
+        default=0.00035,
+        help="transports per second per pick location (default 0.00035)",
+    )
+    p.add_argument(
+        "--duration", type=_duration, default=3600.0, help="simulated seconds (default 3600)"
+    )
+    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.set_defaults(func=_cmd_demand)
+
+    p = sub.add_parser("peer-taxi", help="SUMO's own taxi dispatcher on the same demand")
+    p.add_argument("scenario", type=Path, help="a .sumocfg with its .agvsumo.toml beside it")
+    p.add_argument(
+        "--demand", type=Path, required=True, help="demand CSV (time,pick,drop,priority)"
+    )
+    p.add_argument(
+        "--algorithm",
+        choices=["greedy", "greedyClosest", "routeExtension"],
+        default="greedy",
+        help="SUMO's dispatch algorithm (default greedy)",
+    )
+    p.add_argument("--agvs", type=_positive_int, default=None, help="fleet size (taxis)")
+    p.add_argument(
+        "--duration", type=_duration, default=3600.0, help="simulated seconds (default 3600)"
+    )
+    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("--out", type=Path, default=None, help="folder for summary.json")
+    p.set_defaults(func=_cmd_peer_taxi)
+
     p = sub.add_parser("show", help="draw a layout into a PNG")
     p.add_argument("layout", type=Path, help="layout XML file")
     p.add_argument("-o", "--out", type=Path, required=True, help="PNG file to write")
@@ -262,3 +356,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("agvsumo: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # the reader went away (``| head``): nothing left to say
+        sys.stderr.close()
+        return 0

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import csv
 import math
+import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -154,6 +155,36 @@ def read_demand(layout: Layout, path: str | Path) -> list[Demand]:
                 raise ScenarioError(f"time {time} is before the previous row's", str(path), line)
             rows.append(Demand(time, pick, drop, prio))
     return rows
+
+
+def generate_demand(
+    layout: Layout, rate: float, duration: float, rng: np.random.Generator, dt: float = 1.0
+) -> list[Demand]:
+    """Open-loop demand for replay: each step every pick location gets a transport with
+    probability ``1 - exp(-rate * dt)``, *whether or not one waits there already* (unlike
+    :class:`RandomDemand`, whose creation depends on what the controller has picked up),
+    so the rows depend on the layout, the rate, the duration and the seed only."""
+    RandomDemand(layout, rate, rng)  # the same checks of the rate
+    picks, drops = layout.picks, layout.drops
+    p = -math.expm1(-rate * dt)
+    rows = []
+    for step in range(1, round(duration / dt) + 1):
+        for i in np.flatnonzero(rng.random(len(picks)) < p):
+            drop = drops[int(rng.integers(len(drops)))]
+            rows.append(Demand(step * dt, picks[i], drop, int(rng.integers(1, MAX_PRIORITY + 1))))
+    return rows
+
+
+def write_demand_rows(rows: list[Demand], path: str | Path) -> None:
+    """Write demand rows in the replay format (atomically: a kill leaves no half file)."""
+    path = Path(path)
+    tmp = path.with_name(f"{path.name}.{os.getpid()}.part")  # parallel writers never mix
+    with tmp.open("w", newline="") as fh:
+        out = csv.writer(fh)
+        out.writerow(["time", "pick", "drop", "priority"])
+        for r in rows:
+            out.writerow([repr(r.time), r.pick, r.drop, r.priority])
+    tmp.replace(path)
 
 
 def write_demand(transports: list[Transport], path: str | Path) -> None:

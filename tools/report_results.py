@@ -45,7 +45,9 @@ def md_table(summary: pd.DataFrame, keys: list[str], measures: list[str]) -> str
     lines = [head, rule]
     for _, row in summary.iterrows():
         cells = [f"{row[k]:g}" if isinstance(row[k], float) else str(row[k]) for k in keys]
-        cells += [f"{row[m]:.3g} ± {row[m + '_ci95']:.2g}" for m in measures]
+        cells += [
+            "n/a" if pd.isna(row[m]) else f"{row[m]:.3g} ± {row[m + '_ci95']:.2g}" for m in measures
+        ]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
@@ -208,6 +210,109 @@ def _priority_slopes(frame: pd.DataFrame) -> dict[float, float]:
     return out
 
 
+PEER_MEASURES = {  # measure -> True when higher is better
+    "wait_s": False, "waiting": False, "distance_per_transport_m": False,
+    "throughput_per_hour": True, "messages_per_100_steps": False,
+}  # fmt: skip
+
+
+def paired_gap(frame: pd.DataFrame, a: str, b: str, measure: str) -> tuple[float, float, float]:
+    """Mean of (a - b) over the seeds both ran cleanly (the same demand: a paired
+    comparison), and its 95% interval."""
+    ok = frame[frame.status == "ok"]
+    pa = ok[ok.controller == a].set_index("seed")[measure]
+    pb = ok[ok.controller == b].set_index("seed")[measure]
+    d = (pa - pb).dropna()
+    if len(d) < 2:
+        return float(d.mean()) if len(d) else float("nan"), float("nan"), float("nan")
+    half = stats.t.ppf(0.975, len(d) - 1) * d.std(ddof=1) / np.sqrt(len(d))
+    return float(d.mean()), float(d.mean() - half), float(d.mean() + half)
+
+
+def winners(frame: pd.DataFrame, load: float) -> list[str]:
+    """Which method wins each measure at one load, against the runner-up, paired by seed."""
+    here = frame[frame.creation_rate == load]
+    lines = []
+    for m, higher in PEER_MEASURES.items():
+        means = here[here.status == "ok"].groupby("controller")[m].mean().dropna()
+        if len(means) < 2:
+            continue
+        order = means.sort_values(ascending=not higher)
+        best = order.index[0]
+        # the runner-up is the best method that did something else (SUMO's two greedy
+        # dispatchers, and greedy and CNET at a light load, can give the same runs)
+        same = [c for c in order.index[1:] if paired_gap(here, best, c, m)[1:] == (0.0, 0.0)]
+        rest = [c for c in order.index[1:] if c not in same]
+        if not rest:
+            continue
+        second = rest[0]
+        gap, lo, hi = paired_gap(here, best, second, m)
+        clear = lo > 0 or hi < 0
+        label = LABEL_OF.get(m, m)
+        rel = 100 * gap / means[second]
+        twins = f" (= {', '.join(same)})" if same else ""
+        lines.append(
+            f"* {label}: **{best}**{twins} {means[best]:.3g}, then {second} {means[second]:.3g} "
+            f"(paired difference {gap:+.3g}, 95% interval [{lo:.3g}, {hi:.3g}], {rel:+.0f}%): "
+            + ("a clear win" if clear else "a tie within the interval")
+            + "."
+        )
+        if m in ("wait_s", "throughput_per_hour"):
+            behind = []
+            for c in order.index[1:]:
+                g, lo_c, hi_c = paired_gap(here, c, best, m)
+                if (lo_c > 0 or hi_c < 0) and abs(g) > 0.1 * abs(means[best]):
+                    ref = means[best] / 100
+                    behind.append(f"{c} {g / ref:+.0f}% [{lo_c / ref:+.0f}%, {hi_c / ref:+.0f}%]")
+            if behind:
+                lines.append(f"  Clearly behind {best} (by more than 10%, paired interval): "
+                             + ", ".join(behind) + ".")  # fmt: skip
+    return lines
+
+
+def study_peers(frame: pd.DataFrame) -> str:
+    measures = SHOWN
+    s = summarize(frame, measures)
+    lines = [
+        "Every controller, SUMO's taxi dispatcher (`taxi`: greedy, `taxi-greedyClosest`) "
+        "and the field method on the warehouse with 14 AGVs, facing identical replayed "
+        "demand (`replay = true`: one open-loop demand per seed and load), at three loads: "
+        "0.0002 (light), 0.00035 (the default) and 0.0006 (heavy) transports per second per "
+        "pick location, i.e. about 40, 71 and 121 transports per hour. The taxi peer moves "
+        "without reservations and passes through other taxis on bidirectional segments "
+        "(`agvsumo/taxi.py`): a reference, not a like-for-like rival. Its message, "
+        "considered and distance-ratio cells are empty (n/a).",
+        "",
+        md_table(s, ["creation_rate", "controller"], measures),
+    ]
+    clear = []
+    for load, name in [(0.0002, "light"), (0.00035, "default"), (0.0006, "heavy")]:
+        lines += ["", f"Who wins at the {name} load ({load:g}/s), by mean, against the "
+                  "runner-up, the difference paired by seed (same demand):", ""]  # fmt: skip
+        found = winners(frame, load)
+        lines += found
+        clear += [f"{w.split('**')[1]} on {w[2:].split(':')[0].lower()} at the {name} load"
+                  for w in found if "a clear win" in w]  # fmt: skip
+    lines += ["", "In short: the clear wins are " + "; ".join(clear) + ". Every other "
+              "measure is a tie between the two best methods within the 95% interval."]  # fmt: skip
+    figs = [
+        measure_vs_parameter(frame, "creation_rate", m, FIGS / f"peers-{m}.png",
+                             xlabel="creation rate (per s per pick location)")
+        for m in ["wait_s", "throughput_per_hour", "distance_per_transport_m",
+                  "messages_per_100_steps"]
+    ]  # fmt: skip
+    lines += [""] + [f"![{p.stem}](results/{p.name})" for p in figs]
+    return "\n".join(lines)
+
+
+LABEL_OF = {
+    "wait_s": "Wait (s)", "waiting": "Transports waiting",
+    "distance_per_transport_m": "Distance per transport (m)",
+    "throughput_per_hour": "Throughput (per hour)",
+    "messages_per_100_steps": "Messages (per 100 steps)",
+}  # fmt: skip
+
+
 STUDIES = [
     ("report-6.2.3", "6.2.3: field method against CNET, default parameters and demand",
      lambda f: study_6_2_3(f, "6.2.3")),
@@ -220,6 +325,8 @@ STUDIES = [
     ("report-6.3-paramAGV", "6.3: paramAGV", lambda f: study_6_3(f, "paramAGV", 1.0)),
     ("report-6.3-agvRange", "6.3: AGV field range", lambda f: study_6_3(f, "agvRange", 25.0)),
     ("report-6.3-lookAhead", "6.3: look-ahead", lambda f: study_6_3(f, "lookAhead", 10.0)),
+    ("peers", "Peers: the field method, CNET, greedy, central, dyncnet and SUMO's taxis",
+     study_peers),
 ]  # fmt: skip
 
 
@@ -246,7 +353,7 @@ def main(argv: list[str] | None = None) -> int:
                      + write(frame))  # fmt: skip
     wall = time.perf_counter() - t0
     head = (
-        "# Results: the report's chapter 6 reproduced\n\n"
+        "# Results: the report's chapter 6 reproduced, and the peers\n\n"
         "Written by `python tools/report_results.py` from the specs in `specs/` (results in "
         f"`results/`, figures in `docs/results/`). This run: {runs} runs, "
         f"{sim / 3600:.0f} simulated hours, {wall / 60:.1f} min of wall time for the runs "

@@ -10,10 +10,14 @@ Cost of AGV *a* serving transport *t* (metres; lower is better)::
     cost = d(a, t) - priorWeight * priority(t) - ageWeight * age(t) - switchBonus * [a works for t]
 
 * ``d(a, t)``: the route distance from the AGV (where it is committed to) to the pick location;
-* ``priorWeight`` (default 10 m per priority level) and ``ageWeight`` (default 0.5 m per
+* ``priorWeight`` (default 10 m per priority level) and ``ageWeight`` (default 0.01 m per
   second waited): when transports outnumber AGVs, these choose *which* transports are served
   now; a bonus that is the same for every AGV never changes *which AGV* serves a transport,
-  so with enough AGVs the matching minimises the total route distance;
+  so with enough AGVs the matching minimises the total route distance. The priority grows
+  with age already (report 4.3.2), so the age weight is only a small tie-breaker: on the
+  warehouse at the heavy load (0.0006/s, 3 seeds, 2 h) the mean wait was 480 s with
+  ``ageWeight`` 0, 716 s with 0.05, 767 s with 0.1 and 850 s with 0.5 (serving the oldest
+  first lengthens everyone's wait), with the same throughput;
 * ``switchBonus`` (default 5 m): the current assignment is kept unless another is better by
   more than that, so two AGVs closing in on two transports do not swap them back and forth.
 
@@ -57,7 +61,7 @@ class CentralController(Dispatcher):
     BINDING = False
     PARAMS: ClassVar[dict[str, Param]] = {
         "priorWeight": Param(10.0, "central: metres of route one priority level is worth", 0.0),
-        "ageWeight": Param(0.5, "central: metres of route one second of waiting is worth", 0.0),
+        "ageWeight": Param(0.01, "central: metres of route one second of waiting is worth", 0.0),
         "switchBonus": Param(5.0, "central: metres a new assignment must gain to replace one", 0.0),
     }
 

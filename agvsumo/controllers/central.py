@@ -89,21 +89,22 @@ class CentralController(Dispatcher):
     def costs(self, view: View, agvs, transports: list[TransportView]) -> np.ndarray:
         """The cost matrix (AGVs x transports) of the module doc."""
         p = self.params
-        cost = np.empty((len(agvs), len(transports)))
+        index = self.distances.index
+        rows = np.array([index[a.committed] for a in agvs], dtype=int)
+        cols = np.array([index[t.pick] for t in transports], dtype=int)
+        cost = self.distances.matrix[np.ix_(rows, cols)].astype(float)
         bonus = np.array(
             [
                 p["priorWeight"] * t.priority + p["ageWeight"] * (view.time - t.created)
                 for t in transports
             ]
         )
+        cost += np.array([a.committed_distance for a in agvs])[:, None] - bonus[None, :]
+        column = {t.id: j for j, t in enumerate(transports)}
         for i, agv in enumerate(agvs):
-            row = self.distances.matrix[self.distances.index[agv.committed]]
-            cost[i] = [row[self.distances.index[t.pick]] for t in transports]
-            cost[i] += agv.committed_distance - bonus
-            mine = self.target.get(agv.id)
-            for j, t in enumerate(transports):
-                if t.id == mine:
-                    cost[i, j] -= p["switchBonus"]
+            j = column.get(self.target.get(agv.id))
+            if j is not None:
+                cost[i, j] -= p["switchBonus"]
         return cost
 
     def _picks_now(self, view: View, agv) -> bool:

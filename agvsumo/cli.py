@@ -31,12 +31,38 @@ def _positive_int(text: str) -> int:
     return value
 
 
+def _load(args: argparse.Namespace):
+    """The layout file of convert, show and import, in any format (agvsumo, openTCS, LIF);
+    the import's notices go to stderr, one line each."""
+    from agvsumo.importers import load_any
+
+    result = load_any(args.layout, args.map, args.layout_id, args.vehicle_type)
+    for notice in result.notices:
+        print(f"agvsumo: warning: {notice}", file=sys.stderr)
+    return result
+
+
+def _write_import(result, path: Path) -> Path:
+    from agvsumo.importers import write_import
+
+    if path.resolve() == Path(result.layout.source).resolve():
+        raise AgvsumoError(f"{path}: writing the imported layout would replace its source")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    return write_import(result, path)
+
+
 def _cmd_convert(args: argparse.Namespace) -> int:
     from agvsumo.convert import convert_layout
     from agvsumo.layout import read_layout
 
-    layout = read_layout(args.layout)
-    net, cfg = convert_layout(layout, args.out, args.net_dir, args.agvs)
+    result = _load(args)
+    layout = result.layout
+    if result.imported:  # the scenario names an agvsumo layout: write it beside the network
+        path = _write_import(result, (args.net_dir or args.out) / f"{layout.name}.xml")
+        layout = read_layout(path)
+        print(f"wrote {path} ({result.format})")
+    agvs = args.agvs if args.agvs is not None else result.agvs
+    net, cfg = convert_layout(layout, args.out, args.net_dir, agvs)
     print(
         f"wrote {net} and {cfg} ({len(layout.stations)} stations, "
         f"{sum(1 for _ in layout.directions())} edges)"
@@ -44,11 +70,28 @@ def _cmd_convert(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_import(args: argparse.Namespace) -> int:
+    from agvsumo.layout import STATION_TYPES
+
+    result = _load(args)
+    path = _write_import(result, args.out)
+    lay = result.layout
+    kinds = ", ".join(f"{len(lay.with_type(t))} {t}" for t in STATION_TYPES)
+    bidi = sum(s.bidirectional for s in lay.segments)
+    fleet = (
+        f"; its {result.agvs} vehicles: convert with --agvs {result.agvs}" if result.agvs else ""
+    )
+    print(
+        f"wrote {path} from {result.format}: {len(lay.stations)} stations ({kinds}), "
+        f"{len(lay.segments)} segments ({bidi} bidirectional){fleet}"
+    )
+    return 0
+
+
 def _cmd_show(args: argparse.Namespace) -> int:
     from agvsumo.draw import draw_layout
-    from agvsumo.layout import read_layout
 
-    layout = read_layout(args.layout)
+    layout = _load(args).layout
     out = draw_layout(layout, args.out, labels=not args.no_labels)
     print(f"wrote {out}")
     return 0
@@ -59,6 +102,34 @@ def _setting(text: str) -> tuple[str, str]:
     if not sep or not name.strip() or not value.strip():
         raise argparse.ArgumentTypeError(f"{text!r} is not name=value")
     return name.strip(), value.strip()
+
+
+def _type_of(text: str) -> tuple[str, str]:
+    from agvsumo.layout import STATION_TYPES
+
+    name, kind = _setting(text)
+    if kind not in (*STATION_TYPES, "none"):
+        raise argparse.ArgumentTypeError(
+            f"{text!r}: TYPE must be one of {' '.join(STATION_TYPES)} none"
+        )
+    return name, kind
+
+
+def _import_options(p: argparse.ArgumentParser) -> None:
+    """Options for reading openTCS plant models and LIF files (convert, show, import)."""
+    p.add_argument(
+        "--map",
+        type=_type_of,
+        action="append",
+        default=[],
+        metavar="NAME=TYPE",
+        help="station type (pick drop park charge none) of an openTCS operation, a LIF "
+        "action or a LIF station (repeatable)",
+    )
+    p.add_argument("--layout", dest="layout_id", metavar="ID", help="layout of a LIF file")
+    p.add_argument(
+        "--vehicle-type", metavar="ID", help="vehicle type of a LIF file (default: the first)"
+    )
 
 
 def _duration(text: str) -> float:
@@ -142,12 +213,15 @@ def pd_options():
     return pd.option_context("display.width", 200, "display.max_columns", 200)
 
 
+_LAYOUT_FILE = "layout file: agvsumo XML, openTCS plant model or LIF (told apart by content)"
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="agvsumo", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     p = sub.add_parser("convert", help="convert a layout into a SUMO network and scenario")
-    p.add_argument("layout", type=Path, help="layout XML file")
+    p.add_argument("layout", type=Path, help=_LAYOUT_FILE)
     p.add_argument(
         "-o",
         "--out",
@@ -165,9 +239,17 @@ def build_parser() -> argparse.ArgumentParser:
         "--agvs",
         type=_positive_int,
         default=None,
-        help="default fleet size written to the scenario (default 14)",
+        help="default fleet size written to the scenario (default: an openTCS model's "
+        "vehicles, else 14)",
     )
+    _import_options(p)
     p.set_defaults(func=_cmd_convert)
+
+    p = sub.add_parser("import", help="import an openTCS plant model or a LIF file")
+    p.add_argument("layout", type=Path, help="openTCS plant model (XML) or LIF file (JSON)")
+    p.add_argument("-o", "--out", type=Path, required=True, help="layout XML file to write")
+    _import_options(p)
+    p.set_defaults(func=_cmd_import)
 
     p = sub.add_parser("run", help="simulate a scenario and print the report's measures")
     p.add_argument("scenario", type=Path, help="a .sumocfg with its .agvsumo.toml beside it")
@@ -245,9 +327,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_plot)
 
     p = sub.add_parser("show", help="draw a layout into a PNG")
-    p.add_argument("layout", type=Path, help="layout XML file")
+    p.add_argument("layout", type=Path, help=_LAYOUT_FILE)
     p.add_argument("-o", "--out", type=Path, required=True, help="PNG file to write")
     p.add_argument("--no-labels", action="store_true", help="leave out station ids")
+    _import_options(p)
     p.set_defaults(func=_cmd_show)
     return parser
 

@@ -7,6 +7,18 @@ keeps its traceback.
 from __future__ import annotations
 
 
+def located(message: str, source: str | None, line: int | None = None) -> str:
+    """``FILE:LINE: message`` (``<layout>`` for no file, no line part for no line).
+
+    >>> located("bad", "a.xml", 3), located("bad", None)
+    ('a.xml:3: bad', '<layout>: bad')
+    """
+    where = source or "<layout>"
+    if line is not None:
+        where = f"{where}:{line}"
+    return f"{where}: {message}"
+
+
 class AgvsumoError(Exception):
     """Base of all errors caused by input (files, options, layouts)."""
 
@@ -21,10 +33,7 @@ class LocatedError(AgvsumoError):
         self.line = line
 
     def __str__(self) -> str:
-        where = self.source or "<layout>"
-        if self.line is not None:
-            where = f"{where}:{self.line}"
-        return f"{where}: {self.message}"
+        return located(self.message, self.source, self.line)
 
 
 class LayoutError(LocatedError):

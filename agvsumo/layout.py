@@ -331,14 +331,7 @@ def parse_layout(text: str | bytes, source: str = "<string>") -> Layout:
     data = text.encode("utf-8") if isinstance(text, str) else text
     if not data.strip():
         raise LayoutError("empty file, expected a <layout> document", source, 1)
-    parser = etree.XMLParser(resolve_entities=False, no_network=True, remove_comments=True)
-    try:
-        root = etree.fromstring(data, parser)
-    except etree.XMLSyntaxError as exc:
-        msg = exc.msg or "malformed XML"
-        # lxml appends "line N, column M" itself; keep one location, ours.
-        msg = re.sub(r",? ?line \d+(, column \d+)?$", "", msg)
-        raise LayoutError(f"not well-formed XML: {msg}", source, exc.lineno) from None
+    root = parse_xml(data, source)
     if root.tag != "layout":
         raise LayoutError(
             f"root element is <{root.tag}>, expected <layout>", source, root.sourceline
@@ -373,6 +366,19 @@ def parse_layout(text: str | bytes, source: str = "<string>") -> Layout:
     return Layout.build(name, stations, segments, source, station_lines, segment_lines)
 
 
+def parse_xml(data: bytes, source: str) -> etree._Element:
+    """The root element of an XML document, safely parsed (no entities, no network, no
+    comments); malformed XML raises a :class:`LayoutError` naming the file and line."""
+    parser = etree.XMLParser(resolve_entities=False, no_network=True, remove_comments=True)
+    try:
+        return etree.fromstring(data, parser)
+    except etree.XMLSyntaxError as exc:
+        msg = exc.msg or "malformed XML"
+        # lxml appends "line N, column M" itself; keep one location, ours.
+        msg = re.sub(r",? ?line \d+(, column \d+)?$", "", msg)
+        raise LayoutError(f"not well-formed XML: {msg}", source, exc.lineno) from None
+
+
 def _check_attrs(el: etree._Element, allowed: set[str], source: str) -> None:
     for attr in el.attrib:
         if attr not in allowed:
@@ -381,15 +387,17 @@ def _check_attrs(el: etree._Element, allowed: set[str], source: str) -> None:
             )
 
 
-def _required(el: etree._Element, attr: str, source: str) -> str:
+def required_attr(el: etree._Element, attr: str, source: str) -> str:
+    """The value of an attribute the element must have."""
     value = el.get(attr)
     if value is None:
         raise LayoutError(f"<{el.tag}> is missing the attribute {attr!r}", source, el.sourceline)
     return value
 
 
-def _number(el: etree._Element, attr: str, source: str) -> float:
-    raw = _required(el, attr, source)
+def number_attr(el: etree._Element, attr: str, source: str) -> float:
+    """The finite number an attribute the element must have holds."""
+    raw = required_attr(el, attr, source)
     try:
         value = float(raw)
     except ValueError:
@@ -401,16 +409,18 @@ def _number(el: etree._Element, attr: str, source: str) -> float:
 
 def _parse_station(el: etree._Element, source: str) -> Station:
     _check_attrs(el, _STATION_ATTRS, source)
-    sid = _required(el, "id", source)
+    sid = required_attr(el, "id", source)
     types = (el.get("type") or "").split()
-    return Station(sid, _number(el, "x", source), _number(el, "y", source), frozenset(types))
+    return Station(
+        sid, number_attr(el, "x", source), number_attr(el, "y", source), frozenset(types)
+    )
 
 
 def _parse_segment(el: etree._Element, source: str) -> Segment:
     _check_attrs(el, _SEGMENT_ATTRS, source)
-    start, end = _required(el, "from", source), _required(el, "to", source)
-    length = _number(el, "length", source) if el.get("length") is not None else None
-    speed = _number(el, "speed", source) if el.get("speed") is not None else None
+    start, end = required_attr(el, "from", source), required_attr(el, "to", source)
+    length = number_attr(el, "length", source) if el.get("length") is not None else None
+    speed = number_attr(el, "speed", source) if el.get("speed") is not None else None
     bidi_raw = el.get("bidirectional", "false")
     if bidi_raw not in ("true", "false"):
         raise LayoutError(
@@ -428,9 +438,14 @@ def _num(value: float) -> str:
     return text[:-2] if text.endswith(".0") else text
 
 
-def layout_to_xml(layout: Layout) -> bytes:
-    """The XML text of a layout, as :func:`write_layout` writes it."""
+def layout_to_xml(layout: Layout, comment: str | None = None) -> bytes:
+    """The XML text of a layout, as :func:`write_layout` writes it; ``comment`` (any text:
+    ``--`` is spaced out, as XML requires) goes before the root element."""
     root = etree.Element("layout", name=layout.name, version="1")
+    if comment is not None:
+        while "--" in comment:
+            comment = comment.replace("--", "- -")
+        root.addprevious(etree.Comment(comment if not comment.endswith("-") else comment + " "))
     for st in layout:
         el = etree.SubElement(root, "station", id=st.id, x=_num(st.x), y=_num(st.y))
         if st.types:
@@ -443,15 +458,18 @@ def layout_to_xml(layout: Layout) -> bytes:
             el.set("speed", _num(seg.speed))
         if seg.bidirectional:
             el.set("bidirectional", "true")
-    return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
+    return etree.tostring(
+        root.getroottree(), xml_declaration=True, encoding="UTF-8", pretty_print=True
+    )
 
 
-def write_layout(layout: Layout, path: str | Path) -> None:
-    """Write a layout; reading the file back gives an equal layout.
+def write_layout(layout: Layout, path: str | Path, comment: str | None = None) -> None:
+    """Write a layout (with ``comment`` at the top); reading the file back gives an equal
+    layout.
 
     The file is replaced atomically, so a failed write never leaves half a layout.
     """
     path = Path(path)
     tmp = path.with_name(path.name + ".tmp")
-    tmp.write_bytes(layout_to_xml(layout))
+    tmp.write_bytes(layout_to_xml(layout, comment))
     tmp.replace(path)

@@ -312,7 +312,7 @@ def _blocks(
         draft.add_group(name, kind, points, tracks)
         draft.item(
             "blocks kept as mutex groups, not enforced yet",
-            f"{name!r} ({kind}: {len(points)} stations, {len(tracks)} directions)",
+            f"{name!r} ({kind}: stations {' '.join(points) or '-'}, {len(tracks)} directions)",
             el.sourceline,
         )
         _unused_children(draft, el, f"block {name!r}")

@@ -87,9 +87,16 @@ class Plant:
             length = math.hypot(bx - ax, by - ay)
         name = f"{a} --- {b}"
         self.paths.append(
-            {"name": name, "a": a, "b": b, "length": round(length), "speed": speed,
-             "reverse": reverse, "controls": controls}
-        )  # fmt: skip
+            {
+                "name": name,
+                "a": a,
+                "b": b,
+                "length": round(length),
+                "speed": speed,
+                "reverse": reverse,
+                "controls": controls,
+            }
+        )
         return name
 
     def chain(self, names: list[str], speed: int = MAIN_SPEED) -> None:
@@ -199,39 +206,68 @@ def model_xml(p: Plant, name: str = "plant") -> bytes:
         outgoing.setdefault(path["a"], []).append(path["name"])
     for pname, (x, y, kind) in p.points.items():
         el = etree.SubElement(
-            root, "point", name=pname, positionX=_mm(x), positionY=_mm(y), positionZ="0",
-            vehicleOrientationAngle="NaN", type=kind,
-        )  # fmt: skip
+            root,
+            "point",
+            name=pname,
+            positionX=_mm(x),
+            positionY=_mm(y),
+            positionZ="0",
+            vehicleOrientationAngle="NaN",
+            type=kind,
+        )
         etree.SubElement(
-            el, "maxVehicleBoundingBox", length="1000", width="1000", height="1000",
-            referenceOffsetX="0", referenceOffsetY="0",
-        )  # fmt: skip
+            el,
+            "maxVehicleBoundingBox",
+            length="1000",
+            width="1000",
+            height="1000",
+            referenceOffsetX="0",
+            referenceOffsetY="0",
+        )
         for path_name in outgoing.get(pname, []):
             etree.SubElement(el, "outgoingPath", name=path_name)
         etree.SubElement(el, "pointLayout", labelOffsetX="-10", labelOffsetY="-20", layerId="0")
     for path in p.paths:
         el = etree.SubElement(
-            root, "path", name=path["name"], sourcePoint=path["a"], destinationPoint=path["b"],
-            length=str(path["length"]), maxVelocity=str(path["speed"]),
-            maxReverseVelocity=str(path["reverse"]), locked="false",
-        )  # fmt: skip
+            root,
+            "path",
+            name=path["name"],
+            sourcePoint=path["a"],
+            destinationPoint=path["b"],
+            length=str(path["length"]),
+            maxVelocity=str(path["speed"]),
+            maxReverseVelocity=str(path["reverse"]),
+            locked="false",
+        )
         lay = etree.SubElement(
-            el, "pathLayout", connectionType="BEZIER" if path["controls"] else "DIRECT",
+            el,
+            "pathLayout",
+            connectionType="BEZIER" if path["controls"] else "DIRECT",
             layerId="0",
-        )  # fmt: skip
+        )
         for cx, cy in path["controls"]:
             etree.SubElement(lay, "controlPoint", _drawing(cx, cy))
     for n in range(1, VEHICLES + 1):
         el = etree.SubElement(
-            root, "vehicle", name=f"Vehicle-{n:02d}", energyLevelCritical="15",
-            energyLevelGood="60", energyLevelFullyRecharged="95",
-            energyLevelSufficientlyRecharged="50", maxVelocity=str(MAIN_SPEED),
+            root,
+            "vehicle",
+            name=f"Vehicle-{n:02d}",
+            energyLevelCritical="15",
+            energyLevelGood="60",
+            energyLevelFullyRecharged="95",
+            energyLevelSufficientlyRecharged="50",
+            maxVelocity=str(MAIN_SPEED),
             maxReverseVelocity=str(SPUR_SPEED),
-        )  # fmt: skip
+        )
         etree.SubElement(
-            el, "boundingBox", length="1000", width="800", height="500",
-            referenceOffsetX="0", referenceOffsetY="0",
-        )  # fmt: skip
+            el,
+            "boundingBox",
+            length="1000",
+            width="800",
+            height="500",
+            referenceOffsetX="0",
+            referenceOffsetY="0",
+        )
         etree.SubElement(el, "vehicleLayout", color="#FF9900")
     for tname, (ops, symbol) in LOCATION_TYPES.items():
         el = etree.SubElement(root, "locationType", name=tname)
@@ -240,16 +276,26 @@ def model_xml(p: Plant, name: str = "plant") -> bytes:
         etree.SubElement(el, "locationTypeLayout", locationRepresentation=symbol)
     for lname, kind, x, y, point, op in p.locations:
         el = etree.SubElement(
-            root, "location", name=lname, positionX=_mm(x), positionY=_mm(y), positionZ="0",
-            locked="false", type=kind,
-        )  # fmt: skip
+            root,
+            "location",
+            name=lname,
+            positionX=_mm(x),
+            positionY=_mm(y),
+            positionZ="0",
+            locked="false",
+            type=kind,
+        )
         link = etree.SubElement(el, "link", point=point)
         if op:
             etree.SubElement(link, "allowedOperation", name=op)
         etree.SubElement(
-            el, "locationLayout", labelOffsetX="-10", labelOffsetY="-20",
-            locationRepresentation="DEFAULT", layerId="0",
-        )  # fmt: skip
+            el,
+            "locationLayout",
+            labelOffsetX="-10",
+            labelOffsetY="-20",
+            locationRepresentation="DEFAULT",
+            layerId="0",
+        )
     for bname, members in p.blocks:
         el = etree.SubElement(root, "block", name=bname, type="SINGLE_VEHICLE_ONLY")
         for member in members:

@@ -25,13 +25,15 @@ import itertools
 import json
 import math
 import re
+from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.integrate import quad
-from scipy.interpolate import BSpline
 
 from agvsumo.errors import LayoutError
 from agvsumo.importers.draft import Draft, TypeMap
+
+if TYPE_CHECKING:  # scipy is imported when a trajectory needs it: it costs 0.5 s at start
+    from scipy.interpolate import BSpline
 
 SUPPORTED_VERSIONS = ("0", "1")  # major LIF versions
 DEFAULT_ACTIONS: dict[str, str | None] = {
@@ -56,6 +58,8 @@ def nurbs(
 
     Raises ``ValueError`` when the fields do not make a curve.
     """
+    from scipy.interpolate import BSpline
+
     n = len(points)
     if degree < 1 or degree != int(degree):
         raise ValueError(f"degree {degree!r} must be a whole number >= 1")
@@ -99,6 +103,8 @@ def nurbs_length(curve: BSpline) -> float:
     >>> round(nurbs_length(c), 9) == round(math.pi / 2, 9)
     True
     """
+    from scipy.integrate import quad
+
     d = curve.derivative()
 
     def speed(u: float) -> float:
@@ -204,8 +210,11 @@ def parse_lif(
     layouts = r.objects(top, "layouts", "the LIF file")
     layout = _choose_layout(r, layouts, layout_id)
     lid = layout["layoutId"]
-    vtype = _choose_vehicle_type(r, layout, vehicle_type)
+    vtypes = _vehicle_types(r, layout)
+    vtype = _choose_vehicle_type(r, layout, vtypes, vehicle_type)
     draft = Draft(lid, source, f"LIF {version} layout {lid!r}, vehicle type {vtype!r}")
+    if len(vtypes) > 1:
+        draft.note(f"vehicle types {vtypes}: imported for {vtype!r} (choose with --vehicle-type)")
     if len(layouts) > 1:
         others = [x.get("layoutId") for x in layouts if x is not layout]
         draft.note(f"layouts not imported (the file holds {len(layouts)}): {others}")
@@ -246,12 +255,17 @@ def _type_ids(r: _Reader, items: list[dict], key: str, what: str) -> list[str]:
     return out
 
 
-def _choose_vehicle_type(r: _Reader, layout: dict, wanted: str | None) -> str:
-    lid = layout["layoutId"]
-    what = f"layout {lid!r}"
+def _vehicle_types(r: _Reader, layout: dict) -> list[str]:
+    """The vehicle types a layout names, in the order they first appear."""
+    what = f"layout {layout['layoutId']!r}"
     found = _type_ids(r, r.objects(layout, "nodes", what), "vehicleTypeNodeProperties", "node")
     found += _type_ids(r, r.objects(layout, "edges", what), "vehicleTypeEdgeProperties", "edge")
-    found = list(dict.fromkeys(found))
+    return list(dict.fromkeys(found))
+
+
+def _choose_vehicle_type(r: _Reader, layout: dict, found: list[str], wanted: str | None) -> str:
+    lid = layout["layoutId"]
+    what = f"layout {lid!r}"
     if wanted is not None:
         if wanted not in found:
             raise r.error(f"{what} has no vehicle type {wanted!r} (it has {found})")
@@ -374,8 +388,12 @@ def _trajectory_length(r: _Reader, draft: Draft, props: dict, start, end, what, 
         raise r.error(f"{where}: 'knotVector' must hold numbers only", line)
     pts, weights = [], []
     for cp in r.objects(traj, "controlPoints", where, line):
-        pts.append((r.get(cp, "x", float, f"{where} controlPoint", line),
-                    r.get(cp, "y", float, f"{where} controlPoint", line)))  # fmt: skip
+        pts.append(
+            (
+                r.get(cp, "x", float, f"{where} controlPoint", line),
+                r.get(cp, "y", float, f"{where} controlPoint", line),
+            )
+        )
         weights.append(r.get(cp, "weight", float, f"{where} controlPoint", line, 1.0))
     try:
         curve = nurbs(degree, knots, pts, weights)

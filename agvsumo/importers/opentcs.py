@@ -78,9 +78,10 @@ def _unused_children(draft: Draft, el: etree._Element, what: str) -> None:
             )
         elif child.tag == "property":
             draft.item(
-                "properties not used", f"{what}: {child.get('name')}={child.get('value')!r}",
+                "properties not used",
+                f"{what}: {child.get('name')}={child.get('value')!r}",
                 child.sourceline,
-            )  # fmt: skip
+            )
 
 
 def parse_plant_model(

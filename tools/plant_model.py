@@ -48,7 +48,8 @@ SIDING_SPEED = 500  # mm/s on the curved sidings of transfer and park points
 SPUR_SPEED = 400  # mm/s both ways on the charging spurs
 VEHICLES = 8
 #: creation rate for the demo scenario (transports per second per empty pick location):
-#: higher than the warehouse's, the plant having fewer pick locations (10 against 56)
+#: higher than the warehouse's, the plant having fewer pick locations (9 against 56): CNET
+#: keeps the 8 AGVs 52-68% busy (5 seeds x 1 h), docs/import.md
 CREATION_RATE = 0.003
 
 

@@ -222,8 +222,8 @@ def parse_lif(
     elsewhere = {
         n.get("nodeId")
         for x in layouts
-        if x is not layout
-        for n in x.get("nodes", [])
+        if x is not layout and isinstance(x.get("nodes"), list)
+        for n in x["nodes"]
         if isinstance(n, dict)
     }
     nodes = _nodes(r, draft, layout, vtype, types)

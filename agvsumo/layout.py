@@ -314,16 +314,19 @@ def _check_connected(layout: Layout) -> None:
 # ---------------------------------------------------------------- reading
 
 
-def read_layout(path: str | Path) -> Layout:
-    """Read a layout file; errors name the file and the line."""
-    path = Path(path)
+def read_bytes(path: str | Path) -> bytes:
+    """The bytes of a layout file; a missing or unreadable file is a :class:`LayoutError`."""
     try:
-        data = path.read_bytes()
+        return Path(path).read_bytes()
     except FileNotFoundError:
         raise LayoutError("no such file", str(path)) from None
     except OSError as exc:
         raise LayoutError(f"cannot read: {exc.strerror}", str(path)) from None
-    return parse_layout(data, source=str(path))
+
+
+def read_layout(path: str | Path) -> Layout:
+    """Read a layout file; errors name the file and the line."""
+    return parse_layout(read_bytes(path), source=str(path))
 
 
 def parse_layout(text: str | bytes, source: str = "<string>") -> Layout:

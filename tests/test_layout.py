@@ -237,7 +237,7 @@ def test_write_is_atomic(tmp_path, monkeypatch):
     write_layout(lay, path)
     before = path.read_bytes()
 
-    def boom(_layout):
+    def boom(*_args):
         raise RuntimeError("disk full")
 
     monkeypatch.setattr("agvsumo.layout.layout_to_xml", boom)

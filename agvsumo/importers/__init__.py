@@ -28,7 +28,7 @@ from agvsumo.importers.draft import (
 )
 from agvsumo.importers.lif import parse_lif
 from agvsumo.importers.opentcs import parse_plant_model
-from agvsumo.layout import parse_layout, parse_xml, write_layout
+from agvsumo.layout import parse_layout, parse_xml, read_bytes, write_layout
 
 __all__ = [
     "ImportResult",
@@ -51,14 +51,7 @@ def load_any(
     vehicle_type: str | None = None,
 ) -> ImportResult:
     """Read a layout file of any supported format (see :func:`parse_any`)."""
-    path = Path(path)
-    try:
-        data = path.read_bytes()
-    except FileNotFoundError:
-        raise LayoutError("no such file", str(path)) from None
-    except OSError as exc:
-        raise LayoutError(f"cannot read: {exc.strerror}", str(path)) from None
-    return parse_any(data, str(path), mapping, layout_id, vehicle_type)
+    return parse_any(read_bytes(path), str(path), mapping, layout_id, vehicle_type)
 
 
 def parse_any(

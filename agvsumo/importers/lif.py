@@ -25,6 +25,7 @@ import itertools
 import json
 import math
 import re
+from collections.abc import Iterator
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -283,16 +284,26 @@ def _props(r: _Reader, item: dict, key: str, vtype: str, what: str, line) -> dic
     return None
 
 
+def _elements(
+    r: _Reader, layout: dict, key: str, id_key: str, kind: str, default=...
+) -> Iterator[tuple[dict, str, int | None, str]]:
+    """The objects of one of a layout's lists, each with its id, the line of that id and
+    its name in messages; a repeated id is an error."""
+    seen: set[str] = set()
+    for i, obj in enumerate(r.objects(layout, key, "layout", default=default)):
+        oid = r.get(obj, id_key, str, f"{key}[{i}]")
+        line, what = r.line(id_key, oid), f"{kind} {oid!r}"
+        if oid in seen:
+            raise r.error(f"duplicate {what}", line)
+        seen.add(oid)
+        yield obj, oid, line, what
+
+
 def _nodes(r: _Reader, draft: Draft, layout: dict, vtype: str, types: TypeMap) -> set[str]:
     """Add the nodes of the vehicle type; returns the ids of all the layout's nodes."""
     all_ids: set[str] = set()
     maps: list[str] = []
-    for i, node in enumerate(r.objects(layout, "nodes", "layout")):
-        nid = r.get(node, "nodeId", str, f"nodes[{i}]")
-        line = r.line("nodeId", nid)
-        what = f"node {nid!r}"
-        if nid in all_ids:
-            raise r.error(f"duplicate {what}", line)
+    for node, nid, line, what in _elements(r, layout, "nodes", "nodeId", "node"):
         all_ids.add(nid)
         pos = r.get(node, "nodePosition", dict, what, line)
         x, y = (r.get(pos, k, float, f"{what} nodePosition", line) for k in ("x", "y"))
@@ -343,14 +354,7 @@ def _unused_edge_props(draft: Draft, props: dict, eid: str, line) -> None:
 def _edges(
     r: _Reader, draft: Draft, layout: dict, vtype: str, nodes: set[str], elsewhere: set
 ) -> None:
-    seen: set[str] = set()
-    for i, edge in enumerate(r.objects(layout, "edges", "layout")):
-        eid = r.get(edge, "edgeId", str, f"edges[{i}]")
-        line = r.line("edgeId", eid)
-        what = f"edge {eid!r}"
-        if eid in seen:
-            raise r.error(f"duplicate {what}", line)
-        seen.add(eid)
+    for edge, eid, line, what in _elements(r, layout, "edges", "edgeId", "edge"):
         start, end = (r.get(edge, k, str, what, line) for k in ("startNodeId", "endNodeId"))
         if start not in nodes:
             raise r.error(f"{what} starts at unknown node {start!r}", line)
@@ -420,10 +424,7 @@ def _stations(
             f"layout {lid!r} has no 'stations' list (LIF requires one): no stations assumed",
             r.line("layoutId", lid),
         )
-    for i, st in enumerate(r.objects(layout, "stations", "layout", default=[])):
-        sid = r.get(st, "stationId", str, f"stations[{i}]")
-        line = r.line("stationId", sid)
-        what = f"station {sid!r}"
+    for st, sid, line, what in _elements(r, layout, "stations", "stationId", "station", []):
         given, kind = types.override(sid)
         for nid in r.get(st, "interactionNodeIds", list, what, line):
             if nid not in nodes:

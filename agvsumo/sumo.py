@@ -57,6 +57,7 @@ class Sumo:
             raise SumoError(f"SUMO did not start: {exc}") from None
         self._subscribed: set[str] = set()
         self._started = False
+        self._routes: dict[str, int] = {}  # vehicle -> number of its current route
 
     def step(self) -> None:
         self.api.simulationStep()
@@ -107,7 +108,17 @@ class Sumo:
         if vid not in self._subscribed:
             veh.subscribe(vid, SUBSCRIBED)
             self._subscribed.add(vid)
-        veh.setRoute(vid, edges)
+        # A route of our own instead of setRoute: setRoute keeps every edge driven so far
+        # in the new route and SUMO then checks the whole of it (and every past stop
+        # against it), so its cost grows over a run. SUMO drives the same either way: the
+        # route ahead of the current edge is the same.
+        n = self._routes.get(vid, 0) + 1
+        self._routes[vid] = n
+        route = f"{vid}#{n}"
+        self.api.route.add(route, edges)
+        veh.setRouteID(vid, route)
+        if n > 1:
+            self.api.route.remove(f"{vid}#{n - 1}")  # the vehicle no longer uses it
         if veh.getStopState(vid) & 1:
             veh.resume(vid)
         else:

@@ -122,8 +122,8 @@ class Agv:
     still_since: float = 0.0
     park_retry: float = 0.0  # no free park station before this time
     covers: tuple = ((), ())  # see Fleet._covers
-    xy: tuple[float, float] = (0.0, 0.0)  # position, for the key below
-    xy_key: tuple | None = None
+    xy: tuple[float, float] = (0.0, 0.0)  # position, valid while xy_fresh
+    xy_fresh: bool = False  # cleared whenever SUMO's state (and so path[0]) changes
 
 
 class Fleet:
@@ -170,24 +170,32 @@ class Fleet:
         self.shared_station_steps = 0
         self.head_on_steps = 0
         self._cycles: set[frozenset[int]] = set()
+        self._by_id = {a.id: a for a in self.agvs}
+        self._detoured: list[Agv] = []  # AGVs whose detoured flag is set
+        self._entered = False  # every AGV has been seen in SUMO
+        self._coverage = Coverage(self.chain)
         self.last_progress = 0.0  # the last time an AGV that wants to move moved
 
     # ------------------------------------------------------------ reading SUMO
 
     def sync(self, now: float, dt: float) -> None:
-        """Read SUMO's state after a step: progress, releases, arrivals, finished tasks."""
+        """Read SUMO's state after a step: progress, releases, arrivals, finished tasks.
+
+        Only AGVs SUMO reports are looked at for progress: those put to rest
+        (:meth:`Sumo.rest`) stand at their hold stop, so nothing about them changes. A
+        standing AGV's ``still_since`` is "now"; for a resting one that is implied and set
+        when it drives off (:meth:`_send_route`)."""
         self.time = now
         states = self.sumo.vehicles(len(self.agvs))
         if self.sumo.count() != len(self.agvs) or self.sumo.arrived():
             raise AgvsumoError(f"AGVs left the simulation at t={now:g}")
-        counts = dict.fromkeys(self.state_seconds, 0)
-        busy = 0
-        for agv in self.agvs:
-            old = agv.state
-            st = states.get(agv.id, old)  # resting AGVs are not read: nothing changes
+        for agv in self._detoured:
             agv.detoured = False
-            if st is None:
-                raise AgvsumoError(f"{agv.id} did not enter the simulation")
+        self._detoured.clear()
+        by_id, coverage = self._by_id, self._coverage
+        for vid, st in states.items():
+            agv = by_id[vid]
+            old = agv.state
             if st != old:
                 if (
                     old is None
@@ -202,17 +210,41 @@ class Fleet:
                     agv.still_since = now
                     agv.last_offset = st.offset
                 agv.state = st
-                agv.covers = self._covers(st)
+                agv.xy_fresh = False
+                covers = self._covers(st)
+                if covers != agv.covers:
+                    coverage.move(agv.covers, covers)
+                    agv.covers = covers
             elif agv.standing:
                 agv.still_since = now
                 if st.stopped:
-                    self.sumo.rest(agv.id)  # held at its stop: no need to read it again
-            if agv.task:
+                    self.sumo.rest(vid)  # held at its stop: no need to read it again
+        if not self._entered:
+            for agv in self.agvs:
+                if agv.state is None:
+                    raise AgvsumoError(f"{agv.id} did not enter the simulation")
+            self._entered = True
+        idle = moving = waiting = dwelling = busy = 0
+        for agv in self.agvs:  # idle / moving / waiting / dwelling, busy
+            task = agv.task
+            if task:
                 self._finish_task(agv, now)
-            counts[self._state(agv)] += 1
-            busy += bool(agv.load or agv.assigned or agv.task == "pick")
-        for state, n in counts.items():
-            self.state_seconds[state] += n * dt
+                task = agv.task
+            if task == "pick" or task == "drop":
+                dwelling += 1
+            elif not agv.standing:
+                moving += 1
+            elif agv.plan or task == "wait-drop":
+                waiting += 1
+            else:
+                idle += 1
+            if agv.load or agv.assigned or task == "pick":
+                busy += 1
+        seconds = self.state_seconds
+        seconds[IDLE] += idle * dt
+        seconds[MOVING] += moving * dt
+        seconds[WAITING] += waiting * dt
+        seconds[DWELLING] += dwelling * dt
         self.busy_seconds += busy * dt
         self._check_invariants()
         self.collisions += len(self.sumo.collisions())
@@ -280,14 +312,6 @@ class Fleet:
             self.rec.event(now, "trip", agv.id, None, station, self.sumo.odometer(agv.id))
             agv.idle_since = now
 
-    @staticmethod
-    def _state(agv: Agv) -> str:
-        if agv.task in ("pick", "drop"):
-            return DWELLING
-        if not agv.standing:
-            return MOVING
-        return WAITING if agv.plan or agv.task == "wait-drop" else IDLE
-
     def _covers(self, st: VehicleState) -> tuple[tuple[str, str], tuple[str, ...]]:
         """The segment direction an AGV is on and the stations its body (with its min gap)
         reaches, from SUMO's position alone."""
@@ -296,18 +320,10 @@ class Fleet:
         return (u, v), near_end + ((u,) if st.offset < self.settings.clearance else ())
 
     def _check_invariants(self) -> None:
-        """Shared stations and head-on meetings, measured from SUMO's positions alone."""
-        seen: set[str] = set()
-        shared = False
-        on_edge: set[tuple[str, str]] = set()
-        for agv in self.agvs:
-            edge, stations = agv.covers
-            on_edge.add(edge)
-            for s in stations:
-                shared = shared or s in seen
-                seen.add(s)
-        self.shared_station_steps += shared
-        self.head_on_steps += any((v, u) in on_edge for u, v in on_edge if (u, v) in self.chain)
+        """Shared stations and head-on meetings, measured from SUMO's positions alone (kept
+        up to date in :meth:`sync` for the AGVs that moved, see :class:`Coverage`)."""
+        self.shared_station_steps += self._coverage.shared
+        self.head_on_steps += self._coverage.head_on
 
     # ------------------------------------------------------------ the view
 
@@ -519,6 +535,8 @@ class Fleet:
             agv.request = None
 
     def _send_route(self, agv: Agv) -> None:
+        if agv.standing:  # what sync leaves on a standing AGV, one at rest included
+            agv.still_since = self.time
         last = agv.path[-1]
         self.sumo.drive(agv.id, [edge_id(*d) for d in agv.path], edge_id(*last),
                         self.length[last] - HOLD_SLACK, hold=HOLD)  # fmt: skip
@@ -694,6 +712,7 @@ class Fleet:
                 continue
             m.parking, m.park_target = False, None
             m.detoured = True
+            self._detoured.append(m)
             self.rec.event(self.time, "detour", m.id, None, m.plan[0])
             self._authorise(m)
             return True
@@ -745,13 +764,12 @@ class LiveAgvView:
     @property
     def xy(self) -> tuple[float, float]:
         agv = self._agv
-        key = (agv.path[0], agv.state)
-        if agv.xy_key != key:  # most AGVs stand still most of the time: keep the last one
+        if not agv.xy_fresh:  # most AGVs stand still most of the time: keep the last one
             u, v = agv.path[0]
             st = self._fleet.layout.stations
             frac = min(1.0, self.offset / self._fleet.length[u, v])
             agv.xy = st[u].x + frac * (st[v].x - st[u].x), st[u].y + frac * (st[v].y - st[u].y)
-            agv.xy_key = key
+            agv.xy_fresh = True
         return agv.xy
 
     @property
@@ -812,6 +830,63 @@ class LiveAgvView:
 
     def __repr__(self) -> str:
         return f"<AgvView {self.id} at {self.edge} {self.state}>"
+
+
+class Coverage:
+    """Which stations and segment directions the AGVs cover, updated as they move.
+
+    ``shared``: a station is covered by two AGVs (or twice); ``head_on``: two AGVs have
+    their fronts on the two directions of one bidirectional segment. The same as counting
+    all AGVs' :meth:`Fleet._covers` afresh each step, at the cost of the AGVs that moved.
+    """
+
+    def __init__(self, chain: dict[tuple[str, str], str]):
+        self.chain = chain
+        self.stations: dict[str, int] = {}  # station -> AGVs covering it
+        self.edges: dict[tuple[str, str], int] = {}  # direction -> AGVs with a front on it
+        self._shared = 0  # stations covered more than once
+        self._head_on = 0  # directions of a chain occupied in both directions
+
+    @property
+    def shared(self) -> bool:
+        return self._shared > 0
+
+    @property
+    def head_on(self) -> bool:
+        return self._head_on > 0
+
+    def move(self, old: tuple, new: tuple) -> None:
+        """An AGV's covers changed from ``old`` to ``new`` (``((), ())``: none yet)."""
+        stations, edges = self.stations, self.edges
+        old_edge, old_stations = old
+        new_edge, new_stations = new
+        for s in old_stations:
+            n = stations[s] - 1
+            if n:
+                stations[s] = n
+                if n == 1:
+                    self._shared -= 1
+            else:
+                del stations[s]
+        for s in new_stations:
+            n = stations.get(s, 0) + 1
+            stations[s] = n
+            if n == 2:
+                self._shared += 1
+        if old_edge == new_edge:
+            return
+        if old_edge:
+            n = edges[old_edge] - 1
+            if n:
+                edges[old_edge] = n
+            else:
+                del edges[old_edge]
+                if old_edge in self.chain and (old_edge[1], old_edge[0]) in edges:
+                    self._head_on -= 2
+        n = edges.get(new_edge, 0) + 1
+        edges[new_edge] = n
+        if n == 1 and new_edge in self.chain and (new_edge[1], new_edge[0]) in edges:
+            self._head_on += 2
 
 
 def _chains(layout: Layout) -> dict[tuple[str, str], str]:

@@ -57,7 +57,7 @@ class Sumo:
             raise SumoError(f"SUMO did not start: {exc}") from None
         self._subscribed: set[str] = set()
         self._started = False
-        self._routes: dict[str, int] = {}  # vehicle -> number of its current route
+        self._routes: dict[tuple[str, ...], str] = {}  # edges -> id of a route added
 
     def step(self) -> None:
         self.api.simulationStep()
@@ -78,8 +78,9 @@ class Sumo:
                     self._subscribed.add(vid)
                 self._started = True
         road, pos, stop, speed = SUBSCRIBED
+        new = tuple.__new__  # VehicleState(...) without the Python-level __new__
         return {
-            vid: VehicleState(r[road], r[pos], bool(r[stop] & 1), r[speed])
+            vid: new(VehicleState, (r[road], r[pos], r[stop] & 1 == 1, r[speed]))
             for vid, r in veh.getAllSubscriptionResults().items()
         }
 
@@ -108,17 +109,17 @@ class Sumo:
         if vid not in self._subscribed:
             veh.subscribe(vid, SUBSCRIBED)
             self._subscribed.add(vid)
-        # A route of our own instead of setRoute: setRoute keeps every edge driven so far
-        # in the new route and SUMO then checks the whole of it (and every past stop
-        # against it), so its cost grows over a run. SUMO drives the same either way: the
-        # route ahead of the current edge is the same.
-        n = self._routes.get(vid, 0) + 1
-        self._routes[vid] = n
-        route = f"{vid}#{n}"
-        self.api.route.add(route, edges)
+        # A route by id instead of setRoute: setRoute keeps every edge driven so far in
+        # the new route and SUMO then checks the whole of it (and every past stop against
+        # it), so its cost grows over a run. SUMO drives the same either way: the route
+        # ahead of the current edge is the same. Routes are kept by their edges and
+        # shared (AGVs drive the same few edges again and again): a route is added once.
+        key = tuple(edges)
+        route = self._routes.get(key)
+        if route is None:
+            route = self._routes[key] = f"agvsumo:{len(self._routes)}"
+            self.api.route.add(route, edges)
         veh.setRouteID(vid, route)
-        if n > 1:
-            self.api.route.remove(f"{vid}#{n - 1}")  # the vehicle no longer uses it
         if veh.getStopState(vid) & 1:
             veh.resume(vid)
         else:

@@ -107,3 +107,32 @@ def test_dwell_time_is_spent_at_pick_and_drop():
     for t in done:
         assert ev[t, "picked"] - ev[t, "pickup"] == pytest.approx(25)
         assert ev[t, "dropped"] - ev[t, "drop"] == pytest.approx(25)
+
+
+def test_coverage_counts_as_a_fresh_count_each_step():
+    """The fleet keeps shared stations and head-on meetings up to date as AGVs move; that
+    must say what counting every AGV afresh says (the check the fleet used to run)."""
+    import random
+
+    from agvsumo.fleet import Coverage
+
+    chain = {("a", "b"): "chain:0", ("b", "a"): "chain:0"}
+    edges = [("a", "b"), ("b", "a"), ("b", "c"), ("c", "a")]
+    rng = random.Random(3)
+    cov = Coverage(chain)
+    covers = [((), ()) for _ in range(4)]
+    seen_shared = seen_head_on = False
+    for _ in range(2000):
+        i = rng.randrange(4)
+        u, v = rng.choice(edges)
+        new = ((u, v), tuple(rng.sample([v, u], rng.randrange(3))))
+        cov.move(covers[i], new)
+        covers[i] = new
+        stations = [s for _, ss in covers for s in ss]
+        fronts = {e for e, _ in covers if e}
+        shared = len(stations) != len(set(stations))
+        head_on = any((v, u) in fronts for u, v in fronts if (u, v) in chain)
+        assert (cov.shared, cov.head_on) == (shared, head_on)
+        seen_shared |= shared
+        seen_head_on |= head_on
+    assert seen_shared and seen_head_on

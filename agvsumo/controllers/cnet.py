@@ -59,10 +59,11 @@ class CnetController:
         new_ids = {t.id for t in new}
         failed = False
         winners = []
+        bidders = _Bidders(self, view) if order else None
         for t in order:
             if failed and t.id not in new_ids:
                 continue  # no AGV is free: waiting transports retry when one becomes free
-            winner = self.auction(view, t)
+            winner = bidders.auction(t)
             if winner is None:
                 failed = True
                 if t.id not in self.waiting:
@@ -71,6 +72,7 @@ class CnetController:
             if t.id in self.waiting:
                 self.waiting.remove(t.id)
             self.assigned[winner.id] = t.id
+            bidders.awarded(winner)
             decisions.append(Assign(winner.id, t.id))
             winners.append(winner)
         unique = {a.id: a for a in ready + winners}  # a winner may stand ready as well
@@ -85,10 +87,14 @@ class CnetController:
 
     def auction(self, view: View, transport: TransportView) -> AgvView | None:
         """One request-bid-award round; returns the winner (None: all declined)."""
+        bids = [(b, a.index, a) for a in view.agvs if (b := self.bid(a, transport)) is not None]
+        return self._award(view, bids)
+
+    def _award(self, view: View, bids) -> AgvView | None:
+        """The award of one auction over ``bids`` ((bid, index, agv), None: declined)."""
         n = len(view.agvs)
         self.channel.record("cnet-request", 1, n)
         self.channel.record("cnet-reply", n, n)
-        bids = [(b, a.index, a) for a in view.agvs if (b := self.bid(a, transport)) is not None]
         if not bids:
             return None
         best = min(bids, key=lambda x: (x[0], x[1]))
@@ -132,3 +138,44 @@ class CnetController:
             elif (not agv.plan or agv.parking) and agv.committed != target:
                 out.append(Reroute(agv.id, tuple(self.distances.path(agv.committed, target)[1:])))
         return out
+
+
+class _Bidders:
+    """The AGVs that bid in one step's auctions, their bids computed for all at once.
+
+    Within a step nothing an AGV bids with changes (the fleet acts on the decisions
+    afterwards) except that a winner declines from then on; so :meth:`CnetController.bid`
+    over every AGV becomes one array of distances per auction, with the same values (the
+    same two numbers added), the same declines and the same award (the smallest bid, the
+    lower index on a tie). A subclass that bids otherwise keeps its own ``bid``.
+    """
+
+    def __init__(self, cnet: CnetController, view: View):
+        self.cnet, self.view = cnet, view
+        self.generic = type(cnet).bid is not CnetController.bid
+        if self.generic:
+            return
+        d = cnet.distances
+        free = [a for a in view.agvs if a.id not in cnet.assigned and a.load is None]
+        self.agvs = free
+        self.rows = np.array([d.index[a.committed] for a in free], dtype=np.intp)
+        self.left = np.array([a.committed_distance for a in free], dtype=float)
+        self.open = np.ones(len(free), dtype=bool)
+        self.slot = {a.id: k for k, a in enumerate(free)}
+
+    def auction(self, transport: TransportView) -> AgvView | None:
+        cnet, view = self.cnet, self.view
+        if self.generic:
+            return cnet.auction(view, transport)
+        col = cnet.distances.index[transport.pick]
+        bids = self.left + cnet.distances.matrix[self.rows, col]
+        live = np.flatnonzero(self.open)
+        if not live.size:
+            return cnet._award(view, [])
+        k = int(live[np.argmin(bids[live])])  # the first smallest: the lowest index
+        agv = self.agvs[k]
+        return cnet._award(view, [(float(bids[k]), agv.index, agv)])
+
+    def awarded(self, agv: AgvView) -> None:
+        if not self.generic:
+            self.open[self.slot[agv.id]] = False

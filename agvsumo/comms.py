@@ -53,6 +53,7 @@ class Channel:
         self._unicasts: list[Message] = []
         self._pending: dict[int, dict[str, list[Message]]] = defaultdict(dict)
         self._step = 0
+        self._scratch = np.empty(0)  # room for the squared distances of a step
         self.transmitted: Counter[str] = Counter()
         self.delivered: Counter[str] = Counter()
         self.lost: Counter[str] = Counter()
@@ -88,43 +89,31 @@ class Channel:
         """Deliver this step's messages (or those whose delay ends now).
 
         ``receivers`` may be a function, called only when there is a broadcast to place.
-        Returns the inbox of every agent that receives something, keyed by agent id;
-        messages keep the order they were sent in.
+        Returns the inbox of every agent that receives something, keyed by agent id (in
+        the order of the first message each receives); messages keep the order they were
+        sent in.
         """
-        out: dict[str, list[Message]] = defaultdict(list)
-        if self._broadcasts and callable(receivers):
-            receivers = receivers()
-        by_kind: dict[str, list[int]] = defaultdict(list)
-        for i, (_, to, *_rest) in enumerate(self._broadcasts):
-            by_kind[to].append(i)
+        out: dict[str, list[Message]] = {}
         direct = self.loss == 0.0 and self.delay == 0
-        pairs: list[tuple[np.ndarray, np.ndarray, tuple[str, ...]]] = []
-        for kind, idx in by_kind.items():
-            rec = receivers.get(kind)
-            if rec is None or not rec.ids:
-                continue
-            sent = [self._broadcasts[i] for i in idx]
-            ox = np.fromiter((b[2] for b in sent), float, len(sent))
-            oy = np.fromiter((b[3] for b in sent), float, len(sent))
-            r2 = np.fromiter((b[4] for b in sent), float, len(sent)) ** 2
-            d2 = (ox[:, None] - rec.xy[None, :, 0]) ** 2 + (oy[:, None] - rec.xy[None, :, 1]) ** 2
-            rows, cols = np.nonzero(d2 <= r2[:, None])  # an infinite range reaches everyone
-            pairs.append((np.asarray(idx)[rows], cols, rec.ids))
-        # deliver in the order the broadcasts were sent, whatever their kinds
-        flat = [(int(b), int(c), ids) for bs, cs, ids in pairs for b, c in zip(bs, cs, strict=True)]
-        flat.sort(key=lambda p: p[0])
-        for b, col, ids in flat:
-            msg, name = self._broadcasts[b][0], ids[col]
-            if name == msg.sender:
-                continue
-            if direct:
-                out[name].append(msg)
-                self.delivered[msg.kind] += 1
-            else:
-                self._enqueue(name, msg)
+        if self._broadcasts:
+            if callable(receivers):
+                receivers = receivers()
+            b, c, names = self._reach(receivers)
+            msgs = [sent[0] for sent in self._broadcasts]
+            if direct and len(set(names)) == len(names):
+                self._deliver(out, msgs, b, c, names)
+            else:  # one by one, in the order the broadcasts were sent
+                order = np.argsort(b, kind="stable")
+                for k, col in zip(b[order].tolist(), c[order].tolist(), strict=True):
+                    msg, name = msgs[k], names[col]
+                    if direct:
+                        out.setdefault(name, []).append(msg)
+                        self.delivered[msg.kind] += 1
+                    else:
+                        self._enqueue(name, msg)
         for msg in self._unicasts:
             if direct:
-                out[msg.receiver].append(msg)
+                out.setdefault(msg.receiver, []).append(msg)
                 self.delivered[msg.kind] += 1
             else:
                 self._enqueue(msg.receiver, msg)
@@ -133,10 +122,74 @@ class Channel:
         due = self._pending.pop(self._step, {})
         self._step += 1
         for name, msgs in due.items():
-            out[name].extend(msgs)
+            out.setdefault(name, []).extend(msgs)
             for msg in msgs:
                 self.delivered[msg.kind] += 1
-        return dict(out)
+        return out
+
+    def _reach(self, receivers: dict[str, Receivers]) -> tuple[np.ndarray, np.ndarray, list[str]]:
+        """Who hears which broadcast: pairs (broadcast index, receiver column) into the
+        receivers of all kinds one after the other (their ``names``), the sender left out;
+        for each kind in the order of the broadcasts, by broadcast, then by column."""
+        msgs, tos, xs, ys, radii = zip(*self._broadcasts, strict=True)
+        by_kind: dict[str, list[int]] = {}
+        for i, to in enumerate(tos):
+            by_kind.setdefault(to, []).append(i)
+        x, y, r2 = np.array(xs, float), np.array(ys, float), np.array(radii, float) ** 2
+        bs, cs, names = [], [], []
+        for kind, idx in by_kind.items():
+            rec = receivers.get(kind)
+            if rec is None or not rec.ids:
+                continue
+            ix = np.asarray(idx)
+            n, m = len(idx), len(rec.ids)
+            if self._scratch.size < 2 * n * m:
+                self._scratch = np.empty(2 * n * m)
+            # squared distances into a kept buffer, in place: a fresh array this size
+            # costs page faults, and numpy's elision of temporaries checks its callers
+            # with a backtrace; both cost more than the arithmetic
+            d2 = self._scratch[: n * m].reshape(n, m)
+            dy = self._scratch[n * m : 2 * n * m].reshape(n, m)
+            np.subtract(x[ix, None], rec.xy[None, :, 0], out=d2)
+            d2 *= d2
+            np.subtract(y[ix, None], rec.xy[None, :, 1], out=dy)
+            dy *= dy
+            d2 += dy
+            hits = np.flatnonzero(d2 <= r2[ix, None])  # an infinite range reaches everyone
+            rows, cols = np.divmod(hits, m)  # row-major: by broadcast, then by column
+            col_of = {name: k for k, name in enumerate(rec.ids)}
+            own = np.array([col_of.get(msgs[i].sender, -1) for i in idx], dtype=np.intp)
+            keep = cols != own[rows]
+            if len(col_of) != m:  # a name twice among the receivers: compare names
+                ids = np.array(rec.ids, dtype=object)
+                keep = np.array([msgs[i].sender for i in idx], dtype=object)[rows] != ids[cols]
+            bs.append(ix[rows[keep]])
+            cs.append(cols[keep] + len(names))
+            names.extend(rec.ids)
+        if not bs:
+            return np.zeros(0, np.intp), np.zeros(0, np.intp), names
+        return np.concatenate(bs), np.concatenate(cs), names
+
+    def _deliver(self, out: dict, msgs: list[Message], b: np.ndarray, c: np.ndarray,
+                 names: list[str]) -> None:  # fmt: skip
+        """Put each pair's message in its receiver's inbox, all at once: by receiver, in
+        the order of their first message, each list in broadcast order (as one by one)."""
+        if not b.size:
+            return
+        order = np.lexsort((b, c))
+        b, c = b[order], c[order]
+        starts = np.flatnonzero(np.r_[True, c[1:] != c[:-1]])
+        groups = np.lexsort((c[starts], b[starts])).tolist()  # by first message, then column
+        cl = c.tolist()
+        sent = [msgs[k] for k in b.tolist()]  # by receiver, then broadcast
+        bounds = [*starts.tolist(), len(cl)]
+        for g in groups:
+            s = bounds[g]
+            out[names[cl[s]]] = sent[s : bounds[g + 1]]
+        delivered = self.delivered
+        for msg, n in zip(msgs, np.bincount(b, minlength=len(msgs)).tolist(), strict=True):
+            if n:
+                delivered[msg.kind] += n
 
     def _enqueue(self, receiver: str, msg: Message) -> None:
         if self.loss > 0.0 and self.rng.random() < self.loss:

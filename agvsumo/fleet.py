@@ -50,6 +50,7 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 
 import networkx as nx
+import numpy as np
 
 from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
@@ -124,6 +125,7 @@ class Agv:
     covers: tuple = ((), ())  # see Fleet._covers
     xy: tuple[float, float] = (0.0, 0.0)  # position, valid while xy_fresh
     xy_fresh: bool = False  # cleared whenever SUMO's state (and so path[0]) changes
+    ahead_m: float | None = None  # metres of path[1:], None: to be summed again
 
 
 class Fleet:
@@ -151,6 +153,13 @@ class Fleet:
         self.park_index = {p: distances.index[p] for p in self.parks}
         self.park_set = frozenset(self.parks)
         self.edge_dir = {edge_id(u, v): (u, v) for u, v, _ in layout.directions()}
+        self.edge_name = {d: e for e, d in self.edge_dir.items()}
+        st = layout.stations
+        #: per direction: its start's x, y and the x, y it spans (for positions)
+        self.span = {
+            (u, v): (st[u].x, st[u].y, st[v].x - st[u].x, st[v].y - st[u].y)
+            for u, v, _ in layout.directions()
+        }
         self.owner: dict[str, int] = {}
         # who waits for a resource, with (since, index): the earliest waiter goes first
         self.queue: dict[str, dict[int, tuple[float, int]]] = {}
@@ -174,6 +183,10 @@ class Fleet:
         self._detoured: list[Agv] = []  # AGVs whose detoured flag is set
         self._entered = False  # every AGV has been seen in SUMO
         self._coverage = Coverage(self.chain)
+        self.ids = tuple(a.id for a in self.agvs)
+        self._transport_views: dict[str, TransportView] = {}  # open ones, last built
+        self._xy = np.zeros((len(self.agvs), 2))  # positions() as last computed
+        self._moved = set(range(len(self.agvs)))  # AGVs whose row is out of date
         self.last_progress = 0.0  # the last time an AGV that wants to move moved
 
     # ------------------------------------------------------------ reading SUMO
@@ -211,6 +224,7 @@ class Fleet:
                     agv.last_offset = st.offset
                 agv.state = st
                 agv.xy_fresh = False
+                self._moved.add(agv.index)
                 covers = self._covers(st)
                 if covers != agv.covers:
                     coverage.move(agv.covers, covers)
@@ -259,6 +273,7 @@ class Fleet:
             if len(agv.path) == 1:
                 break  # never skip past the authorised path
             agv.prev = agv.path.pop(0)
+            agv.ahead_m = None
             agv.tail.append(agv.prev[1])
             agv.standing = False
         # arrival at the end of the authorised path (before releasing: standing matters)
@@ -332,18 +347,19 @@ class Fleet:
 
     def view(self, step: int, step_length: float) -> View:
         agvs = self._views
-        transports = {
-            t.id: TransportView(
-                t.id,
-                t.pick,
-                t.drop,
-                t.priority(self.time, self.book.period),
-                t.initial_priority,
-                t.created,
-                t.state,
-            )
-            for t in self.book.open.values()
-        }
+        transports = {}
+        cache, now, period = self._transport_views, self.time, self.book.period
+        for t in self.book.open.values():
+            tv = cache.get(t.id)
+            priority = t.priority(now, period)
+            if tv is None or tv.priority != priority or tv.state != t.state:
+                tv = cache[t.id] = TransportView(
+                    t.id, t.pick, t.drop, priority, t.initial_priority, t.created, t.state
+                )
+            transports[t.id] = tv
+        if len(cache) != len(transports):
+            for tid in [tid for tid in cache if tid not in transports]:
+                del cache[tid]  # picked up
         return View(
             self.time,
             step,
@@ -355,6 +371,14 @@ class Fleet:
             frozenset(self.book.dropped_packets),
             tuple(a.index for a in self.agvs if a.standing and not a.plan and not a.task),
         )
+
+    def positions(self) -> np.ndarray:
+        """Each AGV's (x, y), as its view's ``xy``, in fleet order (a new array)."""
+        views, xy = self._views, self._xy
+        for i in self._moved:
+            xy[i] = views[i].xy
+        self._moved.clear()
+        return xy.copy()
 
     # ------------------------------------------------------------ decisions
 
@@ -441,12 +465,26 @@ class Fleet:
     def advance(self) -> None:
         """Authorise what the plans ask for, park idle AGVs, resolve blocks and deadlocks."""
         horizon = self.settings.reserve_ahead
+        owner, now, park_after = self.owner, self.time, self.settings.park_after
+        parks, park_set = self.parks, self.park_set
         for agv in self.agvs:
-            if agv.parking and agv.plan and self.owner.get(agv.park_target, agv.index) != agv.index:
+            if agv.parking and agv.plan and owner.get(agv.park_target, agv.index) != agv.index:
                 self._unpark(agv)  # another AGV took its park station: find another one
                 self._send_to_park(agv)
-            if agv.standing and not agv.plan and not agv.task:
-                self._park_if_idle(agv)
+            if (  # idle for park_after off a park station, with no load duty: go and park
+                agv.standing
+                and not agv.plan
+                and not agv.task
+                and len(agv.path) == 1
+                and not agv.load
+                and not agv.assigned
+                and parks
+                and agv.path[0][1] not in park_set
+                and now - agv.idle_since >= park_after
+                and now >= agv.park_retry
+                and not self._send_to_park(agv)
+            ):
+                agv.park_retry = now + park_after  # all taken: look again later
             if agv.request is None and len(agv.path) - agv.standing >= horizon:
                 agv.blocked_by = agv.waiting_since = None  # full horizon: nothing to reserve
             elif agv.plan or agv.request is not None or agv.blocked_by is not None:
@@ -468,18 +506,18 @@ class Fleet:
         if agv.task:
             return
         changed = False
-        while agv.plan:
-            ahead = len(agv.path) - (1 if agv.standing else 0)
-            if ahead >= self.settings.reserve_ahead:
-                break
-            start = agv.path[-1][1]
-            steps = [agv.plan[0]]
-            if len(agv.plan) > 1 and (agv.plan[0], agv.plan[1]) in self.chain:
-                steps.append(agv.plan[1])  # never wait in front of a chain: take it too
-            dirs = list(zip([start, *steps[:-1]], steps, strict=True))
-            if any(d in agv.path for d in dirs):
+        plan, path, chain = agv.plan, agv.path, self.chain
+        horizon = self.settings.reserve_ahead + (1 if agv.standing else 0)
+        while plan and len(path) < horizon:
+            start, first = path[-1][1], plan[0]
+            if len(plan) > 1 and (first, plan[1]) in chain:
+                steps = [first, plan[1]]  # never wait in front of a chain: take it too
+                dirs = [(start, first), (first, plan[1])]
+            else:
+                steps, dirs = [first], [(start, first)]
+            if any(d in path for d in dirs):
                 break  # SUMO would put the hold stop on the first occurrence of the edge
-            need = tuple(steps) + tuple(sorted({self.chain[d] for d in dirs if d in self.chain}))
+            need = tuple(steps) + tuple(sorted({chain[d] for d in dirs if d in chain}))
             blocker = self._blocker(agv, need)
             if blocker is not None:
                 agv.blocked_by, agv.blocked_at = blocker, need
@@ -487,8 +525,9 @@ class Fleet:
                 break
             self._dequeue(agv)
             self._acquire(agv, list(need))
-            del agv.plan[: len(steps)]
-            agv.path.extend(dirs)
+            del plan[: len(steps)]
+            path.extend(dirs)
+            agv.ahead_m = None
             changed = True
         if changed:
             self._send_route(agv)
@@ -538,7 +577,8 @@ class Fleet:
         if agv.standing:  # what sync leaves on a standing AGV, one at rest included
             agv.still_since = self.time
         last = agv.path[-1]
-        self.sumo.drive(agv.id, [edge_id(*d) for d in agv.path], edge_id(*last),
+        name = self.edge_name
+        self.sumo.drive(agv.id, [name[d] for d in agv.path], name[last],
                         self.length[last] - HOLD_SLACK, hold=HOLD)  # fmt: skip
         agv.standing = False
 
@@ -557,15 +597,6 @@ class Fleet:
 
     def _idle(self, agv: Agv) -> bool:
         return agv.standing and not agv.plan and not agv.task and len(agv.path) == 1
-
-    def _park_if_idle(self, agv: Agv) -> None:
-        if not self._idle(agv) or agv.load or agv.assigned or not self.parks:
-            return
-        here = agv.path[0][1]
-        if here in self.park_set or self.time - agv.idle_since < self.settings.park_after:
-            return
-        if self.time >= agv.park_retry and not self._send_to_park(agv):
-            agv.park_retry = self.time + self.settings.park_after  # all taken: look later
 
     def _send_to_park(self, agv: Agv, avoid: frozenset[str] = frozenset()) -> bool:
         """Plan the way to the nearest free park station whose route uses nothing in
@@ -602,8 +633,14 @@ class Fleet:
         """Idle AGVs that others wait for move on. One that cannot (every next station is
         taken) waits, in the wait-for graph, for the holder of its first next station: a
         ring of AGVs closed by an idle one is then a cycle, and a deadlock to resolve."""
-        for agv in self.agvs:
-            if self._idle(agv) and agv.request is None:
+        for agv in self.agvs:  # the idle ones (see _idle) that wait for nothing
+            if (
+                agv.request is None
+                and agv.standing
+                and not agv.plan
+                and not agv.task
+                and len(agv.path) == 1
+            ):
                 agv.blocked_by, agv.blocked_at = None, ()
         for agv in list(self.agvs):
             if agv.blocked_by is None:
@@ -765,10 +802,11 @@ class LiveAgvView:
     def xy(self) -> tuple[float, float]:
         agv = self._agv
         if not agv.xy_fresh:  # most AGVs stand still most of the time: keep the last one
-            u, v = agv.path[0]
-            st = self._fleet.layout.stations
-            frac = min(1.0, self.offset / self._fleet.length[u, v])
-            agv.xy = st[u].x + frac * (st[v].x - st[u].x), st[u].y + frac * (st[v].y - st[u].y)
+            d = agv.path[0]
+            length = self._fleet.length[d]
+            x, y, dx, dy = self._fleet.span[d]
+            frac = min(1.0, (agv.state.offset if agv.state else length) / length)
+            agv.xy = x + frac * dx, y + frac * dy
             agv.xy_fresh = True
         return agv.xy
 
@@ -809,7 +847,9 @@ class LiveAgvView:
     @property
     def committed_distance(self) -> float:
         agv, length = self._agv, self._fleet.length
-        rest = sum(length[d] for d in agv.path[1:])
+        rest = agv.ahead_m
+        if rest is None:  # the path changed
+            rest = agv.ahead_m = sum(length[d] for d in agv.path[1:])
         return max(0.0, length[agv.path[0]] - self.offset + rest)
 
     @property

@@ -227,7 +227,7 @@ def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt) -> st
             view = fleet.view(step, dt)
             fleet.apply(controller.decide(view, inbox))
             fleet.advance()
-            inbox = channel.end_step(lambda v=view: _receivers(v, layout))
+            inbox = channel.end_step(lambda v=view: _receivers(fleet, v, layout))
             rec.sample(now, len(book.open), channel.total_transmitted, channel.total_delivered)
             if step % 100 == 0:
                 bar.update(100)
@@ -238,11 +238,8 @@ def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt) -> st
     return "ok"
 
 
-def _receivers(view, layout) -> dict[str, Receivers]:
-    agvs = Receivers(
-        tuple(a.id for a in view.agvs),
-        np.array([a.xy for a in view.agvs], dtype=float).reshape(-1, 2),
-    )
+def _receivers(fleet, view, layout) -> dict[str, Receivers]:
+    agvs = Receivers(fleet.ids, fleet.positions())
     ts = list(view.transports.values())
     st = layout.stations
     transports = Receivers(

@@ -281,18 +281,25 @@ class FieldController:
         at: dict[str, list] = {}  # pick location -> its open transports, this step
         for t in view.transports.values():
             at.setdefault(t.pick, []).append(t)
+        agents, look_ahead, now = self.agents, self.params["lookAhead"], view.time
         for agv in view.agvs:
-            agent = self.agents.get(agv.id)
+            agent = agents.get(agv.id)
             if agent is None:
-                agent = self.agents[agv.id] = AgvAgent(agv.id)
-            if agv.load is not None or agv.task is not None:
-                out.extend(self._carry(view, agv))
+                agent = agents[agv.id] = AgvAgent(agv.id)
+            task = agv.task
+            if agv.load is not None or task is not None:
+                if task is None:  # busy at a station: nothing to decide
+                    out.extend(self._carry(view, agv))
                 continue
             station = agv.station
-            self._receive(view, agent, inbox.get(agv.id, ()))
-            buffer = self._buffer(agv)
-            out.extend(self._fill_buffer(view, agv, agent, station, buffer))
-            if station is not None and not agv.plan and station in at:
+            messages = inbox.get(agv.id)
+            if messages or now >= agent.next_sweep:
+                self._receive(view, agent, messages or ())
+            plan = agv.plan
+            buffer = self._buffer(agv, plan)
+            if buffer[2] <= look_ahead:
+                out.extend(self._fill_buffer(view, agv, agent, station, buffer))
+            if station is not None and not plan and station in at:
                 out.extend(self._pick_up(agent, agv, at[station]))
             else:
                 self._emit(agv, agent, buffer)
@@ -358,14 +365,17 @@ class FieldController:
         ]
         return transports, agvs
 
-    def _buffer(self, agv) -> tuple[str, str | None, float]:
-        """End of the look-ahead buffer: (station, the station before it, metres to it)."""
-        if agv.parking or not agv.plan:
+    def _buffer(self, agv, plan: tuple[str, ...] | None = None) -> tuple[str, str | None, float]:
+        """End of the look-ahead buffer: (station, the station before it, metres to it);
+        ``plan``: the AGV's plan, if already read."""
+        if plan is None:
+            plan = agv.plan
+        if not plan or agv.parking:
             return agv.committed, agv.committed_from, agv.committed_distance
-        plan = agv.plan
-        before = plan[-2] if len(plan) > 1 else agv.committed
+        committed = agv.committed
+        before = plan[-2] if len(plan) > 1 else committed
         length = self.distances.length
-        extra = sum(length[a, b] for a, b in zip((agv.committed, *plan[:-1]), plan, strict=True))
+        extra = sum(length[a, b] for a, b in zip((committed, *plan[:-1]), plan, strict=True))
         return plan[-1], before, agv.committed_distance + extra
 
     def _fill_buffer(self, view: View, agv, agent: AgvAgent, station: str | None,

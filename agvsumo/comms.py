@@ -54,26 +54,38 @@ class Channel:
         self._pending: dict[int, dict[str, list[Message]]] = defaultdict(dict)
         self._step = 0
         self._scratch = np.empty(0)  # room for the squared distances of a step
-        self.transmitted: Counter[str] = Counter()
+        self._transmitted: Counter[str] = Counter()
+        self._counted = 0  # broadcasts of this step already in _transmitted
         self.delivered: Counter[str] = Counter()
         self.lost: Counter[str] = Counter()
 
     def broadcast(self, msg: Message, to: str, x: float, y: float, radius: float) -> None:
         """Send ``msg`` to every agent of kind ``to`` within ``radius`` m of (x, y)."""
-        self._broadcasts.append((msg, to, x, y, radius))
-        self.transmitted[msg.kind] += 1
+        self._broadcasts.append((msg, to, x, y, radius))  # counted when next asked
 
     def unicast(self, msg: Message) -> None:
         """Send ``msg`` to ``msg.receiver`` (regardless of distance)."""
         if msg.receiver is None:
             raise ValueError("a unicast needs a receiver")
         self._unicasts.append(msg)
-        self.transmitted[msg.kind] += 1
+        self._transmitted[msg.kind] += 1
 
     def record(self, kind: str, transmitted: int, delivered: int) -> None:
         """Count messages of a protocol that runs to completion within one step (CNET)."""
-        self.transmitted[kind] += transmitted
+        self._transmitted[kind] += transmitted
         self.delivered[kind] += delivered
+
+    @property
+    def transmitted(self) -> Counter[str]:
+        """Transmissions by message kind (a broadcast counts once)."""
+        self._count_broadcasts()
+        return self._transmitted
+
+    def _count_broadcasts(self) -> None:
+        sent = self._broadcasts
+        if self._counted < len(sent):
+            self._transmitted.update([b[0].kind for b in sent[self._counted :]])
+            self._counted = len(sent)
 
     @property
     def total_transmitted(self) -> int:
@@ -117,7 +129,9 @@ class Channel:
                 self.delivered[msg.kind] += 1
             else:
                 self._enqueue(msg.receiver, msg)
+        self._count_broadcasts()  # before they go
         self._broadcasts.clear()
+        self._counted = 0
         self._unicasts.clear()
         due = self._pending.pop(self._step, {})
         self._step += 1

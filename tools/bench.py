@@ -1,16 +1,22 @@
 """Speed of agvsumo runs against bare SUMO, measured in the same process run.
 
-``python tools/bench.py [--duration S] [--controllers cnet field] [--quick]``
+``python tools/bench.py [--duration S] [--controllers cnet field] [--repeat N] [--quick]``
 
 For each case it prints simulated seconds per wall second of a full agvsumo run (fleet,
-controller, transports, measures) and of bare SUMO stepping the same number of vehicles on
-the same network for the same number of steps (each vehicle on a long random walk through
-the network, through libsumo, no Python per vehicle), and their ratio. Cases:
+controller, transports, measures: the wall time of :func:`agvsumo.sim.run`, start-up
+included) and of bare SUMO stepping the same number of vehicles on the same network for
+the same number of steps (each vehicle on a long random walk through the network, through
+libsumo, no Python per vehicle), and their ratio. Cases:
 
 * the warehouse with 14 AGVs (goal: at least 1,000 simulated s per wall s);
-* a generated grid of 2,024 stations with 200 AGVs (goal: within 2x of bare SUMO).
+* a generated grid of 2,060 stations with 200 AGVs (goals: within 2x of bare SUMO; the
+  field controller no more than 2x slower than CNET).
 
-Timings on a shared machine are noisy: compare the ratios, which are measured side by side.
+Timings on a shared machine are noisy: each case is measured ``--repeat`` times, bare SUMO
+and every controller interleaved (in turn forwards and backwards), and the median of each
+figure and of each ratio is printed after the single measurements. With more than one
+controller, ``vs first`` is a run's wall time over the first controller's in the same
+repetition.
 """
 
 from __future__ import annotations
@@ -90,25 +96,54 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--duration", type=float, default=3600.0, help="simulated seconds")
     parser.add_argument("--controllers", nargs="+", default=["cnet"])
+    parser.add_argument("--repeat", type=int, default=3, help="measurements of each case")
     parser.add_argument("--quick", action="store_true", help="short runs (for CI)")
     args = parser.parse_args(argv)
     duration = 300.0 if args.quick else args.duration
+    repeat = 1 if args.quick else max(1, args.repeat)
     with tempfile.TemporaryDirectory() as tmp:
         cases = [
             ("warehouse", ROOT / "scenarios" / "warehouse.sumocfg", 14),
             ("grid", grid_scenario(Path(tmp)), 200),
         ]
         rates = {"warehouse": None, "grid": "0.002"}  # the grid: 200 AGVs mostly busy  # fmt: skip
-        print(f"{'case':10s} {'controller':10s} {'AGVs':>4s} {'agvsumo sim-s/s':>16s} "
-              f"{'bare SUMO sim-s/s':>18s} {'ratio':>6s}  status")  # fmt: skip
+        print(f"{'case':10s} {'controller':10s} {'AGVs':>4s} {'run':>6s} {'agvsumo sim-s/s':>16s} "
+              f"{'bare SUMO sim-s/s':>18s} {'ratio':>6s} {'vs first':>8s}  status")  # fmt: skip
         for name, cfg, agvs in cases:
-            bare = bare_sumo(cfg, agvs, duration)
-            for controller in args.controllers:
-                wall, result = agvsumo_run(cfg, agvs, duration, controller, rates[name])
-                print(f"{name:10s} {controller:10s} {agvs:4d} {duration / wall:16.0f} "
-                      f"{duration / bare:18.0f} {wall / bare:6.2f}  {result.status}, "
-                      f"busy {result.measures['busy_pct']:.0f}%")  # fmt: skip
+            walls: dict[str, list[float]] = {c: [] for c in ["bare", *args.controllers]}
+            status: dict[str, str] = {}
+            for r in range(repeat):
+                order = ["bare", *args.controllers]
+                for what in order if r % 2 == 0 else order[::-1]:
+                    if what == "bare":
+                        walls["bare"].append(bare_sumo(cfg, agvs, duration))
+                        continue
+                    wall, result = agvsumo_run(cfg, agvs, duration, what, rates[name])
+                    walls[what].append(wall)
+                    status[what] = f"{result.status}, busy {result.measures['busy_pct']:.0f}%"
+                for controller in args.controllers:
+                    _line(name, controller, agvs, str(r + 1), duration, walls, args.controllers,
+                          r, status[controller])  # fmt: skip
+            if repeat > 1:
+                for controller in args.controllers:
+                    _line(name, controller, agvs, "median", duration, walls, args.controllers)
     return 0
+
+
+def _line(name, controller, agvs, label, duration, walls, controllers, r=None, status=""):
+    """One row: repetition ``r`` (0-based), or the medians over all repetitions."""
+
+    def pick(values):
+        return values[r] if r is not None else float(np.median(values))
+
+    def ratio(a, b):
+        return pick([x / y for x, y in zip(a, b, strict=True)])
+
+    wall, bare = walls[controller], walls["bare"]
+    first = ratio(wall, walls[controllers[0]]) if len(controllers) > 1 else float("nan")
+    speeds = f"{duration / pick(wall):16.0f} {duration / pick(bare):18.0f}"
+    print(f"{name:10s} {controller:10s} {agvs:4d} {label:>6s} {speeds} "
+          f"{ratio(wall, bare):6.2f} {first:8.2f}  {status}")  # fmt: skip
 
 
 if __name__ == "__main__":

@@ -286,19 +286,23 @@ class FieldController:
             agent = agents.get(agv.id)
             if agent is None:
                 agent = agents[agv.id] = AgvAgent(agv.id)
-            task = agv.task
-            if agv.load is not None or task is not None:
-                if task is None:  # busy at a station: nothing to decide
+            if agv.task is not None:
+                continue  # busy at a station: nothing to decide
+            station = agv.station
+            if agv.load is not None:
+                if station is not None:  # loaded, standing: drop, or route to the drop
                     out.extend(self._carry(view, agv))
                 continue
-            station = agv.station
             messages = inbox.get(agv.id)
             if messages or now >= agent.next_sweep:
                 self._receive(view, agent, messages or ())
             plan = agv.plan
             buffer = self._buffer(agv, plan)
             if buffer[2] <= look_ahead:
-                out.extend(self._fill_buffer(view, agv, agent, station, buffer))
+                if agent.transports:
+                    out.extend(self._fill_buffer(view, agv, agent, station, buffer))
+                else:  # an empty cache: nothing to decide for, idle (what _fill_buffer does)
+                    self._set_mit(agent, None, out)
             if station is not None and not plan and station in at:
                 out.extend(self._pick_up(agent, agv, at[station]))
             else:

@@ -16,6 +16,7 @@ from __future__ import annotations
 from collections import Counter, defaultdict
 from collections.abc import Callable
 from dataclasses import dataclass
+from itertools import repeat
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -54,6 +55,8 @@ class Channel:
         self._pending: dict[int, dict[str, list[Message]]] = defaultdict(dict)
         self._step = 0
         self._scratch = np.empty(0)  # room for the squared distances of a step
+        self._ids: tuple[str, ...] | None = None  # receivers of the last _columns()
+        self._col_of: dict[str, int] = {}
         self._transmitted: Counter[str] = Counter()
         self._counted = 0  # broadcasts of this step already in _transmitted
         self.delivered: Counter[str] = Counter()
@@ -147,15 +150,19 @@ class Channel:
         for each kind in the order of the broadcasts, by broadcast, then by column."""
         msgs, tos, xs, ys, radii = zip(*self._broadcasts, strict=True)
         by_kind: dict[str, list[int]] = {}
-        for i, to in enumerate(tos):
-            by_kind.setdefault(to, []).append(i)
+        if len(set(tos)) == 1:  # all to one kind of receiver
+            by_kind[tos[0]] = list(range(len(tos)))
+        else:
+            for i, to in enumerate(tos):
+                by_kind.setdefault(to, []).append(i)
         x, y, r2 = np.array(xs, float), np.array(ys, float), np.array(radii, float) ** 2
+        senders = [m.sender for m in msgs]
         bs, cs, names = [], [], []
         for kind, idx in by_kind.items():
             rec = receivers.get(kind)
             if rec is None or not rec.ids:
                 continue
-            ix = np.asarray(idx)
+            ix = np.array(idx, dtype=np.intp)
             n, m = len(idx), len(rec.ids)
             if self._scratch.size < 2 * n * m:
                 self._scratch = np.empty(2 * n * m)
@@ -171,18 +178,24 @@ class Channel:
             d2 += dy
             hits = np.flatnonzero(d2 <= r2[ix, None])  # an infinite range reaches everyone
             rows, cols = np.divmod(hits, m)  # row-major: by broadcast, then by column
-            col_of = {name: k for k, name in enumerate(rec.ids)}
-            own = np.array([col_of.get(msgs[i].sender, -1) for i in idx], dtype=np.intp)
-            keep = cols != own[rows]
+            col_of = self._columns(rec.ids)
+            own = np.fromiter(map(col_of.get, [senders[i] for i in idx], repeat(-1)), np.intp)
+            keep = cols != own[rows]  # the sender's own column, if it is a receiver
             if len(col_of) != m:  # a name twice among the receivers: compare names
                 ids = np.array(rec.ids, dtype=object)
-                keep = np.array([msgs[i].sender for i in idx], dtype=object)[rows] != ids[cols]
+                keep = np.array([senders[i] for i in idx], dtype=object)[rows] != ids[cols]
             bs.append(ix[rows[keep]])
             cs.append(cols[keep] + len(names))
             names.extend(rec.ids)
         if not bs:
             return np.zeros(0, np.intp), np.zeros(0, np.intp), names
         return np.concatenate(bs), np.concatenate(cs), names
+
+    def _columns(self, ids: tuple[str, ...]) -> dict[str, int]:
+        """Each receiver's column; kept while the same ids come (the fleet's every step)."""
+        if self._ids is not ids:
+            self._ids, self._col_of = ids, {name: k for k, name in enumerate(ids)}
+        return self._col_of
 
     def _deliver(self, out: dict, msgs: list[Message], b: np.ndarray, c: np.ndarray,
                  names: list[str]) -> None:  # fmt: skip

@@ -122,7 +122,7 @@ class Agv:
     last_offset: float = 0.0
     still_since: float = 0.0
     park_retry: float = 0.0  # no free park station before this time
-    covers: tuple = ((), ())  # see Fleet._covers
+    covers: tuple = ((), ())  # (direction, stations its body reaches): see Fleet.sync
     xy: tuple[float, float] = (0.0, 0.0)  # position, valid while xy_fresh
     xy_fresh: bool = False  # cleared whenever SUMO's state (and so path[0]) changes
     ahead_m: float | None = None  # metres of path[1:], None: to be summed again
@@ -205,27 +205,33 @@ class Fleet:
         for agv in self._detoured:
             agv.detoured = False
         self._detoured.clear()
-        by_id, coverage = self._by_id, self._coverage
+        by_id, coverage, moved = self._by_id, self._coverage, self._moved
+        edge_dir, length, clearance = self.edge_dir, self.length, self.settings.clearance
         for vid, st in states.items():
             agv = by_id[vid]
             old = agv.state
             if st != old:
+                edge, offset, stopped, _ = st
                 if (
                     old is None
-                    or st.edge != old.edge
+                    or edge != old.edge
                     or agv.tail
                     or agv.chains
-                    or st.stopped != old.stopped
+                    or stopped != old.stopped
                     or len(agv.path) == 1
                 ):
                     self._progress(agv, st)
                 else:  # cruising along one segment: only the front moved
                     agv.still_since = now
-                    agv.last_offset = st.offset
+                    agv.last_offset = offset
                 agv.state = st
                 agv.xy_fresh = False
-                self._moved.add(agv.index)
-                covers = self._covers(st)
+                moved.add(agv.index)
+                # what it covers: the segment direction it is on and the stations its
+                # body (with its min gap) reaches, from SUMO's position alone
+                d = edge_dir[edge]
+                near_end = (d[1],) if offset >= length[d] - 0.5 else ()
+                covers = d, near_end + ((d[0],) if offset < clearance else ())
                 if covers != agv.covers:
                     coverage.move(agv.covers, covers)
                     agv.covers = covers
@@ -327,13 +333,6 @@ class Fleet:
             self.rec.event(now, "trip", agv.id, None, station, self.sumo.odometer(agv.id))
             agv.idle_since = now
 
-    def _covers(self, st: VehicleState) -> tuple[tuple[str, str], tuple[str, ...]]:
-        """The segment direction an AGV is on and the stations its body (with its min gap)
-        reaches, from SUMO's position alone."""
-        u, v = self.edge_dir[st.edge]
-        near_end = (v,) if st.offset >= self.length[u, v] - 0.5 else ()
-        return (u, v), near_end + ((u,) if st.offset < self.settings.clearance else ())
-
     def _check_invariants(self) -> None:
         """Shared stations and head-on meetings, measured from SUMO's positions alone (kept
         up to date in :meth:`sync` for the AGVs that moved, see :class:`Coverage`)."""
@@ -374,11 +373,12 @@ class Fleet:
 
     def positions(self) -> np.ndarray:
         """Each AGV's (x, y), as its view's ``xy``, in fleet order (a new array)."""
-        views, xy = self._views, self._xy
-        for i in self._moved:
-            xy[i] = views[i].xy
-        self._moved.clear()
-        return xy.copy()
+        if self._moved:
+            moved = list(self._moved)
+            views = self._views
+            self._xy[moved] = [views[i].xy for i in moved]
+            self._moved.clear()
+        return self._xy.copy()
 
     # ------------------------------------------------------------ decisions
 
@@ -489,6 +489,14 @@ class Fleet:
                 agv.blocked_by = agv.waiting_since = None  # full horizon: nothing to reserve
             elif agv.plan or agv.request is not None or agv.blocked_by is not None:
                 self._authorise(agv)
+            if (  # idle (see _idle) and waiting for nothing: blocks nobody's way now
+                agv.request is None
+                and agv.standing
+                and not agv.plan
+                and not agv.task
+                and len(agv.path) == 1
+            ):
+                agv.blocked_by, agv.blocked_at = None, ()
         self._make_way()
         self._resolve_deadlocks()
 
@@ -632,16 +640,8 @@ class Fleet:
     def _make_way(self) -> None:
         """Idle AGVs that others wait for move on. One that cannot (every next station is
         taken) waits, in the wait-for graph, for the holder of its first next station: a
-        ring of AGVs closed by an idle one is then a cycle, and a deadlock to resolve."""
-        for agv in self.agvs:  # the idle ones (see _idle) that wait for nothing
-            if (
-                agv.request is None
-                and agv.standing
-                and not agv.plan
-                and not agv.task
-                and len(agv.path) == 1
-            ):
-                agv.blocked_by, agv.blocked_at = None, ()
+        ring of AGVs closed by an idle one is then a cycle, and a deadlock to resolve.
+        (Idle AGVs that wait for nothing have been unblocked in :meth:`advance`.)"""
         for agv in list(self.agvs):
             if agv.blocked_by is None:
                 continue
@@ -705,22 +705,25 @@ class Fleet:
         """The issue's rule: AGVs want to move and none of them has moved for
         ``stall_timeout`` seconds (a slow queue that still moves is no deadlock); or one
         AGV that SUMO should be driving has not moved for that long."""
-        limit = self.settings.stall_timeout
-        waiting = [a for a in self.agvs if a.waiting_since is not None]
-        moving = [a for a in self.agvs if not a.standing]
-        if waiting or moving:
-            latest = max(
-                [a.still_since for a in moving]
-                + [max(a.waiting_since for a in waiting) if waiting else -math.inf]
-            )
-            progress = max(latest, self.last_progress)
-        else:
-            progress = self.time
+        limit, now = self.settings.stall_timeout, self.time
+        latest = -math.inf  # the latest progress of an AGV that wants to move
+        anyone = waiting = False
+        stuck = []
+        for a in self.agvs:
+            since = a.waiting_since
+            if since is not None:
+                anyone = waiting = True
+                latest = max(latest, since)
+            if not a.standing:
+                anyone = True
+                latest = max(latest, a.still_since)
+                if now - a.still_since >= limit:
+                    stuck.append(a)
+        progress = max(latest, self.last_progress) if anyone else now
         self.last_progress = progress
-        stuck = [a for a in moving if self.time - a.still_since >= limit]
-        if self.status != "ok" or not (stuck or (waiting and self.time - progress >= limit)):
+        if self.status != "ok" or not (stuck or (waiting and now - progress >= limit)):
             return
-        culprits = stuck or waiting
+        culprits = stuck or [a for a in self.agvs if a.waiting_since is not None]
         where = sorted({s for a in culprits for s in (a.blocked_at or (a.path[0][1],))
                         if "chain:" not in s})  # fmt: skip
         self.rec.event(self.time, "deadlock", " ".join(a.id for a in culprits), None,
@@ -850,7 +853,9 @@ class LiveAgvView:
         rest = agv.ahead_m
         if rest is None:  # the path changed
             rest = agv.ahead_m = sum(length[d] for d in agv.path[1:])
-        return max(0.0, length[agv.path[0]] - self.offset + rest)
+        first = length[agv.path[0]]
+        offset = agv.state.offset if agv.state else first  # self.offset
+        return max(0.0, first - offset + rest)
 
     @property
     def plan(self) -> tuple[str, ...]:
@@ -877,7 +882,7 @@ class Coverage:
 
     ``shared``: a station is covered by two AGVs (or twice); ``head_on``: two AGVs have
     their fronts on the two directions of one bidirectional segment. The same as counting
-    all AGVs' :meth:`Fleet._covers` afresh each step, at the cost of the AGVs that moved.
+    what all AGVs cover afresh each step, at the cost of the AGVs that moved.
     """
 
     def __init__(self, chain: dict[tuple[str, str], str]):

@@ -58,9 +58,15 @@ class Sumo:
         self._subscribed: set[str] = set()
         self._started = False
         self._routes: dict[tuple[str, ...], str] = {}  # edges -> id of a route added
+        self._steps = 0  # steps taken
+        self._read: dict = {}  # the subscription results read by vehicles() ...
+        self._read_step = -1  # ... after this many steps
+        self._held: set[str] = set()  # put to rest while stopped at their stop
+        self._driven: set[str] = set()  # given a new route since the last step
 
     def step(self) -> None:
         self.api.simulationStep()
+        self._steps += 1
 
     @property
     def time(self) -> float:
@@ -79,9 +85,11 @@ class Sumo:
                 self._started = True
         road, pos, stop, speed = SUBSCRIBED
         new = tuple.__new__  # VehicleState(...) without the Python-level __new__
+        self._read, self._read_step = veh.getAllSubscriptionResults(), self._steps
+        self._driven.clear()
         return {
             vid: new(VehicleState, (r[road], r[pos], r[stop] & 1 == 1, r[speed]))
-            for vid, r in veh.getAllSubscriptionResults().items()
+            for vid, r in self._read.items()
         }
 
     def rest(self, vid: str) -> None:
@@ -89,6 +97,9 @@ class Sumo:
         if vid in self._subscribed:
             self.api.vehicle.unsubscribe(vid)
             self._subscribed.discard(vid)
+            r = self._read.get(vid) if self._read_step == self._steps else None
+            if r is not None and r[tc.VAR_STOPSTATE] & 1:
+                self._held.add(vid)  # stopped, and so it stays until drive()
 
     def count(self) -> int:
         """Vehicles in the simulation."""
@@ -106,9 +117,18 @@ class Sumo:
         sees it: a vehicle can stand at the end of its lane before the stop counts as
         reached), else delete the old stop."""
         veh = self.api.vehicle
+        # whether it stands at its stop: known from this step's reading (or from when it
+        # was put to rest, stopped), unless a command changed it since; else ask SUMO
+        stopped = None
         if vid not in self._subscribed:
+            if vid in self._held:
+                stopped = True
             veh.subscribe(vid, SUBSCRIBED)
             self._subscribed.add(vid)
+        elif self._read_step == self._steps and vid not in self._driven and vid in self._read:
+            stopped = self._read[vid][tc.VAR_STOPSTATE] & 1 == 1
+        self._held.discard(vid)
+        self._driven.add(vid)
         # A route by id instead of setRoute: setRoute keeps every edge driven so far in
         # the new route and SUMO then checks the whole of it (and every past stop against
         # it), so its cost grows over a run. SUMO drives the same either way: the route
@@ -119,8 +139,10 @@ class Sumo:
         if route is None:
             route = self._routes[key] = f"agvsumo:{len(self._routes)}"
             self.api.route.add(route, edges)
-        veh.setRouteID(vid, route)
-        if veh.getStopState(vid) & 1:
+        veh.setRouteID(vid, route)  # (leaves the stop state as it is)
+        if stopped is None:
+            stopped = veh.getStopState(vid) & 1 == 1
+        if stopped:
             veh.resume(vid)
         else:
             veh.replaceStop(vid, 0, "")

@@ -232,6 +232,8 @@ class AgvAgent:
     mit: str | None = None  # most important transport
     mit_pick: str | None = None
     next_sweep: float = 0.0
+    route_key: tuple[str, str] | None = None  # (station, pick) of route_m
+    route_m: float = 0.0  # the route distance between them, kept for the next step
 
 
 class FieldController:
@@ -334,14 +336,15 @@ class FieldController:
         """Store received fields (4.3.1), acknowledge the most important transport, and
         forget what is stale or seen to be gone."""
         now = view.time
-        for m in messages:
-            if m.kind == "transport-field":
-                tid, pick, prio = m.payload
-                agent.transports[tid] = (pick, prio, now)
-                if tid == agent.mit:
+        transports, agvs, mit = agent.transports, agent.agvs, agent.mit
+        for kind, sender, payload, _ in messages:
+            if kind == "transport-field":
+                tid, pick, prio = payload
+                transports[tid] = (pick, prio, now)
+                if tid == mit:
                     self.channel.unicast(Message("ack", agent.id, tid, receiver=tid))
-            elif m.kind == "agv-field":
-                agent.agvs[m.sender] = (m.payload[0], m.payload[1], now)
+            elif kind == "agv-field":
+                agvs[sender] = (payload[0], payload[1], now)
         if now >= agent.next_sweep:  # stale entries are never read (see _fields_for)
             agent.next_sweep = now + SWEEP_EVERY
             for cache in (agent.transports, agent.agvs):
@@ -439,7 +442,13 @@ class FieldController:
     def _emit(self, agv, agent: AgvAgent, buffer: tuple[str, str | None, float]) -> None:
         """Report 4.3.1: the AGV field: id, most important transport, distance to it."""
         target, _, dist = buffer
-        d = dist + self.distances(target, agent.mit_pick) if agent.mit_pick else math.inf
+        pick = agent.mit_pick
+        if pick:
+            if agent.route_key != (target, pick):  # most AGVs keep both for many steps
+                agent.route_key, agent.route_m = (target, pick), self.distances(target, pick)
+            d = dist + agent.route_m
+        else:
+            d = math.inf
         x, y = agv.xy
         self.channel.broadcast(Message("agv-field", agv.id, (agent.mit, d)), "agv", x, y,
                                self.params["agvRange"])  # fmt: skip

@@ -2,8 +2,10 @@
 
 Both modules share one API, so :class:`Sumo` holds one of them as a handle and the rest of
 agvsumo never knows which: the code path is the same with and without ``--gui``. Vehicle
-state is read through subscriptions (one call per step for all AGVs), which libsumo answers
-in microseconds and traci needs to stay usable over its socket.
+state is read for the AGVs that can move (not those put to rest at their stop): through
+subscriptions under traci (one message per step for all AGVs, which it needs to stay usable
+over its socket), with plain getters under libsumo (which answers them in microseconds,
+while SUMO evaluates subscriptions in every step, at a higher cost).
 """
 
 from __future__ import annotations
@@ -55,11 +57,15 @@ class Sumo:
             api.start(cmd)
         except Exception as exc:  # libsumo and traci raise their own exception types
             raise SumoError(f"SUMO did not start: {exc}") from None
-        self._subscribed: set[str] = set()
+        #: vehicles read each step, in a fixed order: polled with one getter per value
+        #: under libsumo (cheaper than subscriptions, which SUMO evaluates in every step),
+        #: subscribed to under traci (one message per step instead of four per vehicle)
+        self._watched: dict[str, None] = {}
+        self._poll = not (gui or traci)
         self._started = False
         self._routes: dict[tuple[str, ...], str] = {}  # edges -> id of a route added
         self._steps = 0  # steps taken
-        self._read: dict = {}  # the subscription results read by vehicles() ...
+        self._read: dict[str, VehicleState] = {}  # what vehicles() read ...
         self._read_step = -1  # ... after this many steps
         self._held: set[str] = set()  # put to rest while stopped at their stop
         self._driven: set[str] = set()  # given a new route since the last step
@@ -80,25 +86,53 @@ class Sumo:
             ids = veh.getIDList()
             if len(ids) >= expected:
                 for vid in ids:
-                    veh.subscribe(vid, SUBSCRIBED)
-                    self._subscribed.add(vid)
+                    self._watch(vid)
                 self._started = True
-        road, pos, stop, speed = SUBSCRIBED
         new = tuple.__new__  # VehicleState(...) without the Python-level __new__
-        self._read, self._read_step = veh.getAllSubscriptionResults(), self._steps
+        if self._poll:
+            road, pos, stop, speed = (
+                veh.getRoadID,
+                veh.getLanePosition,
+                veh.getStopState,
+                veh.getSpeed,
+            )
+            watched = list(self._watched)
+            try:
+                states = {
+                    vid: new(VehicleState, (road(vid), pos(vid), stop(vid) & 1 == 1, speed(vid)))
+                    for vid in watched
+                }
+            except self.error:  # one has left the simulation: the others, for the caller
+                present = set(veh.getIDList())
+                states = {
+                    vid: new(VehicleState, (road(vid), pos(vid), stop(vid) & 1 == 1, speed(vid)))
+                    for vid in watched
+                    if vid in present
+                }
+        else:
+            road, pos, stop, speed = SUBSCRIBED
+            states = {
+                vid: new(VehicleState, (r[road], r[pos], r[stop] & 1 == 1, r[speed]))
+                for vid, r in veh.getAllSubscriptionResults().items()
+            }
+        self._read, self._read_step = states, self._steps
         self._driven.clear()
-        return {
-            vid: new(VehicleState, (r[road], r[pos], r[stop] & 1 == 1, r[speed]))
-            for vid, r in self._read.items()
-        }
+        return states
+
+    def _watch(self, vid: str) -> None:
+        """Read ``vid`` each step from now on."""
+        if not self._poll:
+            self.api.vehicle.subscribe(vid, SUBSCRIBED)
+        self._watched[vid] = None
 
     def rest(self, vid: str) -> None:
         """Stop reading ``vid``: it stands at its hold stop until :meth:`drive` moves it."""
-        if vid in self._subscribed:
-            self.api.vehicle.unsubscribe(vid)
-            self._subscribed.discard(vid)
-            r = self._read.get(vid) if self._read_step == self._steps else None
-            if r is not None and r[tc.VAR_STOPSTATE] & 1:
+        if vid in self._watched:
+            if not self._poll:
+                self.api.vehicle.unsubscribe(vid)
+            del self._watched[vid]
+            st = self._read.get(vid) if self._read_step == self._steps else None
+            if st is not None and st.stopped:
                 self._held.add(vid)  # stopped, and so it stays until drive()
 
     def count(self) -> int:
@@ -120,13 +154,12 @@ class Sumo:
         # whether it stands at its stop: known from this step's reading (or from when it
         # was put to rest, stopped), unless a command changed it since; else ask SUMO
         stopped = None
-        if vid not in self._subscribed:
+        if vid not in self._watched:
             if vid in self._held:
                 stopped = True
-            veh.subscribe(vid, SUBSCRIBED)
-            self._subscribed.add(vid)
+            self._watch(vid)
         elif self._read_step == self._steps and vid not in self._driven and vid in self._read:
-            stopped = self._read[vid][tc.VAR_STOPSTATE] & 1 == 1
+            stopped = self._read[vid].stopped
         self._held.discard(vid)
         self._driven.add(vid)
         # A route by id instead of setRoute: setRoute keeps every edge driven so far in

@@ -187,6 +187,7 @@ class Fleet:
         self._transport_views: dict[str, TransportView] = {}  # open ones, last built
         self._xy = np.zeros((len(self.agvs), 2))  # positions() as last computed
         self._moved = set(range(len(self.agvs)))  # AGVs whose row is out of date
+        self._eager_xy = False  # sync computes positions (once positions() is used)
         self.last_progress = 0.0  # the last time an AGV that wants to move moved
 
     # ------------------------------------------------------------ reading SUMO
@@ -207,6 +208,7 @@ class Fleet:
         self._detoured.clear()
         by_id, coverage, moved = self._by_id, self._coverage, self._moved
         edge_dir, length, clearance = self.edge_dir, self.length, self.settings.clearance
+        span, eager_xy = self.span, self._eager_xy
         for vid, st in states.items():
             agv = by_id[vid]
             old = agv.state
@@ -225,8 +227,14 @@ class Fleet:
                     agv.still_since = now
                     agv.last_offset = offset
                 agv.state = st
-                agv.xy_fresh = False
                 moved.add(agv.index)
+                if eager_xy:  # LiveAgvView.xy, inlined: positions are asked for each step
+                    d = agv.path[0]
+                    x, y, dx, dy = span[d]
+                    frac = min(1.0, offset / length[d])
+                    agv.xy = x + frac * dx, y + frac * dy
+                else:
+                    agv.xy_fresh = False
                 # what it covers: the segment direction it is on and the stations its
                 # body (with its min gap) reaches, from SUMO's position alone
                 d = edge_dir[edge]
@@ -373,6 +381,10 @@ class Fleet:
 
     def positions(self) -> np.ndarray:
         """Each AGV's (x, y), as its view's ``xy``, in fleet order (a new array)."""
+        if not self._eager_xy:  # from now on, as SUMO's states come in
+            self._eager_xy = True
+            for v in self._views:
+                _ = v.xy  # brings every AGV's xy up to date
         if self._moved:
             moved = list(self._moved)
             views = self._views

@@ -96,11 +96,20 @@ def partial_fields(
     location leaving by direction j; a transport on ``target`` itself gets only the
     hold-position direction, with the minimal distance 1 (4.4.3)."""
     out: dict[str, dict] = {}
-    for t in transports:
+    if not transports:
+        return out
+    # distances.via(target, j, pick) for all picks at once: length(target, j) + D[j, pick]
+    index = distances.index
+    cols = [index[t.pick] for t in transports]
+    via = [
+        (j, distances.length[target, j], distances.matrix[index[j]][cols].tolist())
+        for j in directions
+    ]
+    for k, t in enumerate(transports):
         if t.pick == target:
             out[t.id] = {HOLD: 1.0}
         else:
-            out[t.id] = {j: distances.via(target, j, t.pick) for j in directions}
+            out[t.id] = {j: first + rest[k] for j, first, rest in via}
     return out
 
 
@@ -284,6 +293,8 @@ class FieldController:
         for t in view.transports.values():
             at.setdefault(t.pick, []).append(t)
         agents, look_ahead, now = self.agents, self.params["lookAhead"], view.time
+        broadcast, agv_range = self.channel.broadcast, self.params["agvRange"]
+        new = tuple.__new__  # Message(...) without the Python-level __new__
         for agv in view.agvs:
             agent = agents.get(agv.id)
             if agent is None:
@@ -307,8 +318,19 @@ class FieldController:
                     self._set_mit(agent, None, out)
             if station is not None and not plan and station in at:
                 out.extend(self._pick_up(agent, agv, at[station]))
+                continue
+            # report 4.3.1: the AGV field: id, most important transport, distance to it
+            target, _, dist = buffer
+            pick = agent.mit_pick
+            if pick:
+                if agent.route_key != (target, pick):  # most AGVs keep both for many steps
+                    agent.route_key, agent.route_m = (target, pick), self.distances(target, pick)
+                d = dist + agent.route_m
             else:
-                self._emit(agv, agent, buffer)
+                d = math.inf
+            x, y = agv.xy
+            broadcast(new(Message, ("agv-field", agv.id, (agent.mit, d), None)), "agv", x, y,
+                      agv_range)  # fmt: skip
         return out
 
     def _transport_agents(self, view: View, inbox: dict[str, list[Message]]) -> None:
@@ -360,13 +382,14 @@ class FieldController:
         for tid in gone:  # standing on its pick location, and the packet is not there
             del agent.transports[tid]
         oldest = now - self.lifetime  # older entries are below the freshness threshold
+        new = tuple.__new__  # TransportField(..., freshness(now - t, half)), inlined
         transports = [
-            TransportField(tid, pick, prio, freshness(now - t, half))
+            new(TransportField, (tid, pick, prio, 0.5 ** (max(0.0, now - t) / half)))
             for tid, (pick, prio, t) in agent.transports.items()
             if t >= oldest
         ]
         agvs = [
-            AgvField(a, mit, d, freshness(now - t, half))
+            new(AgvField, (a, mit, d, 0.5 ** (max(0.0, now - t) / half)))
             for a, (mit, d, t) in agent.agvs.items()
             if t >= oldest
         ]
@@ -393,14 +416,18 @@ class FieldController:
         if dist > self.params["lookAhead"]:
             return out
         appended: list[str] = []
+        transports, agvs = self._fields_for(view, agent, station)  # the same on every pass
+        d = self.distances
+        cols = [d.index[t.pick] for t in transports]
         for _ in range(64):  # each pass adds one station; the look-ahead bounds them
             if dist > self.params["lookAhead"]:
                 break
-            transports, agvs = self._fields_for(view, agent, station)
             if not transports:
                 self._set_mit(agent, None, out)
                 break
-            mine = {t.id: dist + self.distances(target, t.pick) for t in transports}
+            # {t.id: dist + self.distances(target, t.pick)}, one row of the table at once
+            row = d.matrix[d.index[target]][cols].tolist()
+            mine = {t.id: dist + r for t, r in zip(transports, row, strict=True)}
             cf = calculated_field(target, came_from, transports, agvs, mine, self.distances,
                                   self.p)  # fmt: skip
             direction, tid = cf.choice
@@ -438,17 +465,3 @@ class FieldController:
         if agv.station == agv.load_drop:
             return [Drop(agv.id)]
         return [Reroute(agv.id, tuple(self.distances.path(agv.committed, agv.load_drop)[1:]))]
-
-    def _emit(self, agv, agent: AgvAgent, buffer: tuple[str, str | None, float]) -> None:
-        """Report 4.3.1: the AGV field: id, most important transport, distance to it."""
-        target, _, dist = buffer
-        pick = agent.mit_pick
-        if pick:
-            if agent.route_key != (target, pick):  # most AGVs keep both for many steps
-                agent.route_key, agent.route_m = (target, pick), self.distances(target, pick)
-            d = dist + agent.route_m
-        else:
-            d = math.inf
-        x, y = agv.xy
-        self.channel.broadcast(Message("agv-field", agv.id, (agent.mit, d)), "agv", x, y,
-                               self.params["agvRange"])  # fmt: skip

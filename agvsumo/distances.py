@@ -20,7 +20,7 @@ from scipy.sparse.csgraph import shortest_path
 
 from agvsumo.layout import Layout, layout_to_xml
 
-CACHE_VERSION = 1
+CACHE_VERSION = 2  # 2: two .npy files, mapped into memory instead of read (was one .npz)
 
 
 def cache_dir() -> Path:
@@ -42,8 +42,8 @@ class Distances:
         self.layout = layout
         self.ids: list[str] = list(layout.stations)
         self.index: dict[str, int] = {s: i for i, s in enumerate(self.ids)}
-        path = cache_dir() / f"distances-{_layout_key(layout)}.npz" if cache else None
-        tables = _load(path) if path is not None else None
+        path = cache_dir() / f"distances-{_layout_key(layout)}" if cache else None
+        tables = _load(path, len(self.ids)) if path is not None else None
         if tables is None:
             tables = self._compute()
             if path is not None:
@@ -97,20 +97,30 @@ def _layout_key(layout: Layout) -> str:
     return hashlib.sha256(layout_to_xml(layout) + f"v{CACHE_VERSION}".encode()).hexdigest()[:32]
 
 
-def _load(path: Path) -> tuple[np.ndarray, np.ndarray] | None:
+def _files(base: Path) -> tuple[Path, Path]:
+    return base.with_name(base.name + ".dist.npy"), base.with_name(base.name + ".pred.npy")
+
+
+def _load(base: Path, n: int) -> tuple[np.ndarray, np.ndarray] | None:
+    """The cached tables, mapped read-only into memory: a run reads only the rows it
+    needs, from the page cache the runs of a batch share, instead of 50 MB for a
+    2,000-station layout at every start."""
     try:
-        with np.load(path) as data:
-            return data["dist"], data["pred"]
-    except (OSError, KeyError, ValueError):
+        dist, pred = (np.asarray(np.load(f, mmap_mode="r")) for f in _files(base))
+    except (OSError, ValueError, EOFError):
         return None  # absent or unreadable: compute again
+    if dist.shape != (n, n) or pred.shape != (n, n):
+        return None
+    return dist, pred
 
 
-def _store(path: Path, tables: tuple[np.ndarray, np.ndarray]) -> None:
+def _store(base: Path, tables: tuple[np.ndarray, np.ndarray]) -> None:
     """Write atomically; a cache that cannot be written is simply not kept."""
     try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        with tempfile.NamedTemporaryFile(dir=path.parent, suffix=".npz", delete=False) as fh:
-            np.savez(fh, dist=tables[0], pred=tables[1])
-        os.replace(fh.name, path)
+        base.parent.mkdir(parents=True, exist_ok=True)
+        for f, table in zip(_files(base), tables, strict=True):
+            with tempfile.NamedTemporaryFile(dir=base.parent, suffix=".npy", delete=False) as fh:
+                np.save(fh, table)
+            os.replace(fh.name, f)
     except OSError:
         pass

@@ -1,5 +1,6 @@
 import math
 
+import numpy as np
 import pytest
 from helpers import SPUR_AND_CORRIDOR
 
@@ -40,11 +41,15 @@ def test_tables_are_cached_and_a_bad_cache_is_recomputed(tmp_path, monkeypatch):
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     layout = parse_layout(SPUR_AND_CORRIDOR)
     first = Distances(layout)
-    (entry,) = (tmp_path / "agvsumo").glob("distances-*.npz")
+    (entry,) = (tmp_path / "agvsumo").glob("distances-*.dist.npy")
+    (pred,) = (tmp_path / "agvsumo").glob("distances-*.pred.npy")
     second = Distances(layout)
     assert (second.matrix == first.matrix).all() and second.path("y", "a") == first.path("y", "a")
+    assert not second.matrix.flags.writeable  # mapped from the cache, read-only
     entry.write_bytes(b"not a table")
     third = Distances(layout)
     assert (third.matrix == first.matrix).all()
+    np.save(pred, np.zeros((2, 2), dtype=np.int32))  # a table of the wrong size
+    assert Distances(layout).path("y", "a") == first.path("y", "a")
     fresh = Distances(layout, cache=False)
     assert (fresh.matrix == first.matrix).all()

@@ -14,7 +14,7 @@ step (broadcasts x receivers), never a Python loop over all pairs.
 from __future__ import annotations
 
 from collections import Counter, defaultdict
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from itertools import repeat
 from typing import Any, NamedTuple
@@ -99,11 +99,12 @@ class Channel:
         return sum(self.delivered.values())
 
     def end_step(
-        self, receivers: dict[str, Receivers] | Callable[[], dict[str, Receivers]]
+        self, receivers: Mapping[str, Receivers] | Callable[[], Mapping[str, Receivers]]
     ) -> dict[str, list[Message]]:
         """Deliver this step's messages (or those whose delay ends now).
 
-        ``receivers`` may be a function, called only when there is a broadcast to place.
+        ``receivers`` (anything with ``get(kind)``) may be a function, called only when
+        there is a broadcast to place.
         Returns the inbox of every agent that receives something, keyed by agent id (in
         the order of the first message each receives); messages keep the order they were
         sent in.
@@ -144,7 +145,7 @@ class Channel:
                 self.delivered[msg.kind] += 1
         return out
 
-    def _reach(self, receivers: dict[str, Receivers]) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    def _reach(self, receivers: Mapping[str, Receivers]) -> tuple[np.ndarray, np.ndarray, list]:
         """Who hears which broadcast: pairs (broadcast index, receiver column) into the
         receivers of all kinds one after the other (their ``names``), the sender left out;
         for each kind in the order of the broadcasts, by broadcast, then by column."""

@@ -227,7 +227,7 @@ def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt) -> st
             view = fleet.view(step, dt)
             fleet.apply(controller.decide(view, inbox))
             fleet.advance()
-            inbox = channel.end_step(lambda v=view: _receivers(fleet, v, layout))
+            inbox = channel.end_step(lambda v=view: _Receivers(fleet, v, layout))
             rec.sample(now, len(book.open), channel.total_transmitted, channel.total_delivered)
             if step % 100 == 0:
                 bar.update(100)
@@ -238,15 +238,23 @@ def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt) -> st
     return "ok"
 
 
-def _receivers(fleet, view, layout) -> dict[str, Receivers]:
-    agvs = Receivers(fleet.ids, fleet.positions())
-    ts = list(view.transports.values())
-    st = layout.stations
-    transports = Receivers(
-        tuple(t.id for t in ts),
-        np.array([(st[t.pick].x, st[t.pick].y) for t in ts], dtype=float).reshape(-1, 2),
-    )
-    return {"agv": agvs, "transport": transports}
+class _Receivers:
+    """The receivers of a step by kind, each built only when a broadcast is for it."""
+
+    def __init__(self, fleet, view, layout):
+        self.fleet, self.view, self.layout = fleet, view, layout
+
+    def get(self, kind: str, default=None) -> Receivers | None:
+        if kind == "agv":
+            return Receivers(self.fleet.ids, self.fleet.positions())
+        if kind == "transport":
+            ts = list(self.view.transports.values())
+            st = self.layout.stations
+            return Receivers(
+                tuple(t.id for t in ts),
+                np.array([(st[t.pick].x, st[t.pick].y) for t in ts], dtype=float).reshape(-1, 2),
+            )
+        return default
 
 
 def write_outputs(result: RunResult, out: Path) -> list[Path]:

@@ -50,6 +50,7 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 
 import networkx as nx
+import numpy as np
 
 from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
@@ -121,9 +122,10 @@ class Agv:
     last_offset: float = 0.0
     still_since: float = 0.0
     park_retry: float = 0.0  # no free park station before this time
-    covers: tuple = ((), ())  # see Fleet._covers
-    xy: tuple[float, float] = (0.0, 0.0)  # position, for the key below
-    xy_key: tuple | None = None
+    covers: tuple = ((), ())  # (direction, stations its body reaches): see Fleet.sync
+    xy: tuple[float, float] = (0.0, 0.0)  # position, valid while xy_fresh
+    xy_fresh: bool = False  # cleared whenever SUMO's state (and so path[0]) changes
+    ahead_m: float | None = None  # metres of path[1:], None: to be summed again
 
 
 class Fleet:
@@ -151,6 +153,13 @@ class Fleet:
         self.park_index = {p: distances.index[p] for p in self.parks}
         self.park_set = frozenset(self.parks)
         self.edge_dir = {edge_id(u, v): (u, v) for u, v, _ in layout.directions()}
+        self.edge_name = {d: e for e, d in self.edge_dir.items()}
+        st = layout.stations
+        #: per direction: its start's x, y and the x, y it spans (for positions)
+        self.span = {
+            (u, v): (st[u].x, st[u].y, st[v].x - st[u].x, st[v].y - st[u].y)
+            for u, v, _ in layout.directions()
+        }
         self.owner: dict[str, int] = {}
         # who waits for a resource, with (since, index): the earliest waiter goes first
         self.queue: dict[str, dict[int, tuple[float, int]]] = {}
@@ -170,49 +179,100 @@ class Fleet:
         self.shared_station_steps = 0
         self.head_on_steps = 0
         self._cycles: set[frozenset[int]] = set()
+        self._by_id = {a.id: a for a in self.agvs}
+        self._detoured: list[Agv] = []  # AGVs whose detoured flag is set
+        self._entered = False  # every AGV has been seen in SUMO
+        self._coverage = Coverage(self.chain)
+        self.ids = tuple(a.id for a in self.agvs)
+        self._transport_views: dict[str, TransportView] = {}  # open ones, last built
+        self._xy = np.zeros((len(self.agvs), 2))  # positions() as last computed
+        self._moved = set(range(len(self.agvs)))  # AGVs whose row is out of date
+        self._eager_xy = False  # sync computes positions (once positions() is used)
         self.last_progress = 0.0  # the last time an AGV that wants to move moved
 
     # ------------------------------------------------------------ reading SUMO
 
     def sync(self, now: float, dt: float) -> None:
-        """Read SUMO's state after a step: progress, releases, arrivals, finished tasks."""
+        """Read SUMO's state after a step: progress, releases, arrivals, finished tasks.
+
+        Only AGVs SUMO reports are looked at for progress: those put to rest
+        (:meth:`Sumo.rest`) stand at their hold stop, so nothing about them changes. A
+        standing AGV's ``still_since`` is "now"; for a resting one that is implied and set
+        when it drives off (:meth:`_send_route`)."""
         self.time = now
         states = self.sumo.vehicles(len(self.agvs))
         if self.sumo.count() != len(self.agvs) or self.sumo.arrived():
             raise AgvsumoError(f"AGVs left the simulation at t={now:g}")
-        counts = dict.fromkeys(self.state_seconds, 0)
-        busy = 0
-        for agv in self.agvs:
-            old = agv.state
-            st = states.get(agv.id, old)  # resting AGVs are not read: nothing changes
+        for agv in self._detoured:
             agv.detoured = False
-            if st is None:
-                raise AgvsumoError(f"{agv.id} did not enter the simulation")
+        self._detoured.clear()
+        by_id, coverage, moved = self._by_id, self._coverage, self._moved
+        edge_dir, length, clearance = self.edge_dir, self.length, self.settings.clearance
+        span, eager_xy = self.span, self._eager_xy
+        for vid, st in states.items():
+            agv = by_id[vid]
+            old = agv.state
             if st != old:
+                edge, offset, stopped, _ = st
                 if (
                     old is None
-                    or st.edge != old.edge
+                    or edge != old.edge
                     or agv.tail
                     or agv.chains
-                    or st.stopped != old.stopped
+                    or stopped != old.stopped
                     or len(agv.path) == 1
                 ):
                     self._progress(agv, st)
                 else:  # cruising along one segment: only the front moved
                     agv.still_since = now
-                    agv.last_offset = st.offset
+                    agv.last_offset = offset
                 agv.state = st
-                agv.covers = self._covers(st)
+                moved.add(agv.index)
+                if eager_xy:  # LiveAgvView.xy, inlined: positions are asked for each step
+                    d = agv.path[0]
+                    x, y, dx, dy = span[d]
+                    frac = min(1.0, offset / length[d])
+                    agv.xy = x + frac * dx, y + frac * dy
+                else:
+                    agv.xy_fresh = False
+                # what it covers: the segment direction it is on and the stations its
+                # body (with its min gap) reaches, from SUMO's position alone
+                d = edge_dir[edge]
+                near_end = (d[1],) if offset >= length[d] - 0.5 else ()
+                covers = d, near_end + ((d[0],) if offset < clearance else ())
+                if covers != agv.covers:
+                    coverage.move(agv.covers, covers)
+                    agv.covers = covers
             elif agv.standing:
                 agv.still_since = now
                 if st.stopped:
-                    self.sumo.rest(agv.id)  # held at its stop: no need to read it again
-            if agv.task:
+                    self.sumo.rest(vid)  # held at its stop: no need to read it again
+        if not self._entered:
+            for agv in self.agvs:
+                if agv.state is None:
+                    raise AgvsumoError(f"{agv.id} did not enter the simulation")
+            self._entered = True
+        idle = moving = waiting = dwelling = busy = 0
+        for agv in self.agvs:  # idle / moving / waiting / dwelling, busy
+            task = agv.task
+            if task:
                 self._finish_task(agv, now)
-            counts[self._state(agv)] += 1
-            busy += bool(agv.load or agv.assigned or agv.task == "pick")
-        for state, n in counts.items():
-            self.state_seconds[state] += n * dt
+                task = agv.task
+            if task == "pick" or task == "drop":
+                dwelling += 1
+            elif not agv.standing:
+                moving += 1
+            elif agv.plan or task == "wait-drop":
+                waiting += 1
+            else:
+                idle += 1
+            if agv.load or agv.assigned or task == "pick":
+                busy += 1
+        seconds = self.state_seconds
+        seconds[IDLE] += idle * dt
+        seconds[MOVING] += moving * dt
+        seconds[WAITING] += waiting * dt
+        seconds[DWELLING] += dwelling * dt
         self.busy_seconds += busy * dt
         self._check_invariants()
         self.collisions += len(self.sumo.collisions())
@@ -227,6 +287,7 @@ class Fleet:
             if len(agv.path) == 1:
                 break  # never skip past the authorised path
             agv.prev = agv.path.pop(0)
+            agv.ahead_m = None
             agv.tail.append(agv.prev[1])
             agv.standing = False
         # arrival at the end of the authorised path (before releasing: standing matters)
@@ -280,34 +341,11 @@ class Fleet:
             self.rec.event(now, "trip", agv.id, None, station, self.sumo.odometer(agv.id))
             agv.idle_since = now
 
-    @staticmethod
-    def _state(agv: Agv) -> str:
-        if agv.task in ("pick", "drop"):
-            return DWELLING
-        if not agv.standing:
-            return MOVING
-        return WAITING if agv.plan or agv.task == "wait-drop" else IDLE
-
-    def _covers(self, st: VehicleState) -> tuple[tuple[str, str], tuple[str, ...]]:
-        """The segment direction an AGV is on and the stations its body (with its min gap)
-        reaches, from SUMO's position alone."""
-        u, v = self.edge_dir[st.edge]
-        near_end = (v,) if st.offset >= self.length[u, v] - 0.5 else ()
-        return (u, v), near_end + ((u,) if st.offset < self.settings.clearance else ())
-
     def _check_invariants(self) -> None:
-        """Shared stations and head-on meetings, measured from SUMO's positions alone."""
-        seen: set[str] = set()
-        shared = False
-        on_edge: set[tuple[str, str]] = set()
-        for agv in self.agvs:
-            edge, stations = agv.covers
-            on_edge.add(edge)
-            for s in stations:
-                shared = shared or s in seen
-                seen.add(s)
-        self.shared_station_steps += shared
-        self.head_on_steps += any((v, u) in on_edge for u, v in on_edge if (u, v) in self.chain)
+        """Shared stations and head-on meetings, measured from SUMO's positions alone (kept
+        up to date in :meth:`sync` for the AGVs that moved, see :class:`Coverage`)."""
+        self.shared_station_steps += self._coverage.shared
+        self.head_on_steps += self._coverage.head_on
 
     # ------------------------------------------------------------ the view
 
@@ -316,18 +354,19 @@ class Fleet:
 
     def view(self, step: int, step_length: float) -> View:
         agvs = self._views
-        transports = {
-            t.id: TransportView(
-                t.id,
-                t.pick,
-                t.drop,
-                t.priority(self.time, self.book.period),
-                t.initial_priority,
-                t.created,
-                t.state,
-            )
-            for t in self.book.open.values()
-        }
+        transports = {}
+        cache, now, period = self._transport_views, self.time, self.book.period
+        for t in self.book.open.values():
+            tv = cache.get(t.id)
+            priority = t.priority(now, period)
+            if tv is None or tv.priority != priority or tv.state != t.state:
+                tv = cache[t.id] = TransportView(
+                    t.id, t.pick, t.drop, priority, t.initial_priority, t.created, t.state
+                )
+            transports[t.id] = tv
+        if len(cache) != len(transports):
+            for tid in [tid for tid in cache if tid not in transports]:
+                del cache[tid]  # picked up
         return View(
             self.time,
             step,
@@ -339,6 +378,19 @@ class Fleet:
             frozenset(self.book.dropped_packets),
             tuple(a.index for a in self.agvs if a.standing and not a.plan and not a.task),
         )
+
+    def positions(self) -> np.ndarray:
+        """Each AGV's (x, y), as its view's ``xy``, in fleet order (a new array)."""
+        if not self._eager_xy:  # from now on, as SUMO's states come in
+            self._eager_xy = True
+            for v in self._views:
+                _ = v.xy  # brings every AGV's xy up to date
+        if self._moved:
+            moved = list(self._moved)
+            views = self._views
+            self._xy[moved] = [views[i].xy for i in moved]
+            self._moved.clear()
+        return self._xy.copy()
 
     # ------------------------------------------------------------ decisions
 
@@ -425,16 +477,38 @@ class Fleet:
     def advance(self) -> None:
         """Authorise what the plans ask for, park idle AGVs, resolve blocks and deadlocks."""
         horizon = self.settings.reserve_ahead
+        owner, now, park_after = self.owner, self.time, self.settings.park_after
+        parks, park_set = self.parks, self.park_set
         for agv in self.agvs:
-            if agv.parking and agv.plan and self.owner.get(agv.park_target, agv.index) != agv.index:
+            if agv.parking and agv.plan and owner.get(agv.park_target, agv.index) != agv.index:
                 self._unpark(agv)  # another AGV took its park station: find another one
                 self._send_to_park(agv)
-            if agv.standing and not agv.plan and not agv.task:
-                self._park_if_idle(agv)
+            if (  # idle for park_after off a park station, with no load duty: go and park
+                agv.standing
+                and not agv.plan
+                and not agv.task
+                and len(agv.path) == 1
+                and not agv.load
+                and not agv.assigned
+                and parks
+                and agv.path[0][1] not in park_set
+                and now - agv.idle_since >= park_after
+                and now >= agv.park_retry
+                and not self._send_to_park(agv)
+            ):
+                agv.park_retry = now + park_after  # all taken: look again later
             if agv.request is None and len(agv.path) - agv.standing >= horizon:
                 agv.blocked_by = agv.waiting_since = None  # full horizon: nothing to reserve
             elif agv.plan or agv.request is not None or agv.blocked_by is not None:
                 self._authorise(agv)
+            if (  # idle (see _idle) and waiting for nothing: blocks nobody's way now
+                agv.request is None
+                and agv.standing
+                and not agv.plan
+                and not agv.task
+                and len(agv.path) == 1
+            ):
+                agv.blocked_by, agv.blocked_at = None, ()
         self._make_way()
         self._resolve_deadlocks()
 
@@ -452,18 +526,18 @@ class Fleet:
         if agv.task:
             return
         changed = False
-        while agv.plan:
-            ahead = len(agv.path) - (1 if agv.standing else 0)
-            if ahead >= self.settings.reserve_ahead:
-                break
-            start = agv.path[-1][1]
-            steps = [agv.plan[0]]
-            if len(agv.plan) > 1 and (agv.plan[0], agv.plan[1]) in self.chain:
-                steps.append(agv.plan[1])  # never wait in front of a chain: take it too
-            dirs = list(zip([start, *steps[:-1]], steps, strict=True))
-            if any(d in agv.path for d in dirs):
+        plan, path, chain = agv.plan, agv.path, self.chain
+        horizon = self.settings.reserve_ahead + (1 if agv.standing else 0)
+        while plan and len(path) < horizon:
+            start, first = path[-1][1], plan[0]
+            if len(plan) > 1 and (first, plan[1]) in chain:
+                steps = [first, plan[1]]  # never wait in front of a chain: take it too
+                dirs = [(start, first), (first, plan[1])]
+            else:
+                steps, dirs = [first], [(start, first)]
+            if any(d in path for d in dirs):
                 break  # SUMO would put the hold stop on the first occurrence of the edge
-            need = tuple(steps) + tuple(sorted({self.chain[d] for d in dirs if d in self.chain}))
+            need = tuple(steps) + tuple(sorted({chain[d] for d in dirs if d in chain}))
             blocker = self._blocker(agv, need)
             if blocker is not None:
                 agv.blocked_by, agv.blocked_at = blocker, need
@@ -471,8 +545,9 @@ class Fleet:
                 break
             self._dequeue(agv)
             self._acquire(agv, list(need))
-            del agv.plan[: len(steps)]
-            agv.path.extend(dirs)
+            del plan[: len(steps)]
+            path.extend(dirs)
+            agv.ahead_m = None
             changed = True
         if changed:
             self._send_route(agv)
@@ -519,8 +594,11 @@ class Fleet:
             agv.request = None
 
     def _send_route(self, agv: Agv) -> None:
+        if agv.standing:  # what sync leaves on a standing AGV, one at rest included
+            agv.still_since = self.time
         last = agv.path[-1]
-        self.sumo.drive(agv.id, [edge_id(*d) for d in agv.path], edge_id(*last),
+        name = self.edge_name
+        self.sumo.drive(agv.id, [name[d] for d in agv.path], name[last],
                         self.length[last] - HOLD_SLACK, hold=HOLD)  # fmt: skip
         agv.standing = False
 
@@ -539,15 +617,6 @@ class Fleet:
 
     def _idle(self, agv: Agv) -> bool:
         return agv.standing and not agv.plan and not agv.task and len(agv.path) == 1
-
-    def _park_if_idle(self, agv: Agv) -> None:
-        if not self._idle(agv) or agv.load or agv.assigned or not self.parks:
-            return
-        here = agv.path[0][1]
-        if here in self.park_set or self.time - agv.idle_since < self.settings.park_after:
-            return
-        if self.time >= agv.park_retry and not self._send_to_park(agv):
-            agv.park_retry = self.time + self.settings.park_after  # all taken: look later
 
     def _send_to_park(self, agv: Agv, avoid: frozenset[str] = frozenset()) -> bool:
         """Plan the way to the nearest free park station whose route uses nothing in
@@ -583,10 +652,8 @@ class Fleet:
     def _make_way(self) -> None:
         """Idle AGVs that others wait for move on. One that cannot (every next station is
         taken) waits, in the wait-for graph, for the holder of its first next station: a
-        ring of AGVs closed by an idle one is then a cycle, and a deadlock to resolve."""
-        for agv in self.agvs:
-            if self._idle(agv) and agv.request is None:
-                agv.blocked_by, agv.blocked_at = None, ()
+        ring of AGVs closed by an idle one is then a cycle, and a deadlock to resolve.
+        (Idle AGVs that wait for nothing have been unblocked in :meth:`advance`.)"""
         for agv in list(self.agvs):
             if agv.blocked_by is None:
                 continue
@@ -650,22 +717,25 @@ class Fleet:
         """The issue's rule: AGVs want to move and none of them has moved for
         ``stall_timeout`` seconds (a slow queue that still moves is no deadlock); or one
         AGV that SUMO should be driving has not moved for that long."""
-        limit = self.settings.stall_timeout
-        waiting = [a for a in self.agvs if a.waiting_since is not None]
-        moving = [a for a in self.agvs if not a.standing]
-        if waiting or moving:
-            latest = max(
-                [a.still_since for a in moving]
-                + [max(a.waiting_since for a in waiting) if waiting else -math.inf]
-            )
-            progress = max(latest, self.last_progress)
-        else:
-            progress = self.time
+        limit, now = self.settings.stall_timeout, self.time
+        latest = -math.inf  # the latest progress of an AGV that wants to move
+        anyone = waiting = False
+        stuck = []
+        for a in self.agvs:
+            since = a.waiting_since
+            if since is not None:
+                anyone = waiting = True
+                latest = max(latest, since)
+            if not a.standing:
+                anyone = True
+                latest = max(latest, a.still_since)
+                if now - a.still_since >= limit:
+                    stuck.append(a)
+        progress = max(latest, self.last_progress) if anyone else now
         self.last_progress = progress
-        stuck = [a for a in moving if self.time - a.still_since >= limit]
-        if self.status != "ok" or not (stuck or (waiting and self.time - progress >= limit)):
+        if self.status != "ok" or not (stuck or (waiting and now - progress >= limit)):
             return
-        culprits = stuck or waiting
+        culprits = stuck or [a for a in self.agvs if a.waiting_since is not None]
         where = sorted({s for a in culprits for s in (a.blocked_at or (a.path[0][1],))
                         if "chain:" not in s})  # fmt: skip
         self.rec.event(self.time, "deadlock", " ".join(a.id for a in culprits), None,
@@ -694,6 +764,7 @@ class Fleet:
                 continue
             m.parking, m.park_target = False, None
             m.detoured = True
+            self._detoured.append(m)
             self.rec.event(self.time, "detour", m.id, None, m.plan[0])
             self._authorise(m)
             return True
@@ -745,13 +816,13 @@ class LiveAgvView:
     @property
     def xy(self) -> tuple[float, float]:
         agv = self._agv
-        key = (agv.path[0], agv.state)
-        if agv.xy_key != key:  # most AGVs stand still most of the time: keep the last one
-            u, v = agv.path[0]
-            st = self._fleet.layout.stations
-            frac = min(1.0, self.offset / self._fleet.length[u, v])
-            agv.xy = st[u].x + frac * (st[v].x - st[u].x), st[u].y + frac * (st[v].y - st[u].y)
-            agv.xy_key = key
+        if not agv.xy_fresh:  # most AGVs stand still most of the time: keep the last one
+            d = agv.path[0]
+            length = self._fleet.length[d]
+            x, y, dx, dy = self._fleet.span[d]
+            frac = min(1.0, (agv.state.offset if agv.state else length) / length)
+            agv.xy = x + frac * dx, y + frac * dy
+            agv.xy_fresh = True
         return agv.xy
 
     @property
@@ -791,8 +862,12 @@ class LiveAgvView:
     @property
     def committed_distance(self) -> float:
         agv, length = self._agv, self._fleet.length
-        rest = sum(length[d] for d in agv.path[1:])
-        return max(0.0, length[agv.path[0]] - self.offset + rest)
+        rest = agv.ahead_m
+        if rest is None:  # the path changed
+            rest = agv.ahead_m = sum(length[d] for d in agv.path[1:])
+        first = length[agv.path[0]]
+        offset = agv.state.offset if agv.state else first  # self.offset
+        return max(0.0, first - offset + rest)
 
     @property
     def plan(self) -> tuple[str, ...]:
@@ -812,6 +887,63 @@ class LiveAgvView:
 
     def __repr__(self) -> str:
         return f"<AgvView {self.id} at {self.edge} {self.state}>"
+
+
+class Coverage:
+    """Which stations and segment directions the AGVs cover, updated as they move.
+
+    ``shared``: a station is covered by two AGVs (or twice); ``head_on``: two AGVs have
+    their fronts on the two directions of one bidirectional segment. The same as counting
+    what all AGVs cover afresh each step, at the cost of the AGVs that moved.
+    """
+
+    def __init__(self, chain: dict[tuple[str, str], str]):
+        self.chain = chain
+        self.stations: dict[str, int] = {}  # station -> AGVs covering it
+        self.edges: dict[tuple[str, str], int] = {}  # direction -> AGVs with a front on it
+        self._shared = 0  # stations covered more than once
+        self._head_on = 0  # directions of a chain occupied in both directions
+
+    @property
+    def shared(self) -> bool:
+        return self._shared > 0
+
+    @property
+    def head_on(self) -> bool:
+        return self._head_on > 0
+
+    def move(self, old: tuple, new: tuple) -> None:
+        """An AGV's covers changed from ``old`` to ``new`` (``((), ())``: none yet)."""
+        stations, edges = self.stations, self.edges
+        old_edge, old_stations = old
+        new_edge, new_stations = new
+        for s in old_stations:
+            n = stations[s] - 1
+            if n:
+                stations[s] = n
+                if n == 1:
+                    self._shared -= 1
+            else:
+                del stations[s]
+        for s in new_stations:
+            n = stations.get(s, 0) + 1
+            stations[s] = n
+            if n == 2:
+                self._shared += 1
+        if old_edge == new_edge:
+            return
+        if old_edge:
+            n = edges[old_edge] - 1
+            if n:
+                edges[old_edge] = n
+            else:
+                del edges[old_edge]
+                if old_edge in self.chain and (old_edge[1], old_edge[0]) in edges:
+                    self._head_on -= 2
+        n = edges.get(new_edge, 0) + 1
+        edges[new_edge] = n
+        if n == 1 and new_edge in self.chain and (new_edge[1], new_edge[0]) in edges:
+            self._head_on += 2
 
 
 def _chains(layout: Layout) -> dict[tuple[str, str], str]:

@@ -96,11 +96,20 @@ def partial_fields(
     location leaving by direction j; a transport on ``target`` itself gets only the
     hold-position direction, with the minimal distance 1 (4.4.3)."""
     out: dict[str, dict] = {}
-    for t in transports:
+    if not transports:
+        return out
+    # distances.via(target, j, pick) for all picks at once: length(target, j) + D[j, pick]
+    index = distances.index
+    cols = [index[t.pick] for t in transports]
+    via = [
+        (j, distances.length[target, j], distances.matrix[index[j]][cols].tolist())
+        for j in directions
+    ]
+    for k, t in enumerate(transports):
         if t.pick == target:
             out[t.id] = {HOLD: 1.0}
         else:
-            out[t.id] = {j: distances.via(target, j, t.pick) for j in directions}
+            out[t.id] = {j: first + rest[k] for j, first, rest in via}
     return out
 
 
@@ -232,6 +241,8 @@ class AgvAgent:
     mit: str | None = None  # most important transport
     mit_pick: str | None = None
     next_sweep: float = 0.0
+    route_key: tuple[str, str] | None = None  # (station, pick) of route_m
+    route_m: float = 0.0  # the route distance between them, kept for the next step
 
 
 class FieldController:
@@ -281,21 +292,45 @@ class FieldController:
         at: dict[str, list] = {}  # pick location -> its open transports, this step
         for t in view.transports.values():
             at.setdefault(t.pick, []).append(t)
+        agents, look_ahead, now = self.agents, self.params["lookAhead"], view.time
+        broadcast, agv_range = self.channel.broadcast, self.params["agvRange"]
+        new = tuple.__new__  # Message(...) without the Python-level __new__
         for agv in view.agvs:
-            agent = self.agents.get(agv.id)
+            agent = agents.get(agv.id)
             if agent is None:
-                agent = self.agents[agv.id] = AgvAgent(agv.id)
-            if agv.load is not None or agv.task is not None:
-                out.extend(self._carry(view, agv))
-                continue
+                agent = agents[agv.id] = AgvAgent(agv.id)
+            if agv.task is not None:
+                continue  # busy at a station: nothing to decide
             station = agv.station
-            self._receive(view, agent, inbox.get(agv.id, ()))
-            buffer = self._buffer(agv)
-            out.extend(self._fill_buffer(view, agv, agent, station, buffer))
-            if station is not None and not agv.plan and station in at:
+            if agv.load is not None:
+                if station is not None:  # loaded, standing: drop, or route to the drop
+                    out.extend(self._carry(view, agv))
+                continue
+            messages = inbox.get(agv.id)
+            if messages or now >= agent.next_sweep:
+                self._receive(view, agent, messages or ())
+            plan = agv.plan
+            buffer = self._buffer(agv, plan)
+            if buffer[2] <= look_ahead:
+                if agent.transports:
+                    out.extend(self._fill_buffer(view, agv, agent, station, buffer))
+                else:  # an empty cache: nothing to decide for, idle (what _fill_buffer does)
+                    self._set_mit(agent, None, out)
+            if station is not None and not plan and station in at:
                 out.extend(self._pick_up(agent, agv, at[station]))
+                continue
+            # report 4.3.1: the AGV field: id, most important transport, distance to it
+            target, _, dist = buffer
+            pick = agent.mit_pick
+            if pick:
+                if agent.route_key != (target, pick):  # most AGVs keep both for many steps
+                    agent.route_key, agent.route_m = (target, pick), self.distances(target, pick)
+                d = dist + agent.route_m
             else:
-                self._emit(agv, agent, buffer)
+                d = math.inf
+            x, y = agv.xy
+            broadcast(new(Message, ("agv-field", agv.id, (agent.mit, d), None)), "agv", x, y,
+                      agv_range)  # fmt: skip
         return out
 
     def _transport_agents(self, view: View, inbox: dict[str, list[Message]]) -> None:
@@ -323,14 +358,15 @@ class FieldController:
         """Store received fields (4.3.1), acknowledge the most important transport, and
         forget what is stale or seen to be gone."""
         now = view.time
-        for m in messages:
-            if m.kind == "transport-field":
-                tid, pick, prio = m.payload
-                agent.transports[tid] = (pick, prio, now)
-                if tid == agent.mit:
+        transports, agvs, mit = agent.transports, agent.agvs, agent.mit
+        for kind, sender, payload, _ in messages:
+            if kind == "transport-field":
+                tid, pick, prio = payload
+                transports[tid] = (pick, prio, now)
+                if tid == mit:
                     self.channel.unicast(Message("ack", agent.id, tid, receiver=tid))
-            elif m.kind == "agv-field":
-                agent.agvs[m.sender] = (m.payload[0], m.payload[1], now)
+            elif kind == "agv-field":
+                agvs[sender] = (payload[0], payload[1], now)
         if now >= agent.next_sweep:  # stale entries are never read (see _fields_for)
             agent.next_sweep = now + SWEEP_EVERY
             for cache in (agent.transports, agent.agvs):
@@ -346,26 +382,30 @@ class FieldController:
         for tid in gone:  # standing on its pick location, and the packet is not there
             del agent.transports[tid]
         oldest = now - self.lifetime  # older entries are below the freshness threshold
+        new = tuple.__new__  # TransportField(..., freshness(now - t, half)), inlined
         transports = [
-            TransportField(tid, pick, prio, freshness(now - t, half))
+            new(TransportField, (tid, pick, prio, 0.5 ** (max(0.0, now - t) / half)))
             for tid, (pick, prio, t) in agent.transports.items()
             if t >= oldest
         ]
         agvs = [
-            AgvField(a, mit, d, freshness(now - t, half))
+            new(AgvField, (a, mit, d, 0.5 ** (max(0.0, now - t) / half)))
             for a, (mit, d, t) in agent.agvs.items()
             if t >= oldest
         ]
         return transports, agvs
 
-    def _buffer(self, agv) -> tuple[str, str | None, float]:
-        """End of the look-ahead buffer: (station, the station before it, metres to it)."""
-        if agv.parking or not agv.plan:
+    def _buffer(self, agv, plan: tuple[str, ...] | None = None) -> tuple[str, str | None, float]:
+        """End of the look-ahead buffer: (station, the station before it, metres to it);
+        ``plan``: the AGV's plan, if already read."""
+        if plan is None:
+            plan = agv.plan
+        if not plan or agv.parking:
             return agv.committed, agv.committed_from, agv.committed_distance
-        plan = agv.plan
-        before = plan[-2] if len(plan) > 1 else agv.committed
+        committed = agv.committed
+        before = plan[-2] if len(plan) > 1 else committed
         length = self.distances.length
-        extra = sum(length[a, b] for a, b in zip((agv.committed, *plan[:-1]), plan, strict=True))
+        extra = sum(length[a, b] for a, b in zip((committed, *plan[:-1]), plan, strict=True))
         return plan[-1], before, agv.committed_distance + extra
 
     def _fill_buffer(self, view: View, agv, agent: AgvAgent, station: str | None,
@@ -376,14 +416,18 @@ class FieldController:
         if dist > self.params["lookAhead"]:
             return out
         appended: list[str] = []
+        transports, agvs = self._fields_for(view, agent, station)  # the same on every pass
+        d = self.distances
+        cols = [d.index[t.pick] for t in transports]
         for _ in range(64):  # each pass adds one station; the look-ahead bounds them
             if dist > self.params["lookAhead"]:
                 break
-            transports, agvs = self._fields_for(view, agent, station)
             if not transports:
                 self._set_mit(agent, None, out)
                 break
-            mine = {t.id: dist + self.distances(target, t.pick) for t in transports}
+            # {t.id: dist + self.distances(target, t.pick)}, one row of the table at once
+            row = d.matrix[d.index[target]][cols].tolist()
+            mine = {t.id: dist + r for t, r in zip(transports, row, strict=True)}
             cf = calculated_field(target, came_from, transports, agvs, mine, self.distances,
                                   self.p)  # fmt: skip
             direction, tid = cf.choice
@@ -421,11 +465,3 @@ class FieldController:
         if agv.station == agv.load_drop:
             return [Drop(agv.id)]
         return [Reroute(agv.id, tuple(self.distances.path(agv.committed, agv.load_drop)[1:]))]
-
-    def _emit(self, agv, agent: AgvAgent, buffer: tuple[str, str | None, float]) -> None:
-        """Report 4.3.1: the AGV field: id, most important transport, distance to it."""
-        target, _, dist = buffer
-        d = dist + self.distances(target, agent.mit_pick) if agent.mit_pick else math.inf
-        x, y = agv.xy
-        self.channel.broadcast(Message("agv-field", agv.id, (agent.mit, d)), "agv", x, y,
-                               self.params["agvRange"])  # fmt: skip

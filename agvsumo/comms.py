@@ -7,8 +7,9 @@ sender's position is within the range (``inf``: everyone). Every transmission an
 delivery is counted, by message kind.
 
 Options (default off, seeded by the run's generator): a loss probability per delivery and
-a delay of whole steps before delivery. Range filtering is one numpy distance matrix per
-step (broadcasts x receivers), never a Python loop over all pairs.
+a delay of whole steps before delivery. Range filtering is vectorised and spatially indexed
+(:func:`_within`: the receivers sorted by x, each broadcast tests only those within its range
+in x), never a Python loop over all pairs.
 """
 
 from __future__ import annotations
@@ -54,7 +55,6 @@ class Channel:
         self._unicasts: list[Message] = []
         self._pending: dict[int, dict[str, list[Message]]] = defaultdict(dict)
         self._step = 0
-        self._scratch = np.empty(0)  # room for the squared distances of a step
         self._ids: tuple[str, ...] | None = None  # receivers of the last _columns()
         self._col_of: dict[str, int] = {}
         self._transmitted: Counter[str] = Counter()
@@ -156,7 +156,8 @@ class Channel:
         else:
             for i, to in enumerate(tos):
                 by_kind.setdefault(to, []).append(i)
-        x, y, r2 = np.array(xs, float), np.array(ys, float), np.array(radii, float) ** 2
+        x, y, r = np.array(xs, float), np.array(ys, float), np.array(radii, float)
+        r2 = r**2
         senders = [m.sender for m in msgs]
         bs, cs, names = [], [], []
         for kind, idx in by_kind.items():
@@ -164,25 +165,11 @@ class Channel:
             if rec is None or not rec.ids:
                 continue
             ix = np.array(idx, dtype=np.intp)
-            n, m = len(idx), len(rec.ids)
-            if self._scratch.size < 2 * n * m:
-                self._scratch = np.empty(2 * n * m)
-            # squared distances into a kept buffer, in place: a fresh array this size
-            # costs page faults, and numpy's elision of temporaries checks its callers
-            # with a backtrace; both cost more than the arithmetic
-            d2 = self._scratch[: n * m].reshape(n, m)
-            dy = self._scratch[n * m : 2 * n * m].reshape(n, m)
-            np.subtract(x[ix, None], rec.xy[None, :, 0], out=d2)
-            d2 *= d2
-            np.subtract(y[ix, None], rec.xy[None, :, 1], out=dy)
-            dy *= dy
-            d2 += dy
-            hits = np.flatnonzero(d2 <= r2[ix, None])  # an infinite range reaches everyone
-            rows, cols = np.divmod(hits, m)  # row-major: by broadcast, then by column
+            rows, cols = _within(x[ix], y[ix], r2[ix], r[ix], rec)
             col_of = self._columns(rec.ids)
             own = np.fromiter(map(col_of.get, [senders[i] for i in idx], repeat(-1)), np.intp)
             keep = cols != own[rows]  # the sender's own column, if it is a receiver
-            if len(col_of) != m:  # a name twice among the receivers: compare names
+            if len(col_of) != len(rec.ids):  # a name twice among the receivers: compare names
                 ids = np.array(rec.ids, dtype=object)
                 keep = np.array([senders[i] for i in idx], dtype=object)[rows] != ids[cols]
             bs.append(ix[rows[keep]])
@@ -224,3 +211,38 @@ class Channel:
             self.lost[msg.kind] += 1
             return
         self._pending[self._step + self.delay].setdefault(receiver, []).append(msg)
+
+
+def _within(
+    x: np.ndarray, y: np.ndarray, r2: np.ndarray, r: np.ndarray, rec: Receivers
+) -> tuple[np.ndarray, np.ndarray]:
+    """Pairs (broadcast row, receiver column) with a squared distance within ``r2``, by row,
+    then by column: the test ``dx * dx + dy * dy <= r2`` of a full distance matrix, made
+    only for the receivers whose x lies within each broadcast's range (plus a margin far
+    above rounding), found in the receivers sorted by x."""
+    xy = rec.xy
+    order, xs = _sorted_x(rec)
+    pad = 1e-6 + 1e-9 * r  # never excludes a pair within range
+    lo = np.searchsorted(xs, x - r - pad, "left")  # an infinite range: every receiver
+    hi = np.searchsorted(xs, x + r + pad, "right")
+    counts = hi - lo
+    total = int(counts.sum())
+    if not total:
+        return np.zeros(0, np.intp), np.zeros(0, np.intp)
+    rows = np.repeat(np.arange(len(x)), counts)
+    starts = np.cumsum(counts) - counts
+    cols = order[np.arange(total) - np.repeat(starts - lo, counts)]
+    d2 = x[rows] - xy[cols, 0]
+    d2 *= d2
+    dy = y[rows] - xy[cols, 1]
+    dy *= dy
+    d2 += dy
+    hit = d2 <= r2[rows]  # the same arithmetic as the full matrix, pair by pair
+    key = np.sort(rows[hit] * len(xy) + cols[hit])
+    return np.divmod(key, len(xy))
+
+
+def _sorted_x(rec: Receivers) -> tuple[np.ndarray, np.ndarray]:
+    """The receivers' columns in order of x, and their x in that order."""
+    order = np.argsort(rec.xy[:, 0], kind="stable")
+    return order, rec.xy[order, 0]

@@ -243,6 +243,8 @@ class AgvAgent:
     next_sweep: float = 0.0
     route_key: tuple[str, str] | None = None  # (station, pick) of route_m
     route_m: float = 0.0  # the route distance between them, kept for the next step
+    plan_key: tuple | None = None  # (committed station, plan) of plan_m
+    plan_m: float = 0.0  # metres along that plan, kept while it stays the same
 
 
 class FieldController:
@@ -294,6 +296,7 @@ class FieldController:
             at.setdefault(t.pick, []).append(t)
         agents, look_ahead, now = self.agents, self.params["lookAhead"], view.time
         broadcast, agv_range = self.channel.broadcast, self.params["agvRange"]
+        unicast, lifetime, length = self.channel.unicast, self.lifetime, self.distances.length
         new = tuple.__new__  # Message(...) without the Python-level __new__
         for agv in view.agvs:
             agent = agents.get(agv.id)
@@ -307,12 +310,37 @@ class FieldController:
                     out.extend(self._carry(view, agv))
                 continue
             messages = inbox.get(agv.id)
-            if messages or now >= agent.next_sweep:
-                self._receive(view, agent, messages or ())
+            if messages:  # self._receive, inlined
+                transports, agvs, mit = agent.transports, agent.agvs, agent.mit
+                for kind, sender, payload, _ in messages:
+                    if kind == "agv-field":
+                        agvs[sender] = (payload[0], payload[1], now)
+                    elif kind == "transport-field":
+                        tid, pick, prio = payload
+                        transports[tid] = (pick, prio, now)
+                        if tid == mit:
+                            unicast(Message("ack", agent.id, tid, receiver=tid))
+            if now >= agent.next_sweep:  # stale entries are never read (see _fields_for)
+                agent.next_sweep = now + SWEEP_EVERY
+                for cache in (agent.transports, agent.agvs):
+                    for key in [k for k, v in cache.items() if v[-1] < now - lifetime]:
+                        del cache[key]  # its freshness fell below the threshold
             plan = agv.plan
-            buffer = self._buffer(agv, plan)
-            if buffer[2] <= look_ahead:
+            # the end of the look-ahead buffer (self._buffer, inlined; its metres along the
+            # plan kept while the plan stays the same)
+            if not plan or agv.parking:
+                target, dist = agv.committed, agv.committed_distance
+            else:
+                committed = agv.committed
+                if agent.plan_key != (committed, plan):
+                    agent.plan_key = (committed, plan)
+                    agent.plan_m = sum(
+                        length[a, b] for a, b in zip((committed, *plan[:-1]), plan, strict=True)
+                    )
+                target, dist = plan[-1], agv.committed_distance + agent.plan_m
+            if dist <= look_ahead:
                 if agent.transports:
+                    buffer = self._buffer(agv, plan)
                     out.extend(self._fill_buffer(view, agv, agent, station, buffer))
                 else:  # an empty cache: nothing to decide for, idle (what _fill_buffer does)
                     self._set_mit(agent, None, out)
@@ -320,7 +348,6 @@ class FieldController:
                 out.extend(self._pick_up(agent, agv, at[station]))
                 continue
             # report 4.3.1: the AGV field: id, most important transport, distance to it
-            target, _, dist = buffer
             pick = agent.mit_pick
             if pick:
                 if agent.route_key != (target, pick):  # most AGVs keep both for many steps
@@ -353,25 +380,6 @@ class FieldController:
                 agent.range = min(self.max_range, agent.range + growth * view.step_length)
             self.channel.broadcast(Message("transport-field", tid, (tid, t.pick, t.priority)),
                                    "agv", agent.x, agent.y, agent.range)  # fmt: skip
-
-    def _receive(self, view: View, agent: AgvAgent, messages) -> None:
-        """Store received fields (4.3.1), acknowledge the most important transport, and
-        forget what is stale or seen to be gone."""
-        now = view.time
-        transports, agvs, mit = agent.transports, agent.agvs, agent.mit
-        for kind, sender, payload, _ in messages:
-            if kind == "transport-field":
-                tid, pick, prio = payload
-                transports[tid] = (pick, prio, now)
-                if tid == mit:
-                    self.channel.unicast(Message("ack", agent.id, tid, receiver=tid))
-            elif kind == "agv-field":
-                agvs[sender] = (payload[0], payload[1], now)
-        if now >= agent.next_sweep:  # stale entries are never read (see _fields_for)
-            agent.next_sweep = now + SWEEP_EVERY
-            for cache in (agent.transports, agent.agvs):
-                for key in [k for k, v in cache.items() if v[-1] < now - self.lifetime]:
-                    del cache[key]  # its freshness fell below the threshold
 
     def _fields_for(self, view: View, agent: AgvAgent, station: str | None):
         if not agent.transports:

@@ -193,7 +193,8 @@ class Channel:
             return
         order = np.lexsort((b, c))
         b, c = b[order], c[order]
-        starts = np.flatnonzero(np.r_[True, c[1:] != c[:-1]])
+        starts = np.flatnonzero(c[1:] != c[:-1]) + 1
+        starts = np.concatenate(([0], starts))
         groups = np.lexsort((c[starts], b[starts])).tolist()  # by first message, then column
         cl = c.tolist()
         sent = [msgs[k] for k in b.tolist()]  # by receiver, then broadcast
@@ -201,10 +202,12 @@ class Channel:
         for g in groups:
             s = bounds[g]
             out[names[cl[s]]] = sent[s : bounds[g + 1]]
+        code: dict[str, int] = {}  # each kind's number, in order of first broadcast
+        kinds = np.fromiter((code.setdefault(m.kind, len(code)) for m in msgs), np.intp, len(msgs))
         delivered = self.delivered
-        for msg, n in zip(msgs, np.bincount(b, minlength=len(msgs)).tolist(), strict=True):
+        for kind, n in zip(code, np.bincount(kinds[b], minlength=len(code)).tolist(), strict=True):
             if n:
-                delivered[msg.kind] += n
+                delivered[kind] += n
 
     def _enqueue(self, receiver: str, msg: Message) -> None:
         if self.loss > 0.0 and self.rng.random() < self.loss:

@@ -319,7 +319,7 @@ class FieldController:
                         tid, pick, prio = payload
                         transports[tid] = (pick, prio, now)
                         if tid == mit:
-                            unicast(Message("ack", agent.id, tid, receiver=tid))
+                            unicast(new(Message, ("ack", agent.id, tid, tid)))
             if now >= agent.next_sweep:  # stale entries are never read (see _fields_for)
                 agent.next_sweep = now + SWEEP_EVERY
                 for cache in (agent.transports, agent.agvs):
@@ -365,7 +365,7 @@ class FieldController:
         for tid in [t for t in self.transports if t not in view.transports]:
             del self.transports[tid]
         stations = self.layout.stations
-        q = self.params
+        q, broadcast = self.params, self.channel.broadcast
         for tid, t in view.transports.items():
             agent = self.transports.get(tid)
             if agent is None:
@@ -378,8 +378,8 @@ class FieldController:
                 growth = (q["rangeGrowth"] if not acks
                           else q["rangeGrowthInterested"] / len(acks))  # fmt: skip
                 agent.range = min(self.max_range, agent.range + growth * view.step_length)
-            self.channel.broadcast(Message("transport-field", tid, (tid, t.pick, t.priority)),
-                                   "agv", agent.x, agent.y, agent.range)  # fmt: skip
+            msg = tuple.__new__(Message, ("transport-field", tid, (tid, t.pick, t.priority), None))
+            broadcast(msg, "agv", agent.x, agent.y, agent.range)
 
     def _fields_for(self, view: View, agent: AgvAgent, station: str | None):
         if not agent.transports:

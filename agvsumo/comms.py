@@ -164,15 +164,19 @@ class Channel:
             rec = receivers.get(kind)
             if rec is None or not rec.ids:
                 continue
-            ix = np.array(idx, dtype=np.intp)
-            rows, cols = _within(x[ix], y[ix], r2[ix], r[ix], rec)
+            if len(idx) == len(tos):  # every broadcast: no need to pick them out
+                ix = None
+                rows, cols = _within(x, y, r2, r, rec)
+            else:
+                ix = np.array(idx, dtype=np.intp)
+                rows, cols = _within(x[ix], y[ix], r2[ix], r[ix], rec)
             col_of = self._columns(rec.ids)
             own = np.fromiter(map(col_of.get, [senders[i] for i in idx], repeat(-1)), np.intp)
             keep = cols != own[rows]  # the sender's own column, if it is a receiver
             if len(col_of) != len(rec.ids):  # a name twice among the receivers: compare names
                 ids = np.array(rec.ids, dtype=object)
                 keep = np.array([senders[i] for i in idx], dtype=object)[rows] != ids[cols]
-            bs.append(ix[rows[keep]])
+            bs.append(rows[keep] if ix is None else ix[rows[keep]])
             cs.append(cols[keep] + len(names))
             names.extend(rec.ids)
         if not bs:

@@ -36,7 +36,6 @@ the file; a run that fails becomes a row with its error and the batch goes on.
 from __future__ import annotations
 
 import csv
-import dataclasses
 import itertools
 import json
 import math
@@ -54,8 +53,9 @@ from tqdm import tqdm
 
 from agvsumo.controllers import registry
 from agvsumo.errors import AgvsumoError, ScenarioError
+from agvsumo.layout import Layout
 from agvsumo.scenario import load_scenario
-from agvsumo.sim import RUN_PARAMS, RunConfig, run
+from agvsumo.sim import RUN_PARAMS, RunConfig, resolve_run_params, run
 from agvsumo.taxi import TaxiConfig, run_taxi
 from agvsumo.transports import generate_demand, write_demand_rows
 
@@ -177,6 +177,8 @@ def read_spec(path: str | Path) -> Spec:
             raise ScenarioError(f"grid.{name} must be a non-empty list", where)
         for v in values:
             _check_value(name, v, controllers, known_by, classes, where)
+    results = base / spec.get("results", f"{path.stem}.results.csv")
+    demand_dir = str(results.parent / f"{results.stem}.demand") if replay else ""
     runs = []
     for scenario, controller in itertools.product(scenarios, controllers):
         names = [n for n in grid if n in known_by[controller]]
@@ -188,11 +190,7 @@ def read_spec(path: str | Path) -> Spec:
                                     for k, v in values.items()))  # fmt: skip
             for seed in seeds:
                 runs.append(Run(scenario, controller, seed, float(duration), agvs, settings,
-                                str(base), replay))  # fmt: skip
-    results = base / spec.get("results", f"{path.stem}.results.csv")
-    if replay:
-        demand_dir = str(results.parent / f"{results.stem}.demand")
-        runs = [dataclasses.replace(r, demand_dir=demand_dir) for r in runs]
+                                str(base), replay, demand_dir))  # fmt: skip
     params = sorted({n for n in list(grid) + list(fixed) if n != "agvs"})
     return Spec(path, runs, results, params)
 
@@ -229,9 +227,13 @@ def one_run(r: Run) -> dict:
     t0 = time.perf_counter()
     row = _row_of(r)
     try:
-        demand = replay_demand(r) if r.replay else None
+        demand = params = None
+        if r.replay:  # the taxi peer always replays (read_spec)
+            scenario = load_scenario(Path(r.base) / r.scenario)
+            params = resolve_run_params(scenario.settings.get("settings", {}), r.settings)
+            demand = replay_demand(r, scenario.layout, params["creation_rate"])
         if r.controller in TAXI_PEERS:
-            result = _taxi_run(r, demand)
+            result = _taxi_run(r, demand, params)
         else:
             result = run(
                 RunConfig(
@@ -257,29 +259,18 @@ def one_run(r: Run) -> dict:
     return row
 
 
-def _run_settings(r: Run) -> dict:
-    """The run parameters of ``r`` after defaults, the scenario's settings and the spec."""
-    scenario = load_scenario(Path(r.base) / r.scenario)
-    given = {**scenario.settings.get("settings", {}), **dict(r.settings)}
-    return {n: p.parse(n, given[n]) if n in given else p.default for n, p in RUN_PARAMS.items()}
-
-
-def replay_demand(r: Run) -> Path:
+def replay_demand(r: Run, layout: Layout, rate: float) -> Path:
     """The demand CSV ``r`` replays: generated once per (scenario, rate, duration, seed)."""
-    rate = _run_settings(r)["creation_rate"]
-    scenario_path = Path(r.base) / r.scenario
-    name = f"{scenario_path.stem}-rate{rate!r}-{r.duration:g}s-seed{r.seed}.csv"
+    name = f"{Path(r.scenario).stem}-rate{rate!r}-{r.duration:g}s-seed{r.seed}.csv"
     path = Path(r.demand_dir) / name
     if not path.is_file():
         path.parent.mkdir(parents=True, exist_ok=True)
-        layout = load_scenario(scenario_path).layout
         rows = generate_demand(layout, rate, r.duration, np.random.default_rng(r.seed))
         write_demand_rows(rows, path)
     return path
 
 
-def _taxi_run(r: Run, demand: Path):
-    params = _run_settings(r)
+def _taxi_run(r: Run, demand: Path, params: dict):
     return run_taxi(TaxiConfig(Path(r.base) / r.scenario, demand, r.agvs, r.duration,
                                TAXI_PEERS[r.controller], r.seed, params["dwell"],
                                params["stall_timeout"]))  # fmt: skip

@@ -236,6 +236,7 @@ def _cmd_demand(args: argparse.Namespace) -> int:
 def _cmd_peer_taxi(args: argparse.Namespace) -> int:
     import json
 
+    from agvsumo.files import write_atomically
     from agvsumo.report import format_measures
     from agvsumo.taxi import TaxiConfig, run_taxi
 
@@ -258,11 +259,10 @@ def _cmd_peer_taxi(args: argparse.Namespace) -> int:
         print(line)
     if args.out is not None:
         args.out.mkdir(parents=True, exist_ok=True)
-        path = args.out / "summary.json"
-        part = path.with_name("summary.json.part")
         summary = {"status": result.status, "algorithm": config.algorithm, "measures": m}
-        part.write_text(json.dumps(summary, indent=2, allow_nan=True))
-        part.replace(path)
+        path = write_atomically(
+            args.out / "summary.json", lambda p: p.write_text(json.dumps(summary, indent=2))
+        )
         print(f"wrote {path}")
     return 0 if result.status == "ok" else 3
 

@@ -27,6 +27,7 @@ import sumolib
 from lxml import etree
 
 from agvsumo.errors import ConversionError
+from agvsumo.files import write_atomically
 from agvsumo.layout import Layout, edge_id
 from agvsumo.scenario import write_scenario
 
@@ -143,9 +144,7 @@ def build_net(layout: Layout, net_path: str | Path) -> Path:
         out.write_bytes(data)
         check_network(layout, out)
         net_path.parent.mkdir(parents=True, exist_ok=True)
-        tmp_target = net_path.with_name(net_path.name + ".tmp")
-        tmp_target.write_bytes(data)
-        tmp_target.replace(net_path)
+        write_atomically(net_path, lambda tmp: tmp.write_bytes(data))
     return net_path
 
 

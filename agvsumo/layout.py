@@ -33,6 +33,7 @@ import networkx as nx
 from lxml import etree
 
 from agvsumo.errors import LayoutError
+from agvsumo.files import write_atomically
 
 STATION_TYPES = ("pick", "drop", "park", "charge")
 #: Letters, digits, ``.`` and ``-``, joined by single underscores: no ``__`` (the edge id
@@ -472,7 +473,4 @@ def write_layout(layout: Layout, path: str | Path, comment: str | None = None) -
 
     The file is replaced atomically, so a failed write never leaves half a layout.
     """
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_bytes(layout_to_xml(layout, comment))
-    tmp.replace(path)
+    write_atomically(path, lambda tmp: tmp.write_bytes(layout_to_xml(layout, comment)))

@@ -31,6 +31,7 @@ from pathlib import Path
 from lxml import etree
 
 from agvsumo.errors import ScenarioError
+from agvsumo.files import write_atomically
 from agvsumo.layout import Layout, edge_id, read_layout
 
 SETTINGS_SUFFIX = ".agvsumo.toml"
@@ -150,9 +151,7 @@ def settings_toml(layout_ref: str, starts: list[str], scenario: str) -> str:
 def _write(path: Path, data: bytes | str) -> None:
     """Replace ``path`` atomically: a failed write never leaves half a file."""
     data = data.encode() if isinstance(data, str) else data
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_bytes(data)
-    tmp.replace(path)
+    write_atomically(path, lambda tmp: tmp.write_bytes(data))
 
 
 def write_scenario(

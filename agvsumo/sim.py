@@ -27,6 +27,7 @@ from agvsumo.comms import Channel, Receivers
 from agvsumo.controllers import Param, registry
 from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
+from agvsumo.files import write_atomically
 from agvsumo.fleet import Fleet, FleetSettings
 from agvsumo.metrics import Recorder, RunInfo, measures, wait_by_pick, wait_by_priority
 from agvsumo.scenario import AGV_VTYPE, load_scenario, routes_xml
@@ -99,8 +100,21 @@ def resolve_params(
         raise AgvsumoError(f"unknown controller {controller!r} (known: {', '.join(classes)})")
     cparams = classes[controller].PARAMS
     known = {**RUN_PARAMS, **cparams}
+    values = _parse_settings(known, [*scenario_settings.items(), *overrides])
+    run = {k: values[k] for k in RUN_PARAMS}
+    return run, {k: values[k] for k in cparams}
+
+
+def resolve_run_params(scenario_settings: dict, overrides: tuple[tuple[str, str], ...]) -> dict:
+    """The run parameters alone, for a run without one of our controllers (the taxi peer):
+    the controllers' settings among them are left out, not refused."""
+    sources = [(k, v) for k, v in [*scenario_settings.items(), *overrides] if k in RUN_PARAMS]
+    return _parse_settings(RUN_PARAMS, sources)
+
+
+def _parse_settings(known: dict[str, Param], sources: list[tuple[str, object]]) -> dict:
+    """Defaults of ``known``, then each (name, value) of ``sources`` in order."""
     values = {name: p.default for name, p in known.items()}
-    sources = [(k, v) for k, v in scenario_settings.items()] + list(overrides)
     for name, raw in sources:
         if name not in known:
             raise AgvsumoError(f"unknown setting {name!r} (known: {', '.join(sorted(known))})")
@@ -108,8 +122,7 @@ def resolve_params(
             values[name] = known[name].parse(name, raw)
         except ValueError as exc:
             raise AgvsumoError(f"bad setting {exc}") from None
-    run = {k: values[k] for k in RUN_PARAMS}
-    return run, {k: values[k] for k in cparams}
+    return values
 
 
 def run(config: RunConfig) -> RunResult:
@@ -266,8 +279,11 @@ def write_outputs(result: RunResult, out: Path) -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
     written = []
     for name, frame in result.tables().items():
-        written.append(_atomic(out / f"{name}.csv", lambda p, f=frame: f.to_csv(p, index=False)))
-    written.append(_atomic(out / "transports.csv", lambda p: write_demand(result.transports, p)))
+        written.append(
+            write_atomically(out / f"{name}.csv", lambda p, f=frame: f.to_csv(p, index=False))
+        )
+    write_demand(result.transports, out / "transports.csv")
+    written.append(out / "transports.csv")
     summary = {
         "config": {
             k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(result.config).items()
@@ -278,15 +294,8 @@ def write_outputs(result: RunResult, out: Path) -> list[Path]:
         "wall_s": result.wall_s,
     }
     written.append(
-        _atomic(
+        write_atomically(
             out / "summary.json", lambda p: p.write_text(json.dumps(summary, indent=2, default=str))
         )
     )
     return written
-
-
-def _atomic(path: Path, write) -> Path:
-    tmp = path.with_name(path.name + ".tmp")
-    write(tmp)
-    tmp.replace(path)
-    return path

@@ -200,12 +200,13 @@ def taxi_measures(
     span = w.time
     created = {f"t{k}": r.time for k, r in enumerate(rows)}
     waits = [pickups[c] - t for c, t in created.items() if c in pickups]
+    wait = sum(waits) / len(waits) if waits else math.nan
     not_picked = sum(min(pickups.get(c, span), span) - t for c, t in created.items() if t < span)
     done = sum(1 for c, t in drops.items() if t <= span + 1e-9)
     nan = math.nan
     per_100 = 100.0 / span if span else nan
     return {
-        "wait_s": sum(waits) / len(waits) if waits else nan,
+        "wait_s": wait,
         "waiting": not_picked / span if span else nan,
         "distance_ratio": nan,
         "considered": nan,
@@ -223,6 +224,6 @@ def taxi_measures(
         "agvs": float(n),
         "simulated_s": span,
         "deadlocks": float(w.status == "deadlock"),
-        "wait_steps": (sum(waits) / len(waits)) / w.step_length if waits else nan,
+        "wait_steps": wait / w.step_length,
         "throughput_per_100_steps": done * per_100 * w.step_length,
     }

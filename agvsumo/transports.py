@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import csv
 import math
-import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -35,6 +34,7 @@ from pathlib import Path
 import numpy as np
 
 from agvsumo.errors import ScenarioError
+from agvsumo.files import write_atomically
 from agvsumo.layout import Layout
 
 MAX_PRIORITY = 10
@@ -78,12 +78,16 @@ class Demand:
     priority: int
 
 
+def _check_rate(rate: float) -> None:
+    if not (math.isfinite(rate) and rate >= 0):
+        raise ScenarioError(f"creation rate {rate!r} must be a number >= 0")
+
+
 class RandomDemand:
     """Creation with a probability per pick location (report 5.2)."""
 
     def __init__(self, layout: Layout, rate: float, rng: np.random.Generator):
-        if not (math.isfinite(rate) and rate >= 0):
-            raise ScenarioError(f"creation rate {rate!r} must be a number >= 0")
+        _check_rate(rate)
         self.picks = layout.picks
         self.drops = layout.drops
         self.rate = rate
@@ -164,7 +168,7 @@ def generate_demand(
     probability ``1 - exp(-rate * dt)``, *whether or not one waits there already* (unlike
     :class:`RandomDemand`, whose creation depends on what the controller has picked up),
     so the rows depend on the layout, the rate, the duration and the seed only."""
-    RandomDemand(layout, rate, rng)  # the same checks of the rate
+    _check_rate(rate)
     picks, drops = layout.picks, layout.drops
     p = -math.expm1(-rate * dt)
     rows = []
@@ -177,23 +181,22 @@ def generate_demand(
 
 def write_demand_rows(rows: list[Demand], path: str | Path) -> None:
     """Write demand rows in the replay format (atomically: a kill leaves no half file)."""
-    path = Path(path)
-    tmp = path.with_name(f"{path.name}.{os.getpid()}.part")  # parallel writers never mix
-    with tmp.open("w", newline="") as fh:
-        out = csv.writer(fh)
-        out.writerow(["time", "pick", "drop", "priority"])
-        for r in rows:
-            out.writerow([repr(r.time), r.pick, r.drop, r.priority])
-    tmp.replace(path)
+
+    def write(tmp: Path) -> None:
+        with tmp.open("w", newline="") as fh:
+            out = csv.writer(fh)
+            out.writerow(["time", "pick", "drop", "priority"])
+            for r in rows:
+                out.writerow([repr(r.time), r.pick, r.drop, r.priority])
+
+    write_atomically(path, write)
 
 
 def write_demand(transports: list[Transport], path: str | Path) -> None:
     """Write transports in the replay format, so another run can face the same demand."""
-    with Path(path).open("w", newline="") as fh:
-        out = csv.writer(fh)
-        out.writerow(["time", "pick", "drop", "priority"])
-        for t in sorted(transports, key=lambda t: (t.created, int(t.id.removeprefix("t")))):
-            out.writerow([repr(t.created), t.pick, t.drop, t.initial_priority])
+    ordered = sorted(transports, key=lambda t: (t.created, int(t.id.removeprefix("t"))))
+    rows = [Demand(t.created, t.pick, t.drop, t.initial_priority) for t in ordered]
+    write_demand_rows(rows, path)
 
 
 @dataclass

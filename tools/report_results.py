@@ -229,10 +229,11 @@ def paired_gap(frame: pd.DataFrame, a: str, b: str, measure: str) -> tuple[float
     return float(d.mean()), float(d.mean() - half), float(d.mean() + half)
 
 
-def winners(frame: pd.DataFrame, load: float) -> list[str]:
-    """Which method wins each measure at one load, against the runner-up, paired by seed."""
+def winners(frame: pd.DataFrame, load: float) -> tuple[list[str], list[str]]:
+    """Which method wins each measure at one load, against the runner-up, paired by seed:
+    the lines to print, and the clear wins ("METHOD on MEASURE")."""
     here = frame[frame.creation_rate == load]
-    lines = []
+    lines, clear_wins = [], []
     for m, higher in PEER_MEASURES.items():
         means = here[here.status == "ok"].groupby("controller")[m].mean().dropna()
         if len(means) < 2:
@@ -249,6 +250,8 @@ def winners(frame: pd.DataFrame, load: float) -> list[str]:
         gap, lo, hi = paired_gap(here, best, second, m)
         clear = lo > 0 or hi < 0
         label = LABEL_OF.get(m, m)
+        if clear:
+            clear_wins.append(f"{best} on {label.lower()}")
         rel = 100 * gap / means[second]
         twins = f" (= {', '.join(same)})" if same else ""
         lines.append(
@@ -267,7 +270,7 @@ def winners(frame: pd.DataFrame, load: float) -> list[str]:
             if behind:
                 lines.append(f"  Clearly behind {best} (by more than 10%, paired interval): "
                              + ", ".join(behind) + ".")  # fmt: skip
-    return lines
+    return lines, clear_wins
 
 
 def study_peers(frame: pd.DataFrame) -> str:
@@ -289,10 +292,9 @@ def study_peers(frame: pd.DataFrame) -> str:
     for load, name in [(0.0002, "light"), (0.00035, "default"), (0.0006, "heavy")]:
         lines += ["", f"Who wins at the {name} load ({load:g}/s), by mean, against the "
                   "runner-up, the difference paired by seed (same demand):", ""]  # fmt: skip
-        found = winners(frame, load)
+        found, wins = winners(frame, load)
         lines += found
-        clear += [f"{w.split('**')[1]} on {w[2:].split(':')[0].lower()} at the {name} load"
-                  for w in found if "a clear win" in w]  # fmt: skip
+        clear += [f"{w} at the {name} load" for w in wins]
     lines += ["", "In short: the clear wins are " + "; ".join(clear) + ". Every other "
               "measure is a tie between the two best methods within the 95% interval."]  # fmt: skip
     figs = [

@@ -40,6 +40,18 @@ class Receivers:
     xy: np.ndarray  # shape (n, 2)
 
 
+class _Batch(NamedTuple):
+    """Broadcasts sent one after the other to one kind of receiver."""
+
+    kind: str | None  # the kind of all its messages, or None: see ``msgs``
+    msgs: list[Message]
+    senders: list[str]
+    to: str
+    x: np.ndarray
+    y: np.ndarray
+    radius: np.ndarray
+
+
 class Channel:
     """Collects messages during a step and delivers them at its end."""
 
@@ -51,20 +63,52 @@ class Channel:
         self.rng = rng if rng is not None else np.random.default_rng(0)
         self.loss = loss
         self.delay = int(delay)
-        self._broadcasts: list[tuple[Message, str, float, float, float]] = []
+        self._singles: list[tuple[Message, str, float, float, float]] = []  # not yet batched
+        self._batches: list[_Batch] = []  # this step's broadcasts, in the order sent
         self._unicasts: list[Message] = []
         self._pending: dict[int, dict[str, list[Message]]] = defaultdict(dict)
         self._step = 0
         self._ids: tuple[str, ...] | None = None  # receivers of the last _columns()
         self._col_of: dict[str, int] = {}
         self._transmitted: Counter[str] = Counter()
-        self._counted = 0  # broadcasts of this step already in _transmitted
+        self._counted = 0  # batches of this step already in _transmitted
         self.delivered: Counter[str] = Counter()
         self.lost: Counter[str] = Counter()
 
     def broadcast(self, msg: Message, to: str, x: float, y: float, radius: float) -> None:
         """Send ``msg`` to every agent of kind ``to`` within ``radius`` m of (x, y)."""
-        self._broadcasts.append((msg, to, x, y, radius))  # counted when next asked
+        self._singles.append((msg, to, x, y, radius))  # counted when next asked
+
+    def broadcast_each(self, kind: str, senders: list[str], payloads: list, to: str,
+                       x, y, radius) -> None:  # fmt: skip
+        """A broadcast of ``kind`` from each sender in turn, with its payload, from its
+        position (``x[k]``, ``y[k]``), within ``radius`` (one number, or one per sender):
+        the same as calling :meth:`broadcast` for each, at a fraction of the cost."""
+        if not senders:
+            return
+        self._batch_singles()
+        new = tuple.__new__  # Message(...) without the Python-level __new__
+        msgs = [new(Message, (kind, s, p, None)) for s, p in zip(senders, payloads, strict=True)]
+        x, y = np.asarray(x, float), np.asarray(y, float)
+        r = np.broadcast_to(np.asarray(radius, float), x.shape)
+        self._batches.append(_Batch(kind, msgs, list(senders), to, x, y, r))
+
+    def _batch_singles(self) -> None:
+        """Turn the single broadcasts sent since the last batch into batches (one per run
+        of the same kind of receiver), keeping their order."""
+        singles = self._singles
+        if not singles:
+            return
+        start = 0
+        for k in range(1, len(singles) + 1):
+            if k == len(singles) or singles[k][1] != singles[start][1]:
+                msgs, tos, xs, ys, radii = zip(*singles[start:k], strict=True)
+                self._batches.append(
+                    _Batch(None, list(msgs), [m.sender for m in msgs], tos[0],
+                           np.array(xs, float), np.array(ys, float), np.array(radii, float))
+                )  # fmt: skip
+                start = k
+        singles.clear()
 
     def unicast(self, msg: Message) -> None:
         """Send ``msg`` to ``msg.receiver`` (regardless of distance)."""
@@ -85,10 +129,13 @@ class Channel:
         return self._transmitted
 
     def _count_broadcasts(self) -> None:
-        sent = self._broadcasts
-        if self._counted < len(sent):
-            self._transmitted.update([b[0].kind for b in sent[self._counted :]])
-            self._counted = len(sent)
+        self._batch_singles()
+        for batch in self._batches[self._counted :]:
+            if batch.kind is None:
+                self._transmitted.update([m.kind for m in batch.msgs])
+            else:
+                self._transmitted[batch.kind] += len(batch.msgs)
+        self._counted = len(self._batches)
 
     @property
     def total_transmitted(self) -> int:
@@ -111,11 +158,12 @@ class Channel:
         """
         out: dict[str, list[Message]] = {}
         direct = self.loss == 0.0 and self.delay == 0
-        if self._broadcasts:
+        self._count_broadcasts()  # before they go
+        if self._batches:
             if callable(receivers):
                 receivers = receivers()
             b, c, names = self._reach(receivers)
-            msgs = [sent[0] for sent in self._broadcasts]
+            msgs = [m for batch in self._batches for m in batch.msgs]
             if direct and len(set(names)) == len(names):
                 self._deliver(out, msgs, b, c, names)
             else:  # one by one, in the order the broadcasts were sent
@@ -133,8 +181,7 @@ class Channel:
                 self.delivered[msg.kind] += 1
             else:
                 self._enqueue(msg.receiver, msg)
-        self._count_broadcasts()  # before they go
-        self._broadcasts.clear()
+        self._batches.clear()
         self._counted = 0
         self._unicasts.clear()
         due = self._pending.pop(self._step, {})
@@ -148,35 +195,36 @@ class Channel:
     def _reach(self, receivers: Mapping[str, Receivers]) -> tuple[np.ndarray, np.ndarray, list]:
         """Who hears which broadcast: pairs (broadcast index, receiver column) into the
         receivers of all kinds one after the other (their ``names``), the sender left out;
-        for each kind in the order of the broadcasts, by broadcast, then by column."""
-        msgs, tos, xs, ys, radii = zip(*self._broadcasts, strict=True)
-        by_kind: dict[str, list[int]] = {}
-        if len(set(tos)) == 1:  # all to one kind of receiver
-            by_kind[tos[0]] = list(range(len(tos)))
-        else:
-            for i, to in enumerate(tos):
-                by_kind.setdefault(to, []).append(i)
-        x, y, r = np.array(xs, float), np.array(ys, float), np.array(radii, float)
-        r2 = r**2
-        senders = [m.sender for m in msgs]
+        by column, then by broadcast."""
+        by_kind: dict[str, list[tuple[int, _Batch]]] = {}  # kind -> (first index, batch)
+        first = 0
+        for batch in self._batches:
+            by_kind.setdefault(batch.to, []).append((first, batch))
+            first += len(batch.msgs)
         bs, cs, names = [], [], []
-        for kind, idx in by_kind.items():
+        for kind, batches in by_kind.items():
             rec = receivers.get(kind)
             if rec is None or not rec.ids:
                 continue
-            if len(idx) == len(tos):  # every broadcast: no need to pick them out
-                ix = None
-                rows, cols = _within(x, y, r2, r, rec)
+            if len(batches) == 1:
+                _, batch = batches[0]
+                x, y, r, senders = batch.x, batch.y, batch.radius, batch.senders
             else:
-                ix = np.array(idx, dtype=np.intp)
-                rows, cols = _within(x[ix], y[ix], r2[ix], r[ix], rec)
+                x, y, r = (np.concatenate([getattr(bt, f) for _, bt in batches])
+                           for f in ("x", "y", "radius"))  # fmt: skip
+                senders = [s for _, bt in batches for s in bt.senders]
+            rows, cols = _within(x, y, r, rec)
             col_of = self._columns(rec.ids)
-            own = np.fromiter(map(col_of.get, [senders[i] for i in idx], repeat(-1)), np.intp)
+            own = np.fromiter(map(col_of.get, senders, repeat(-1)), np.intp, len(senders))
             keep = cols != own[rows]  # the sender's own column, if it is a receiver
             if len(col_of) != len(rec.ids):  # a name twice among the receivers: compare names
                 ids = np.array(rec.ids, dtype=object)
-                keep = np.array([senders[i] for i in idx], dtype=object)[rows] != ids[cols]
-            bs.append(rows[keep] if ix is None else ix[rows[keep]])
+                keep = np.array(senders, dtype=object)[rows] != ids[cols]
+            rows = rows[keep]
+            if len(batches) > 1 or batches[0][0]:  # rows to indices among all broadcasts
+                offsets = np.concatenate([k + np.arange(len(bt.msgs)) for k, bt in batches])
+                rows = offsets[rows]
+            bs.append(rows)
             cs.append(cols[keep] + len(names))
             names.extend(rec.ids)
         if not bs:
@@ -192,26 +240,35 @@ class Channel:
     def _deliver(self, out: dict, msgs: list[Message], b: np.ndarray, c: np.ndarray,
                  names: list[str]) -> None:  # fmt: skip
         """Put each pair's message in its receiver's inbox, all at once: by receiver, in
-        the order of their first message, each list in broadcast order (as one by one)."""
+        the order of their first message, each list in broadcast order (as one by one).
+        The pairs come by column, then by broadcast."""
         if not b.size:
             return
-        order = np.lexsort((b, c))
-        b, c = b[order], c[order]
         starts = np.flatnonzero(c[1:] != c[:-1]) + 1
         starts = np.concatenate(([0], starts))
-        groups = np.lexsort((c[starts], b[starts])).tolist()  # by first message, then column
-        cl = c.tolist()
-        sent = [msgs[k] for k in b.tolist()]  # by receiver, then broadcast
-        bounds = [*starts.tolist(), len(cl)]
-        for g in groups:
-            s = bounds[g]
-            out[names[cl[s]]] = sent[s : bounds[g + 1]]
-        code: dict[str, int] = {}  # each kind's number, in order of first broadcast
-        kinds = np.fromiter((code.setdefault(m.kind, len(code)) for m in msgs), np.intp, len(msgs))
+        groups = np.lexsort((c[starts], b[starts]))  # by first message, then column
+        sent = list(map(msgs.__getitem__, b.tolist()))  # by receiver, then broadcast
+        first = starts[groups]
+        last = np.append(starts[1:], len(b))[groups]
+        receivers = map(names.__getitem__, c[first].tolist())
+        lists = map(sent.__getitem__, map(slice, first.tolist(), last.tolist()))
+        out.update(zip(receivers, lists, strict=True))
+        self._count_delivered(np.bincount(b, minlength=len(msgs)))
+
+    def _count_delivered(self, per_msg: np.ndarray) -> None:
+        """Count deliveries by kind, ``per_msg``: of each of this step's broadcasts."""
+        sizes = [len(batch.msgs) for batch in self._batches]
+        starts = np.cumsum([0, *sizes[:-1]])
         delivered = self.delivered
-        for kind, n in zip(code, np.bincount(kinds[b], minlength=len(code)).tolist(), strict=True):
-            if n:
-                delivered[kind] += n
+        for batch, n, k in zip(self._batches, np.add.reduceat(per_msg, starts).tolist(),
+                               starts.tolist(), strict=True):  # fmt: skip
+            if batch.kind is None:  # single broadcasts, of any kinds
+                for m, count in zip(batch.msgs, per_msg[k : k + len(batch.msgs)].tolist(),
+                                    strict=True):  # fmt: skip
+                    if count:
+                        delivered[m.kind] += count
+            elif n:
+                delivered[batch.kind] += n
 
     def _enqueue(self, receiver: str, msg: Message) -> None:
         if self.loss > 0.0 and self.rng.random() < self.loss:
@@ -221,12 +278,12 @@ class Channel:
 
 
 def _within(
-    x: np.ndarray, y: np.ndarray, r2: np.ndarray, r: np.ndarray, rec: Receivers
+    x: np.ndarray, y: np.ndarray, r: np.ndarray, rec: Receivers
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Pairs (broadcast row, receiver column) with a squared distance within ``r2``, by row,
-    then by column: the test ``dx * dx + dy * dy <= r2`` of a full distance matrix, made
-    only for the receivers whose x lies within each broadcast's range (plus a margin far
-    above rounding), found in the receivers sorted by x."""
+    """Pairs (broadcast row, receiver column) with a squared distance within ``r ** 2``,
+    by column, then by row: the test ``dx * dx + dy * dy <= r * r`` of a full distance
+    matrix, made only for the receivers whose x lies within each broadcast's range (plus a
+    margin far above rounding), found in the receivers sorted by x."""
     xy = rec.xy
     order, xs = _sorted_x(rec)
     pad = 1e-6 + 1e-9 * r  # never excludes a pair within range
@@ -244,9 +301,13 @@ def _within(
     dy = y[rows] - xy[cols, 1]
     dy *= dy
     d2 += dy
-    hit = d2 <= r2[rows]  # the same arithmetic as the full matrix, pair by pair
-    key = np.sort(rows[hit] * len(xy) + cols[hit])
-    return np.divmod(key, len(xy))
+    hit = d2 <= (r * r)[rows]  # the same arithmetic as the full matrix, pair by pair
+    rows, cols = rows[hit], cols[hit]
+    # rows ascend: a stable sort by column alone orders by column, then row (a radix sort
+    # for fewer than 65,536 receivers)
+    key = cols.astype(np.uint16) if len(xy) < 65536 else cols
+    by_col = np.argsort(key, kind="stable")
+    return rows[by_col], cols[by_col]
 
 
 def _sorted_x(rec: Receivers) -> tuple[np.ndarray, np.ndarray]:

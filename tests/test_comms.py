@@ -67,3 +67,43 @@ def test_record_counts_synchronous_protocols():
     ch = Channel()
     ch.record("cnet-request", 1, 14)
     assert ch.total_transmitted == 1 and ch.total_delivered == 14
+
+
+def brute_force(broadcasts, rec):
+    """Inboxes by the full distance matrix, one broadcast after the other (so receivers
+    come in the order of their first message, then of their column)."""
+    out: dict = {}
+    for msg, x, y, r in broadcasts:
+        for name, (px, py) in zip(rec.ids, rec.xy.tolist(), strict=True):
+            if name != msg.sender and (x - px) * (x - px) + (y - py) * (y - py) <= r * r:
+                out.setdefault(name, []).append(msg)
+    return out
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_spatial_index_and_batches_match_the_full_distance_matrix(seed):
+    rng = np.random.default_rng(seed)
+    n = 60
+    ids = tuple(f"agv{i}" for i in range(n))
+    xy = rng.uniform(0, 100, (n, 2)).round(1)  # rounded: many pairs exactly at a range
+    rec = Receivers(ids, xy)
+    fields = [(Message("agv-field", ids[i], i), *xy[i], 10.0) for i in rng.permutation(n)[:40]]
+    transports = [(Message("transport-field", f"t{k}", k), *rng.uniform(0, 100, 2).round(1),
+                   float(rng.choice([0.0, 5.0, 20.0, np.inf]))) for k in range(15)]  # fmt: skip
+    expected = brute_force(transports + fields, rec)
+    singles = Channel()
+    for msg, x, y, r in transports + fields:
+        singles.broadcast(msg, "agv", x, y, r)
+    batched = Channel()
+    for kind, part in (("transport-field", transports), ("agv-field", fields)):
+        msgs, x, y, r = zip(*part, strict=True)
+        batched.broadcast_each(kind, [m.sender for m in msgs], [m.payload for m in msgs], "agv",
+                               x, y, r if kind == "transport-field" else 10.0)  # fmt: skip
+    for ch in (singles, batched):
+        inbox = ch.end_step({"agv": rec})
+        assert inbox == expected
+        assert list(inbox) == list(expected)  # by first message, then column
+        delivered = sum(len(v) for v in expected.values())
+        assert ch.total_delivered == delivered and ch.total_transmitted == 55
+        by_kind = sum(len([m for m in v if m.kind == "agv-field"]) for v in expected.values())
+        assert ch.delivered["agv-field"] == by_kind

@@ -295,7 +295,7 @@ class FieldController:
         for t in view.transports.values():
             at.setdefault(t.pick, []).append(t)
         agents, look_ahead, now = self.agents, self.params["lookAhead"], view.time
-        broadcast, agv_range = self.channel.broadcast, self.params["agvRange"]
+        senders, payloads, xs, ys = [], [], [], []  # the AGV fields, sent at once
         unicast, lifetime, length = self.channel.unicast, self.lifetime, self.distances.length
         new = tuple.__new__  # Message(...) without the Python-level __new__
         for agv in view.agvs:
@@ -356,8 +356,12 @@ class FieldController:
             else:
                 d = math.inf
             x, y = agv.xy
-            broadcast(new(Message, ("agv-field", agv.id, (agent.mit, d), None)), "agv", x, y,
-                      agv_range)  # fmt: skip
+            senders.append(agv.id)
+            payloads.append((agent.mit, d))
+            xs.append(x)
+            ys.append(y)
+        self.channel.broadcast_each("agv-field", senders, payloads, "agv", xs, ys,
+                                    self.params["agvRange"])  # fmt: skip
         return out
 
     def _transport_agents(self, view: View, inbox: dict[str, list[Message]]) -> None:
@@ -365,7 +369,8 @@ class FieldController:
         for tid in [t for t in self.transports if t not in view.transports]:
             del self.transports[tid]
         stations = self.layout.stations
-        q, broadcast = self.params, self.channel.broadcast
+        q = self.params
+        senders, payloads, xs, ys, ranges = [], [], [], [], []
         for tid, t in view.transports.items():
             agent = self.transports.get(tid)
             if agent is None:
@@ -378,8 +383,12 @@ class FieldController:
                 growth = (q["rangeGrowth"] if not acks
                           else q["rangeGrowthInterested"] / len(acks))  # fmt: skip
                 agent.range = min(self.max_range, agent.range + growth * view.step_length)
-            msg = tuple.__new__(Message, ("transport-field", tid, (tid, t.pick, t.priority), None))
-            broadcast(msg, "agv", agent.x, agent.y, agent.range)
+            senders.append(tid)
+            payloads.append((tid, t.pick, t.priority))
+            xs.append(agent.x)
+            ys.append(agent.y)
+            ranges.append(agent.range)
+        self.channel.broadcast_each("transport-field", senders, payloads, "agv", xs, ys, ranges)
 
     def _fields_for(self, view: View, agent: AgvAgent, station: str | None):
         if not agent.transports:

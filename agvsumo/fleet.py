@@ -185,9 +185,15 @@ class Fleet:
         self._coverage = Coverage(self.chain)
         self.ids = tuple(a.id for a in self.agvs)
         self._transport_views: dict[str, TransportView] = {}  # open ones, last built
-        self._xy = np.zeros((len(self.agvs), 2))  # positions() as last computed
-        self._moved = set(range(len(self.agvs)))  # AGVs whose row is out of date
-        self._eager_xy = False  # sync computes positions (once positions() is used)
+        # for positions(): each AGV's path[0] (as a row of _spans) and its offset on it, as
+        # SUMO last reported them (the AGV's length along path[0] before it entered)
+        directions = list(self.span)
+        self._row_of = {d: k for k, d in enumerate(directions)}
+        self._spans = np.array([self.span[d] for d in directions], float).reshape(-1, 4)
+        self._lengths = np.array([self.length[d] for d in directions], float)
+        self._front = [self._row_of[a.path[0]] for a in self.agvs]
+        self._front_offset = [self.length[a.path[0]] for a in self.agvs]
+        self._xy: np.ndarray | None = None  # positions() since the last sync
         self.last_progress = 0.0  # the last time an AGV that wants to move moved
 
     # ------------------------------------------------------------ reading SUMO
@@ -206,9 +212,10 @@ class Fleet:
         for agv in self._detoured:
             agv.detoured = False
         self._detoured.clear()
-        by_id, coverage, moved = self._by_id, self._coverage, self._moved
+        by_id, coverage = self._by_id, self._coverage
         edge_dir, length, clearance = self.edge_dir, self.length, self.settings.clearance
-        span, eager_xy = self.span, self._eager_xy
+        front, front_offset, row_of = self._front, self._front_offset, self._row_of
+        self._xy = None
         for vid, st in states.items():
             agv = by_id[vid]
             old = agv.state
@@ -227,14 +234,9 @@ class Fleet:
                     agv.still_since = now
                     agv.last_offset = offset
                 agv.state = st
-                moved.add(agv.index)
-                if eager_xy:  # LiveAgvView.xy, inlined: positions are asked for each step
-                    d = agv.path[0]
-                    x, y, dx, dy = span[d]
-                    frac = min(1.0, offset / length[d])
-                    agv.xy = x + frac * dx, y + frac * dy
-                else:
-                    agv.xy_fresh = False
+                agv.xy_fresh = False
+                front[agv.index] = row_of[agv.path[0]]
+                front_offset[agv.index] = offset
                 # what it covers: the segment direction it is on and the stations its
                 # body (with its min gap) reaches, from SUMO's position alone
                 d = edge_dir[edge]
@@ -377,20 +379,20 @@ class Fleet:
             self.distances,
             frozenset(self.book.dropped_packets),
             tuple(a.index for a in self.agvs if a.standing and not a.plan and not a.task),
+            self.positions,
         )
 
     def positions(self) -> np.ndarray:
-        """Each AGV's (x, y), as its view's ``xy``, in fleet order (a new array)."""
-        if not self._eager_xy:  # from now on, as SUMO's states come in
-            self._eager_xy = True
-            for v in self._views:
-                _ = v.xy  # brings every AGV's xy up to date
-        if self._moved:
-            moved = list(self._moved)
-            views = self._views
-            self._xy[moved] = [views[i].xy for i in moved]
-            self._moved.clear()
-        return self._xy.copy()
+        """Each AGV's (x, y) in fleet order, an (n, 2) array, read-only: its view's ``xy``
+        (the same arithmetic, for all AGVs at once), computed once per step."""
+        if self._xy is None:
+            rows = np.array(self._front, np.intp)
+            x, y, dx, dy = self._spans[rows].T
+            frac = np.minimum(1.0, np.array(self._front_offset, float) / self._lengths[rows])
+            xy = np.column_stack((x + frac * dx, y + frac * dy))
+            xy.flags.writeable = False
+            self._xy = xy
+        return self._xy
 
     # ------------------------------------------------------------ decisions
 

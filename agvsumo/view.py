@@ -17,8 +17,11 @@ there.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from types import MappingProxyType
+
+import numpy as np
 
 from agvsumo.distances import Distances
 from agvsumo.layout import Layout
@@ -76,9 +79,16 @@ class View:
     distances: Distances
     drop_occupied: frozenset[str]  # drop locations still holding a dropped packet
     ready: tuple[int, ...]  # indices of AGVs standing at a station with no plan and no task
+    positions_of: Callable[[], np.ndarray] | None = None  # the fleet's, all AGVs at once
 
     def agv(self, agv_id: str) -> AgvView:
         return self.agvs[int(agv_id.removeprefix("agv"))]
+
+    def positions(self) -> np.ndarray:
+        """Every AGV's ``xy`` in fleet order, as an (n, 2) array (not to be written to)."""
+        if self.positions_of is not None:
+            return self.positions_of()
+        return np.array([a.xy for a in self.agvs], float).reshape(-1, 2)
 
 
 @dataclass(frozen=True)

@@ -1,5 +1,6 @@
 """Fleet invariants in real SUMO runs, checked from SUMO's own positions each step."""
 
+import math
 from pathlib import Path
 
 import pytest
@@ -139,3 +140,26 @@ def test_coverage_counts_as_a_fresh_count_each_step():
         seen_shared |= shared
         seen_head_on |= head_on
     assert seen_shared and seen_head_on
+
+
+def test_positions_are_the_views_xy_and_sumos(monkeypatch):
+    """``Fleet.positions`` (all AGVs at once, as the channel reads them) must equal each
+    view's ``xy`` exactly, every step, and lie where SUMO has the vehicle."""
+    from agvsumo.fleet import Fleet
+
+    seen = []
+    original = Fleet.view
+
+    def view(self, step, step_length):
+        v = original(self, step, step_length)
+        xy = self.positions()
+        assert xy.tolist() == [list(a.xy) for a in v.agvs]
+        assert v.positions() is xy and not xy.flags.writeable
+        sumo_xy = [self.sumo.api.vehicle.getPosition(a.id) for a in v.agvs]
+        seen.append(max(math.dist(p, q) for p, q in zip(xy.tolist(), sumo_xy, strict=True)))
+        return v
+
+    monkeypatch.setattr(Fleet, "view", view)
+    result = run(RunConfig(WAREHOUSE, controller="field", duration=600, seed=2))
+    assert result.status == "ok" and len(seen) == 600
+    assert max(seen) < BODY  # SUMO shortens lanes at junctions by up to a metre

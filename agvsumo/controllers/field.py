@@ -295,7 +295,7 @@ class FieldController:
         for t in view.transports.values():
             at.setdefault(t.pick, []).append(t)
         agents, look_ahead, now = self.agents, self.params["lookAhead"], view.time
-        senders, payloads, xs, ys = [], [], [], []  # the AGV fields, sent at once
+        senders, payloads, rows = [], [], []  # the AGV fields, sent at once
         unicast, lifetime, length = self.channel.unicast, self.lifetime, self.distances.length
         new = tuple.__new__  # Message(...) without the Python-level __new__
         for agv in view.agvs:
@@ -355,12 +355,11 @@ class FieldController:
                 d = dist + agent.route_m
             else:
                 d = math.inf
-            x, y = agv.xy
             senders.append(agv.id)
             payloads.append((agent.mit, d))
-            xs.append(x)
-            ys.append(y)
-        self.channel.broadcast_each("agv-field", senders, payloads, "agv", xs, ys,
+            rows.append(agv.index)
+        xy = view.positions()[rows]
+        self.channel.broadcast_each("agv-field", senders, payloads, "agv", xy[:, 0], xy[:, 1],
                                     self.params["agvRange"])  # fmt: skip
         return out
 

@@ -87,6 +87,12 @@ class Distances:
         return [self.ids[i] for i in reversed(out)]
 
     @functools.cached_property
+    def successors(self) -> dict[str, tuple[str, ...]]:
+        """Each station's next stations (the directions leaving it), in name order."""
+        graph = self.layout.graph
+        return {s: tuple(sorted(graph.successors(s))) for s in self.ids}
+
+    @functools.cached_property
     def diameter(self) -> float:
         """The longest shortest route between two stations: "the full length" of a layout
         (finite: a valid layout is strongly connected)."""

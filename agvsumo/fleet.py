@@ -126,6 +126,8 @@ class Agv:
     xy: tuple[float, float] = (0.0, 0.0)  # position, valid while xy_fresh
     xy_fresh: bool = False  # cleared whenever SUMO's state (and so path[0]) changes
     ahead_m: float | None = None  # metres of path[1:], None: to be summed again
+    ahead_state: VehicleState | None = None  # the state ``ahead`` was computed for
+    ahead: float = 0.0  # LiveAgvView.committed_distance, while path and state are the same
 
 
 class Fleet:
@@ -863,13 +865,17 @@ class LiveAgvView:
 
     @property
     def committed_distance(self) -> float:
-        agv, length = self._agv, self._fleet.length
+        agv = self._agv
         rest = agv.ahead_m
+        if rest is not None and agv.ahead_state is agv.state:  # neither path nor state changed
+            return agv.ahead
+        length = self._fleet.length
         if rest is None:  # the path changed
             rest = agv.ahead_m = sum(length[d] for d in agv.path[1:])
         first = length[agv.path[0]]
         offset = agv.state.offset if agv.state else first  # self.offset
-        return max(0.0, first - offset + rest)
+        agv.ahead, agv.ahead_state = max(0.0, first - offset + rest), agv.state
+        return agv.ahead
 
     @property
     def plan(self) -> tuple[str, ...]:

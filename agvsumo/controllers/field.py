@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import math
 import sys
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import ClassVar, NamedTuple
 
@@ -90,7 +91,7 @@ def freshness(age: float, half_life: float) -> float:
 
 
 def partial_fields(
-    target: str, directions: list[str], transports: list[TransportField], distances: Distances
+    target: str, directions: Sequence[str], transports: list[TransportField], distances: Distances
 ) -> dict[str, dict]:
     """Step 1 (4.4.1): ``F[i][j]``, the route distance from ``target`` to transport i's pick
     location leaving by direction j; a transport on ``target`` itself gets only the
@@ -173,8 +174,7 @@ def combine(fields: dict[str, dict], p: FieldParams) -> dict:
     return out
 
 
-@dataclass(frozen=True)
-class CalculatedField:
+class CalculatedField(NamedTuple):
     station: str
     came_from: str | None
     values: dict  # direction (or HOLD) -> (value, transport)
@@ -212,8 +212,7 @@ def calculated_field(
     p: FieldParams,
 ) -> CalculatedField:
     """Steps 1 to 4 of report 4.4 on ``target`` (see the functions above)."""
-    directions = sorted(distances.layout.graph.successors(target))
-    fields = partial_fields(target, directions, transports, distances)
+    fields = partial_fields(target, distances.successors[target], transports, distances)
     apply_priority_and_freshness(fields, {t.id: t for t in transports}, p)
     apply_repulsion(fields, agvs, my_distance, p)
     apply_turn_around(fields, came_from, p)
@@ -237,7 +236,8 @@ class TransportAgent:
 class AgvAgent:
     id: str
     transports: dict[str, tuple[str, int, float]] = field(default_factory=dict)  # pick, prio, t
-    agvs: dict[str, tuple[str | None, float, float]] = field(default_factory=dict)  # mit, d, t
+    agvs: dict[str, tuple[tuple[str | None, float], float]] = field(default_factory=dict)
+    # the AGV fields heard: sender -> ((its most important transport, distance to it), time)
     mit: str | None = None  # most important transport
     mit_pick: str | None = None
     next_sweep: float = 0.0
@@ -314,7 +314,7 @@ class FieldController:
                 transports, agvs, mit = agent.transports, agent.agvs, agent.mit
                 for kind, sender, payload, _ in messages:
                     if kind == "agv-field":
-                        agvs[sender] = (payload[0], payload[1], now)
+                        agvs[sender] = (payload, now)
                     elif kind == "transport-field":
                         tid, pick, prio = payload
                         transports[tid] = (pick, prio, now)
@@ -322,8 +322,9 @@ class FieldController:
                             unicast(new(Message, ("ack", agent.id, tid, tid)))
             if now >= agent.next_sweep:  # stale entries are never read (see _fields_for)
                 agent.next_sweep = now + SWEEP_EVERY
+                oldest = now - lifetime
                 for cache in (agent.transports, agent.agvs):
-                    for key in [k for k, v in cache.items() if v[-1] < now - lifetime]:
+                    for key in [k for k, v in cache.items() if v[-1] < oldest]:
                         del cache[key]  # its freshness fell below the threshold
             plan = agv.plan
             # the end of the look-ahead buffer (self._buffer, inlined; its metres along the
@@ -365,24 +366,24 @@ class FieldController:
 
     def _transport_agents(self, view: View, inbox: dict[str, list[Message]]) -> None:
         """Report 4.3.1-4.3.2: one agent per unassigned transport, ending at pick-up."""
-        for tid in [t for t in self.transports if t not in view.transports]:
+        open_now = view.transports
+        for tid in [t for t in self.transports if t not in open_now]:
             del self.transports[tid]
-        stations = self.layout.stations
-        q = self.params
-        senders, payloads, xs, ys, ranges = [], [], [], [], []
-        for tid, t in view.transports.items():
-            agent = self.transports.get(tid)
+        stations, agents, q = self.layout.stations, self.transports, self.params
+        alone, shared = q["rangeGrowth"], q["rangeGrowthInterested"]  # m/s; shared: over n
+        top, dt = self.max_range, view.step_length
+        senders = list(open_now)
+        payloads, xs, ys, ranges = [], [], [], []
+        for tid, t in open_now.items():
+            agent = agents.get(tid)
             if agent is None:
                 s = stations[t.pick]
-                agent = self.transports[tid] = TransportAgent(tid, t.pick, s.x, s.y,
-                                                              q["transportRange"])  # fmt: skip
+                agent = agents[tid] = TransportAgent(tid, t.pick, s.x, s.y, q["transportRange"])
             else:
-                acks = {m.sender for m in inbox.get(tid, ()) if m.kind == "ack"}
-                agent.interested = len(acks)
-                growth = (q["rangeGrowth"] if not acks
-                          else q["rangeGrowthInterested"] / len(acks))  # fmt: skip
-                agent.range = min(self.max_range, agent.range + growth * view.step_length)
-            senders.append(tid)
+                msgs = inbox.get(tid)
+                n = len({m.sender for m in msgs if m.kind == "ack"}) if msgs else 0
+                agent.interested = n
+                agent.range = min(top, agent.range + (shared / n if n else alone) * dt)
             payloads.append((tid, t.pick, t.priority))
             xs.append(agent.x)
             ys.append(agent.y)
@@ -404,10 +405,12 @@ class FieldController:
             for tid, (pick, prio, t) in agent.transports.items()
             if t >= oldest
         ]
+        # only AGVs whose most important transport is among these can repel (report 4.4.2)
+        ids = {t.id for t in transports}
         agvs = [
             new(AgvField, (a, mit, d, 0.5 ** (max(0.0, now - t) / half)))
-            for a, (mit, d, t) in agent.agvs.items()
-            if t >= oldest
+            for a, ((mit, d), t) in agent.agvs.items()
+            if t >= oldest and mit in ids
         ]
         return transports, agvs
 
@@ -435,6 +438,7 @@ class FieldController:
         transports, agvs = self._fields_for(view, agent, station)  # the same on every pass
         d = self.distances
         cols = [d.index[t.pick] for t in transports]
+        picks = {t.id: t.pick for t in transports}
         for _ in range(64):  # each pass adds one station; the look-ahead bounds them
             if dist > self.params["lookAhead"]:
                 break
@@ -449,7 +453,7 @@ class FieldController:
             direction, tid = cf.choice
             if self.trace == agv.id:
                 print(f"t={view.time:g} {agv.id} {cf.describe()}", file=sys.stderr)
-            self._set_mit(agent, tid, out, pick=next(t.pick for t in transports if t.id == tid))
+            self._set_mit(agent, tid, out, pick=picks[tid])
             if direction is HOLD:
                 break
             appended.append(direction)

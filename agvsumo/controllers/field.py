@@ -49,6 +49,7 @@ from agvsumo.view import Append, Assign, Consider, Decision, Drop, PickUp, Rerou
 
 HOLD = None  # the hold-position direction (report 4.3.3, 4.4.3)
 SWEEP_EVERY = 5.0  # s between removals of stale cache entries (stale ones are never read)
+NO_TRANSPORT = (None, math.inf)  # the AGV field of an AGV with no most important transport
 
 
 # ------------------------------------------------------------------ pure functions
@@ -326,6 +327,16 @@ class FieldController:
                 for cache in (agent.transports, agent.agvs):
                     for key in [k for k, v in cache.items() if v[-1] < oldest]:
                         del cache[key]  # its freshness fell below the threshold
+            if not agent.transports and agent.mit is None:
+                # no transport known or wanted (most idle AGVs): no buffer to fill (what
+                # _fill_buffer would find), a pick-up only if a packet is right here
+                if station is not None and station in at and not agv.plan:
+                    out.extend(self._pick_up(agent, agv, at[station]))
+                    continue
+                senders.append(agv.id)
+                payloads.append(NO_TRANSPORT)
+                rows.append(agv.index)
+                continue
             plan = agv.plan
             # the end of the look-ahead buffer (self._buffer, inlined; its metres along the
             # plan kept while the plan stays the same)
@@ -353,11 +364,11 @@ class FieldController:
             if pick:
                 if agent.route_key != (target, pick):  # most AGVs keep both for many steps
                     agent.route_key, agent.route_m = (target, pick), self.distances(target, pick)
-                d = dist + agent.route_m
+                payload = (agent.mit, dist + agent.route_m)
             else:
-                d = math.inf
+                payload = NO_TRANSPORT
             senders.append(agv.id)
-            payloads.append((agent.mit, d))
+            payloads.append(payload)
             rows.append(agv.index)
         xy = view.positions()[rows]
         self.channel.broadcast_each("agv-field", senders, payloads, "agv", xy[:, 0], xy[:, 1],

@@ -67,7 +67,14 @@ class Distances:
 
     def __call__(self, a: str, b: str) -> float:
         """Shortest route distance from station ``a`` to station ``b``."""
-        return float(self.matrix[self.index[a], self.index[b]])
+        return self.matrix.item(self.index[a], self.index[b])
+
+    def row(self, a: str, columns: list[int]) -> list[float]:
+        """Distances from station ``a`` to the stations with these indices (as floats)."""
+        if len(columns) > 8:  # numpy pays off for many columns, Python for a few
+            return self.matrix[self.index[a]][columns].tolist()
+        item, i = self.matrix.item, self.index[a]
+        return [item(i, c) for c in columns]
 
     def via(self, station: str, nxt: str, target: str) -> float:
         """Distance from ``station`` to ``target`` when leaving over the segment to ``nxt``."""

@@ -33,6 +33,20 @@ def test_paths(dist):
     assert dist.path("c", "c") == ["c"]
 
 
+@pytest.mark.parametrize("n", [0, 3, 20])  # a few columns one by one, many with numpy
+def test_a_row_of_distances(dist, n):
+    cols = [i % len(dist.ids) for i in range(n)]
+    got = dist.row("b", cols)
+    assert got == [dist("b", dist.ids[c]) for c in cols]
+    assert all(type(v) is float for v in got)
+
+
+def test_successors_in_name_order(dist):
+    graph = dist.layout.graph
+    assert dist.successors == {s: tuple(sorted(graph.successors(s))) for s in dist.ids}
+    assert dist.successors["b"] == ("c", "x")
+
+
 def test_diameter(dist):
     assert dist.diameter == max(dist(a, b) for a in dist.ids for b in dist.ids)
 

@@ -104,7 +104,7 @@ def partial_fields(
     index = distances.index
     cols = [index[t.pick] for t in transports]
     via = [
-        (j, distances.length[target, j], distances.matrix[index[j]][cols].tolist())
+        (j, distances.length[target, j], distances.row(j, cols))
         for j in directions
     ]
     for k, t in enumerate(transports):
@@ -338,8 +338,8 @@ class FieldController:
                 rows.append(agv.index)
                 continue
             plan = agv.plan
-            # the end of the look-ahead buffer (self._buffer, inlined; its metres along the
-            # plan kept while the plan stays the same)
+            # the end of the look-ahead buffer: the last station planned (else the last
+            # committed), and the metres to it (those along a plan kept while it stays the same)
             if not plan or agv.parking:
                 target, dist = agv.committed, agv.committed_distance
             else:
@@ -352,7 +352,11 @@ class FieldController:
                 target, dist = plan[-1], agv.committed_distance + agent.plan_m
             if dist <= look_ahead:
                 if agent.transports:
-                    buffer = self._buffer(agv, plan)
+                    if not plan or agv.parking:
+                        came_from = agv.committed_from
+                    else:
+                        came_from = plan[-2] if len(plan) > 1 else committed
+                    buffer = (target, came_from, dist)
                     out.extend(self._fill_buffer(view, agv, agent, station, buffer))
                 else:  # an empty cache: nothing to decide for, idle (what _fill_buffer does)
                     self._set_mit(agent, None, out)
@@ -425,19 +429,6 @@ class FieldController:
         ]
         return transports, agvs
 
-    def _buffer(self, agv, plan: tuple[str, ...] | None = None) -> tuple[str, str | None, float]:
-        """End of the look-ahead buffer: (station, the station before it, metres to it);
-        ``plan``: the AGV's plan, if already read."""
-        if plan is None:
-            plan = agv.plan
-        if not plan or agv.parking:
-            return agv.committed, agv.committed_from, agv.committed_distance
-        committed = agv.committed
-        before = plan[-2] if len(plan) > 1 else committed
-        length = self.distances.length
-        extra = sum(length[a, b] for a, b in zip((committed, *plan[:-1]), plan, strict=True))
-        return plan[-1], before, agv.committed_distance + extra
-
     def _fill_buffer(self, view: View, agv, agent: AgvAgent, station: str | None,
                      buffer: tuple[str, str | None, float]) -> list[Decision]:  # fmt: skip
         """Report 4.3.3: while the buffer's end lies within the look-ahead, decide for it."""
@@ -457,7 +448,7 @@ class FieldController:
                 self._set_mit(agent, None, out)
                 break
             # {t.id: dist + self.distances(target, t.pick)}, one row of the table at once
-            row = d.matrix[d.index[target]][cols].tolist()
+            row = d.row(target, cols)
             mine = {t.id: dist + r for t, r in zip(transports, row, strict=True)}
             cf = calculated_field(target, came_from, transports, agvs, mine, self.distances,
                                   self.p)  # fmt: skip

@@ -117,6 +117,19 @@ class Channel:
         self._unicasts.append(msg)
         self._transmitted[msg.kind] += 1
 
+    def unicast_each(self, kind: str, senders: list[str], payloads: list,
+                     receivers: list[str]) -> None:  # fmt: skip
+        """A unicast of ``kind`` from each sender, with its payload, to its receiver: the
+        same as calling :meth:`unicast` for each, at a fraction of the cost."""
+        if not senders:
+            return
+        new = tuple.__new__  # Message(...) without the Python-level __new__
+        self._unicasts.extend(
+            new(Message, (kind, s, p, r))
+            for s, p, r in zip(senders, payloads, receivers, strict=True)
+        )
+        self._transmitted[kind] += len(senders)
+
     def record(self, kind: str, transmitted: int, delivered: int) -> None:
         """Count messages of a protocol that runs to completion within one step (CNET)."""
         self._transmitted[kind] += transmitted
@@ -175,11 +188,12 @@ class Channel:
                         self.delivered[msg.kind] += 1
                     else:
                         self._enqueue(name, msg)
-        for msg in self._unicasts:
-            if direct:
+        if direct:
+            for msg in self._unicasts:
                 out.setdefault(msg.receiver, []).append(msg)
-                self.delivered[msg.kind] += 1
-            else:
+            self.delivered.update([msg.kind for msg in self._unicasts])
+        else:
+            for msg in self._unicasts:
                 self._enqueue(msg.receiver, msg)
         self._batches.clear()
         self._counted = 0

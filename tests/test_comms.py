@@ -107,3 +107,15 @@ def test_spatial_index_and_batches_match_the_full_distance_matrix(seed):
         assert ch.total_delivered == delivered and ch.total_transmitted == 55
         by_kind = sum(len([m for m in v if m.kind == "agv-field"]) for v in expected.values())
         assert ch.delivered["agv-field"] == by_kind
+
+
+def test_unicasts_at_once_are_unicasts_one_by_one():
+    one, many = Channel(), Channel()
+    sent = [("agv1", "t1"), ("agv2", "t1"), ("agv1", "t2")]
+    for sender, tid in sent:
+        one.unicast(Message("ack", sender, tid, receiver=tid))
+    many.unicast_each("ack", [s for s, _ in sent], [t for _, t in sent], [t for _, t in sent])
+    many.unicast_each("ack", [], [], [])  # nothing: not even a count of 0
+    assert many.end_step({}) == one.end_step({})
+    assert many.transmitted == one.transmitted and many.delivered == one.delivered
+    assert list(many.transmitted) == ["ack"]

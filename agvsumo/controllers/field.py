@@ -297,8 +297,8 @@ class FieldController:
             at.setdefault(t.pick, []).append(t)
         agents, look_ahead, now = self.agents, self.params["lookAhead"], view.time
         senders, payloads, rows = [], [], []  # the AGV fields, sent at once
-        unicast, lifetime, length = self.channel.unicast, self.lifetime, self.distances.length
-        new = tuple.__new__  # Message(...) without the Python-level __new__
+        lifetime, length = self.lifetime, self.distances.length
+        ackers, acked = [], []  # the acknowledgements, sent at once
         for agv in view.agvs:
             agent = agents.get(agv.id)
             if agent is None:
@@ -320,7 +320,8 @@ class FieldController:
                         tid, pick, prio = payload
                         transports[tid] = (pick, prio, now)
                         if tid == mit:
-                            unicast(new(Message, ("ack", agent.id, tid, tid)))
+                            acked.append(tid)  # an ack from this AGV to the transport
+                            ackers.append(agent.id)
             if now >= agent.next_sweep:  # stale entries are never read (see _fields_for)
                 agent.next_sweep = now + SWEEP_EVERY
                 oldest = now - lifetime
@@ -374,6 +375,7 @@ class FieldController:
             senders.append(agv.id)
             payloads.append(payload)
             rows.append(agv.index)
+        self.channel.unicast_each("ack", ackers, acked, acked)
         xy = view.positions()[rows]
         self.channel.broadcast_each("agv-field", senders, payloads, "agv", xy[:, 0], xy[:, 1],
                                     self.params["agvRange"])  # fmt: skip

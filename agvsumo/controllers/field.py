@@ -103,10 +103,7 @@ def partial_fields(
     # distances.via(target, j, pick) for all picks at once: length(target, j) + D[j, pick]
     index = distances.index
     cols = [index[t.pick] for t in transports]
-    via = [
-        (j, distances.length[target, j], distances.row(j, cols))
-        for j in directions
-    ]
+    via = [(j, distances.length[target, j], distances.row(j, cols)) for j in directions]
     for k, t in enumerate(transports):
         if t.pick == target:
             out[t.id] = {HOLD: 1.0}

@@ -3,8 +3,10 @@
 Agents only append to an outbox during a step; :meth:`Channel.end_step` delivers at the end
 of the step, so what is sent in step *t* is read in step *t + 1* whatever order the agents
 ran in. A broadcast reaches every receiver of its kind whose straight-line distance from the
-sender's position is within the range (``inf``: everyone). Every transmission and every
-delivery is counted, by message kind.
+sender's position is within the range (``inf``: everyone) and that listens: all of them,
+unless :meth:`Channel.listen_only` named who listens this step (the field method's AGVs do
+not while they carry, report 4.3.5). Who hears a message is settled when it is sent. Every
+transmission and every delivery is counted, by message kind.
 
 Options (default off, seeded by the run's generator): a loss probability per delivery and
 a delay of whole steps before delivery. Range filtering is vectorised and spatially indexed
@@ -66,6 +68,7 @@ class Channel:
         self._singles: list[tuple[Message, str, float, float, float]] = []  # not yet batched
         self._batches: list[_Batch] = []  # this step's broadcasts, in the order sent
         self._unicasts: list[Message] = []
+        self._listeners: dict[str, list[str]] = {}  # kind -> who listens, this step
         self._pending: dict[int, dict[str, list[Message]]] = defaultdict(dict)
         self._step = 0
         self._ids: tuple[str, ...] | None = None  # receivers of the last _columns()
@@ -109,6 +112,10 @@ class Channel:
                 )  # fmt: skip
                 start = k
         singles.clear()
+
+    def listen_only(self, kind: str, ids: list[str]) -> None:
+        """This step, of the receivers of ``kind``, only these hear broadcasts."""
+        self._listeners[kind] = ids
 
     def unicast(self, msg: Message) -> None:
         """Send ``msg`` to ``msg.receiver`` (regardless of distance)."""
@@ -196,6 +203,7 @@ class Channel:
             for msg in self._unicasts:
                 self._enqueue(msg.receiver, msg)
         self._batches.clear()
+        self._listeners.clear()
         self._counted = 0
         self._unicasts.clear()
         due = self._pending.pop(self._step, {})
@@ -227,8 +235,16 @@ class Channel:
                 x, y, r = (np.concatenate([getattr(bt, f) for _, bt in batches])
                            for f in ("x", "y", "radius"))  # fmt: skip
                 senders = [s for _, bt in batches for s in bt.senders]
-            rows, cols = _within(x, y, r, rec)
             col_of = self._columns(rec.ids)
+            listening = self._listeners.get(kind)
+            if listening is not None:
+                try:
+                    among = np.array([col_of[name] for name in listening], np.intp)
+                except KeyError as e:
+                    raise ValueError(f"{e.args[0]!r} listens but is no {kind} receiver") from None
+            else:
+                among = None
+            rows, cols = _within(x, y, r, rec, among)
             own = np.fromiter(map(col_of.get, senders, repeat(-1)), np.intp, len(senders))
             keep = cols != own[rows]  # the sender's own column, if it is a receiver
             if len(col_of) != len(rec.ids):  # a name twice among the receivers: compare names
@@ -292,14 +308,15 @@ class Channel:
 
 
 def _within(
-    x: np.ndarray, y: np.ndarray, r: np.ndarray, rec: Receivers
+    x: np.ndarray, y: np.ndarray, r: np.ndarray, rec: Receivers, among: np.ndarray | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
     """Pairs (broadcast row, receiver column) with a squared distance within ``r ** 2``,
     by column, then by row: the test ``dx * dx + dy * dy <= r * r`` of a full distance
     matrix, made only for the receivers whose x lies within each broadcast's range (plus a
-    margin far above rounding), found in the receivers sorted by x."""
+    margin far above rounding), found in the receivers sorted by x; ``among``: the columns
+    that may hear (default all)."""
     xy = rec.xy
-    order, xs = _sorted_x(rec)
+    order, xs = _sorted_x(rec, among)
     pad = 1e-6 + 1e-9 * r  # never excludes a pair within range
     lo = np.searchsorted(xs, x - r - pad, "left")  # an infinite range: every receiver
     hi = np.searchsorted(xs, x + r + pad, "right")
@@ -324,7 +341,10 @@ def _within(
     return rows[by_col], cols[by_col]
 
 
-def _sorted_x(rec: Receivers) -> tuple[np.ndarray, np.ndarray]:
-    """The receivers' columns in order of x, and their x in that order."""
-    order = np.argsort(rec.xy[:, 0], kind="stable")
+def _sorted_x(rec: Receivers, among: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    """The receivers' columns (those ``among``, default all) in order of x, and their x."""
+    if among is None:
+        order = np.argsort(rec.xy[:, 0], kind="stable")
+    else:
+        order = among[np.argsort(rec.xy[among, 0], kind="stable")]
     return order, rec.xy[order, 0]

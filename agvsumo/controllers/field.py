@@ -296,17 +296,22 @@ class FieldController:
         senders, payloads, rows = [], [], []  # the AGV fields, sent at once
         lifetime, length = self.lifetime, self.distances.length
         ackers, acked = [], []  # the acknowledgements, sent at once
+        listeners = []  # the AGVs that listen this step
         for agv in view.agvs:
             agent = agents.get(agv.id)
             if agent is None:
                 agent = agents[agv.id] = AgvAgent(agv.id)
-            if agv.task is not None:
-                continue  # busy at a station: nothing to decide
+            task = agv.task
+            if task is not None:  # busy at a station: nothing to decide
+                if task == "drop":  # putting its packet down: it listens again (see above)
+                    listeners.append(agv.id)
+                continue
             station = agv.station
             if agv.load is not None:
                 if station is not None:  # loaded, standing: drop, or route to the drop
                     out.extend(self._carry(view, agv))
                 continue
+            listeners.append(agv.id)  # not loaded, not busy: it listens (report 4.3.5)
             messages = inbox.get(agv.id)
             if messages:  # self._receive, inlined
                 transports, agvs, mit = agent.transports, agent.agvs, agent.mit
@@ -330,6 +335,7 @@ class FieldController:
                 # _fill_buffer would find), a pick-up only if a packet is right here
                 if station is not None and station in at and not agv.plan:
                     out.extend(self._pick_up(agent, agv, at[station]))
+                    listeners.pop()  # it picks up: no longer listens
                     continue
                 senders.append(agv.id)
                 payloads.append(NO_TRANSPORT)
@@ -360,6 +366,7 @@ class FieldController:
                     self._set_mit(agent, None, out)
             if station is not None and not plan and station in at:
                 out.extend(self._pick_up(agent, agv, at[station]))
+                listeners.pop()  # it picks up: no longer listens
                 continue
             # report 4.3.1: the AGV field: id, most important transport, distance to it
             pick = agent.mit_pick
@@ -373,6 +380,7 @@ class FieldController:
             payloads.append(payload)
             rows.append(agv.index)
         self.channel.unicast_each("ack", ackers, acked, acked)
+        self.channel.listen_only("agv", listeners)
         xy = view.positions()[rows]
         self.channel.broadcast_each("agv-field", senders, payloads, "agv", xy[:, 0], xy[:, 1],
                                     self.params["agvRange"])  # fmt: skip

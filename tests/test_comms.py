@@ -69,28 +69,36 @@ def test_record_counts_synchronous_protocols():
     assert ch.total_transmitted == 1 and ch.total_delivered == 14
 
 
-def brute_force(broadcasts, rec):
+def brute_force(broadcasts, rec, listening=None):
     """Inboxes by the full distance matrix, one broadcast after the other (so receivers
     come in the order of their first message, then of their column)."""
     out: dict = {}
     for msg, x, y, r in broadcasts:
         for name, (px, py) in zip(rec.ids, rec.xy.tolist(), strict=True):
+            if listening is not None and name not in listening:
+                continue
             if name != msg.sender and (x - px) * (x - px) + (y - py) * (y - py) <= r * r:
                 out.setdefault(name, []).append(msg)
     return out
 
 
-@pytest.mark.parametrize("seed", range(5))
+@pytest.mark.parametrize("seed", range(8))
 def test_spatial_index_and_batches_match_the_full_distance_matrix(seed):
     rng = np.random.default_rng(seed)
     n = 60
     ids = tuple(f"agv{i}" for i in range(n))
     xy = rng.uniform(0, 100, (n, 2)).round(1)  # rounded: many pairs exactly at a range
+    if seed == 6:
+        xy[:, 0] = 50.0  # all on one line: a single strip
+    if seed == 7:
+        xy *= 1000.0  # far apart, ranges small against the layout
     rec = Receivers(ids, xy)
     fields = [(Message("agv-field", ids[i], i), *xy[i], 10.0) for i in rng.permutation(n)[:40]]
+    ranges = [0.0, 5.0, 20.0, 250.0, np.inf]
     transports = [(Message("transport-field", f"t{k}", k), *rng.uniform(0, 100, 2).round(1),
-                   float(rng.choice([0.0, 5.0, 20.0, np.inf]))) for k in range(15)]  # fmt: skip
-    expected = brute_force(transports + fields, rec)
+                   float(rng.choice(ranges))) for k in range(15)]  # fmt: skip
+    listening = None if seed % 2 else [ids[i] for i in sorted(rng.permutation(n)[:35])]
+    expected = brute_force(transports + fields, rec, listening)
     singles = Channel()
     for msg, x, y, r in transports + fields:
         singles.broadcast(msg, "agv", x, y, r)
@@ -100,6 +108,8 @@ def test_spatial_index_and_batches_match_the_full_distance_matrix(seed):
         batched.broadcast_each(kind, [m.sender for m in msgs], [m.payload for m in msgs], "agv",
                                x, y, r if kind == "transport-field" else 10.0)  # fmt: skip
     for ch in (singles, batched):
+        if listening is not None:
+            ch.listen_only("agv", listening)
         inbox = ch.end_step({"agv": rec})
         assert inbox == expected
         assert list(inbox) == list(expected)  # by first message, then column
@@ -107,6 +117,21 @@ def test_spatial_index_and_batches_match_the_full_distance_matrix(seed):
         assert ch.total_delivered == delivered and ch.total_transmitted == 55
         by_kind = sum(len([m for m in v if m.kind == "agv-field"]) for v in expected.values())
         assert ch.delivered["agv-field"] == by_kind
+    assert len(expected) > 5  # the case is not empty
+
+
+def test_listeners_last_one_step_and_must_be_receivers():
+    ch = Channel()
+    rec = receivers(agv0=(0, 0), agv1=(1, 0))
+    ch.broadcast(Message("f", "t1", None), "agv", 0, 0, 5)
+    ch.listen_only("agv", ["agv1"])
+    assert list(ch.end_step({"agv": rec})) == ["agv1"]
+    ch.broadcast(Message("f", "t1", None), "agv", 0, 0, 5)
+    assert list(ch.end_step({"agv": rec})) == ["agv0", "agv1"]  # everyone again
+    ch.broadcast(Message("f", "t1", None), "agv", 0, 0, 5)
+    ch.listen_only("agv", ["agv7"])
+    with pytest.raises(ValueError, match="agv7"):
+        ch.end_step({"agv": rec})
 
 
 def test_unicasts_at_once_are_unicasts_one_by_one():

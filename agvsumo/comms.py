@@ -336,18 +336,17 @@ def _candidates(
     x: np.ndarray, y: np.ndarray, r: np.ndarray, xy: np.ndarray, among: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
     """Pairs (broadcast row, receiver column) that may be within range, rows ascending,
-    every pair within range among them: the receivers fall into vertical strips (as wide as
-    a typical range), sorted by strip, then by y, and each broadcast takes, in each strip
-    its range reaches, those whose y lies within its range (plus a margin far above
-    rounding). Strips and y meet in one sorted key: strip * height + y."""
+    every pair within range among them: the receivers fall into vertical strips (as many
+    as the square root of their number), sorted by strip, then by y, and each broadcast
+    takes, in each strip its range reaches, those whose y lies within its range (plus a
+    margin far above rounding). Strips and y meet in one sorted key: strip * height + y."""
     n = len(x)
     if not among.size:
         return np.zeros(0, np.intp), np.zeros(0, np.intp)
     px, py = xy[among, 0], xy[among, 1]
     x0, y0 = px.min(), py.min()
     width = max(px.max() - x0, 1.0)
-    finite = r[np.isfinite(r)]
-    strip = max(float(np.median(finite)) if finite.size else width, width / 256)
+    strip = width / max(1.0, round(len(among) ** 0.5))  # about as many strips as per strip
     height = py.max() - y0 + 2.0  # strips' keys never overlap, windows clipped inside
     where = np.floor((px - x0) / strip)
     order = np.argsort(where * height + (py - y0), kind="stable")

@@ -10,8 +10,8 @@ transmission and every delivery is counted, by message kind.
 
 Options (default off, seeded by the run's generator): a loss probability per delivery and
 a delay of whole steps before delivery. Range filtering is vectorised and spatially indexed
-(:func:`_candidates`: the receivers in vertical strips sorted by y, each broadcast tests only
-those in the strips and the y window its range reaches), never a Python loop over all pairs.
+(:func:`_within`: the receivers sorted by x, each broadcast tests only those within its range
+in x), never a Python loop over all pairs.
 """
 
 from __future__ import annotations
@@ -312,12 +312,21 @@ def _within(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Pairs (broadcast row, receiver column) with a squared distance within ``r ** 2``,
     by column, then by row: the test ``dx * dx + dy * dy <= r * r`` of a full distance
-    matrix, made only for the receivers near each broadcast (:func:`_candidates`);
-    ``among``: the columns that may hear (default all)."""
+    matrix, made only for the receivers whose x lies within each broadcast's range (plus a
+    margin far above rounding), found in the receivers sorted by x; ``among``: the columns
+    that may hear (default all)."""
     xy = rec.xy
-    rows, cols = _candidates(x, y, r, xy, np.arange(len(xy)) if among is None else among)
-    if not rows.size:
-        return rows, cols
+    order, xs = _sorted_x(rec, among)
+    pad = 1e-6 + 1e-9 * r  # never excludes a pair within range
+    lo = np.searchsorted(xs, x - r - pad, "left")  # an infinite range: every receiver
+    hi = np.searchsorted(xs, x + r + pad, "right")
+    counts = hi - lo
+    total = int(counts.sum())
+    if not total:
+        return np.zeros(0, np.intp), np.zeros(0, np.intp)
+    rows = np.repeat(np.arange(len(x)), counts)
+    starts = np.cumsum(counts) - counts
+    cols = order[np.arange(total) - np.repeat(starts - lo, counts)]
     d2 = x[rows] - xy[cols, 0]
     d2 *= d2
     dy = y[rows] - xy[cols, 1]
@@ -332,42 +341,10 @@ def _within(
     return rows[by_col], cols[by_col]
 
 
-def _candidates(
-    x: np.ndarray, y: np.ndarray, r: np.ndarray, xy: np.ndarray, among: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
-    """Pairs (broadcast row, receiver column) that may be within range, rows ascending,
-    every pair within range among them: the receivers fall into vertical strips (as many
-    as the square root of their number), sorted by strip, then by y, and each broadcast
-    takes, in each strip its range reaches, those whose y lies within its range (plus a
-    margin far above rounding). Strips and y meet in one sorted key: strip * height + y."""
-    n = len(x)
-    if not among.size:
-        return np.zeros(0, np.intp), np.zeros(0, np.intp)
-    px, py = xy[among, 0], xy[among, 1]
-    x0, y0 = px.min(), py.min()
-    width = max(px.max() - x0, 1.0)
-    strip = width / max(1.0, round(len(among) ** 0.5))  # about as many strips as per strip
-    height = py.max() - y0 + 2.0  # strips' keys never overlap, windows clipped inside
-    where = np.floor((px - x0) / strip)
-    order = np.argsort(where * height + (py - y0), kind="stable")
-    keys = (where * height + (py - y0))[order]
-    cols_sorted = among[order]
-    top = where.max()
-    pad = 1e-6 + 1e-9 * r  # never excludes a pair within range
-    first = np.clip(np.floor((x - r - pad - x0) / strip), 0, top)
-    last = np.clip(np.floor((x + r + pad - x0) / strip), 0, top)
-    per = (last - first + 1).astype(np.intp)  # strips each broadcast reaches
-    q = np.repeat(np.arange(n), per)  # one query per (broadcast, strip)
-    offsets = np.cumsum(per) - per
-    in_strip = first[q] + (np.arange(int(per.sum())) - np.repeat(offsets, per))
-    base = in_strip * height
-    lo = np.searchsorted(keys, base + np.clip(y - r - pad - y0, -1.0, height - 1.0)[q], "left")
-    hi = np.searchsorted(keys, base + np.clip(y + r + pad - y0, -1.0, height - 1.0)[q], "right")
-    counts = hi - lo
-    total = int(counts.sum())
-    if not total:
-        return np.zeros(0, np.intp), np.zeros(0, np.intp)
-    rows = np.repeat(q, counts)
-    starts = np.cumsum(counts) - counts
-    cols = cols_sorted[np.arange(total) - np.repeat(starts - lo, counts)]
-    return rows, cols
+def _sorted_x(rec: Receivers, among: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    """The receivers' columns (those ``among``, default all) in order of x, and their x."""
+    if among is None:
+        order = np.argsort(rec.xy[:, 0], kind="stable")
+    else:
+        order = among[np.argsort(rec.xy[among, 0], kind="stable")]
+    return order, rec.xy[order, 0]

@@ -86,15 +86,19 @@ class Channel:
                        x, y, radius) -> None:  # fmt: skip
         """A broadcast of ``kind`` from each sender in turn, with its payload, from its
         position (``x[k]``, ``y[k]``), within ``radius`` (one number, or one per sender):
-        the same as calling :meth:`broadcast` for each, at a fraction of the cost."""
+        the same as calling :meth:`broadcast` for each, at a fraction of the cost. The
+        channel keeps ``senders`` until the step ends: not to be changed before."""
         if not senders:
             return
         self._batch_singles()
         new = tuple.__new__  # Message(...) without the Python-level __new__
         msgs = [new(Message, (kind, s, p, None)) for s, p in zip(senders, payloads, strict=True)]
         x, y = np.asarray(x, float), np.asarray(y, float)
-        r = np.broadcast_to(np.asarray(radius, float), x.shape)
-        self._batches.append(_Batch(kind, msgs, list(senders), to, x, y, r))
+        if isinstance(radius, (int, float)):
+            r = np.full(len(x), float(radius))
+        else:
+            r = np.asarray(radius, float)
+        self._batches.append(_Batch(kind, msgs, senders, to, x, y, r))
 
     def _batch_singles(self) -> None:
         """Turn the single broadcasts sent since the last batch into batches (one per run

@@ -389,9 +389,12 @@ class Fleet:
         (the same arithmetic, for all AGVs at once), computed once per step."""
         if self._xy is None:
             rows = np.array(self._front, np.intp)
-            x, y, dx, dy = self._spans[rows].T
-            frac = np.minimum(1.0, np.array(self._front_offset, float) / self._lengths[rows])
-            xy = np.column_stack((x + frac * dx, y + frac * dy))
+            span = self._spans[rows]  # x, y, dx, dy
+            frac = np.array(self._front_offset, float)
+            frac /= self._lengths[rows]
+            np.minimum(frac, 1.0, out=frac)
+            xy = span[:, 2:] * frac[:, None]
+            xy += span[:, :2]  # x + frac * dx (addition commutes exactly)
             xy.flags.writeable = False
             self._xy = xy
         return self._xy

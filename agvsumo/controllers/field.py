@@ -298,20 +298,21 @@ class FieldController:
         ackers, acked = [], []  # the acknowledgements, sent at once
         listeners = []  # the AGVs that listen this step
         for agv in view.agvs:
+            if agv.load is not None:  # carrying: no communication (report 4.3.5)
+                if agv.station is not None:  # standing: route to the drop, or drop
+                    task = agv.task
+                    if task is None:
+                        out.extend(self._carry(view, agv))
+                    elif task == "drop":  # putting its packet down: it listens again
+                        listeners.append(agv.id)
+                continue
+            if agv.task is not None:
+                continue  # picking up: nothing to decide
             agent = agents.get(agv.id)
             if agent is None:
                 agent = agents[agv.id] = AgvAgent(agv.id)
-            task = agv.task
-            if task is not None:  # busy at a station: nothing to decide
-                if task == "drop":  # putting its packet down: it listens again (see above)
-                    listeners.append(agv.id)
-                continue
             station = agv.station
-            if agv.load is not None:
-                if station is not None:  # loaded, standing: drop, or route to the drop
-                    out.extend(self._carry(view, agv))
-                continue
-            listeners.append(agv.id)  # not loaded, not busy: it listens (report 4.3.5)
+            listeners.append(agv.id)  # not loaded, not busy: it listens
             messages = inbox.get(agv.id)
             if messages:  # self._receive, inlined
                 transports, agvs, mit = agent.transports, agent.agvs, agent.mit

@@ -19,7 +19,7 @@ from __future__ import annotations
 from collections import Counter, defaultdict
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from itertools import repeat
+from itertools import accumulate, repeat
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -254,13 +254,15 @@ class Channel:
             if len(col_of) != len(rec.ids):  # a name twice among the receivers: compare names
                 ids = np.array(rec.ids, dtype=object)
                 keep = np.array(senders, dtype=object)[rows] != ids[cols]
-            rows = rows[keep]
-            if len(batches) > 1 or batches[0][0]:  # rows to indices among all broadcasts
+            rows, cols = rows[keep], cols[keep]
+            if len(by_kind) > 1:  # rows to indices among all broadcasts, columns among all
                 offsets = np.concatenate([k + np.arange(len(bt.msgs)) for k, bt in batches])
-                rows = offsets[rows]
+                rows, cols = offsets[rows], cols + len(names)
             bs.append(rows)
-            cs.append(cols[keep] + len(names))
+            cs.append(cols)
             names.extend(rec.ids)
+        if len(bs) == 1:  # one kind of receiver (the field method's every step)
+            return bs[0], cs[0], names
         if not bs:
             return np.zeros(0, np.intp), np.zeros(0, np.intp), names
         return np.concatenate(bs), np.concatenate(cs), names
@@ -278,24 +280,23 @@ class Channel:
         The pairs come by column, then by broadcast."""
         if not b.size:
             return
-        starts = np.flatnonzero(c[1:] != c[:-1]) + 1
-        starts = np.concatenate(([0], starts))
-        groups = np.lexsort((c[starts], b[starts]))  # by first message, then column
-        sent = list(map(msgs.__getitem__, b.tolist()))  # by receiver, then broadcast
+        edges = np.flatnonzero(np.concatenate(([True], c[1:] != c[:-1], [True])))
+        starts, ends = edges[:-1], edges[1:]  # of each receiver's pairs
+        # by first message, then column (columns ascend already: a stable sort keeps them)
+        groups = np.argsort(b[starts], kind="stable")
+        sent = [msgs[k] for k in b.tolist()]  # by receiver, then broadcast
         first = starts[groups]
-        last = np.append(starts[1:], len(b))[groups]
-        receivers = map(names.__getitem__, c[first].tolist())
-        lists = map(sent.__getitem__, map(slice, first.tolist(), last.tolist()))
-        out.update(zip(receivers, lists, strict=True))
+        for col, s, e in zip(c[first].tolist(), first.tolist(), ends[groups].tolist(),
+                             strict=True):  # fmt: skip
+            out[names[col]] = sent[s:e]
         self._count_delivered(np.bincount(b, minlength=len(msgs)))
 
     def _count_delivered(self, per_msg: np.ndarray) -> None:
         """Count deliveries by kind, ``per_msg``: of each of this step's broadcasts."""
-        sizes = [len(batch.msgs) for batch in self._batches]
-        starts = np.cumsum([0, *sizes[:-1]])
+        starts = list(accumulate((len(batch.msgs) for batch in self._batches[:-1]), initial=0))
         delivered = self.delivered
-        for batch, n, k in zip(self._batches, np.add.reduceat(per_msg, starts).tolist(),
-                               starts.tolist(), strict=True):  # fmt: skip
+        for batch, n, k in zip(self._batches, np.add.reduceat(per_msg, starts).tolist(), starts,
+                               strict=True):  # fmt: skip
             if batch.kind is None:  # single broadcasts, of any kinds
                 for m, count in zip(batch.msgs, per_msg[k : k + len(batch.msgs)].tolist(),
                                     strict=True):  # fmt: skip

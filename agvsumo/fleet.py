@@ -47,6 +47,7 @@ from __future__ import annotations
 import itertools
 import math
 from dataclasses import dataclass, field
+from operator import attrgetter
 from types import MappingProxyType
 
 import networkx as nx
@@ -849,9 +850,12 @@ class LiveAgvView:
             return DWELLING
         return WAITING if agv.plan or agv.task == "wait-drop" else IDLE
 
-    @property
-    def load(self) -> str | None:
-        return self._agv.load
+    # plain fields of the AGV, read without a Python call (the controllers read them for
+    # every AGV every step)
+    load = property(attrgetter("_agv.load"), doc="the transport it carries")
+    task = property(attrgetter("_agv.task"), doc="pick | drop | wait-drop while busy")
+    parking = property(attrgetter("_agv.parking"), doc="on its way to (or on) a park station")
+    detoured = property(attrgetter("_agv.detoured"), doc="moved aside this step")
 
     @property
     def load_drop(self) -> str | None:
@@ -883,18 +887,6 @@ class LiveAgvView:
     @property
     def plan(self) -> tuple[str, ...]:
         return tuple(self._agv.plan)
-
-    @property
-    def task(self) -> str | None:
-        return self._agv.task
-
-    @property
-    def parking(self) -> bool:
-        return self._agv.parking
-
-    @property
-    def detoured(self) -> bool:
-        return self._agv.detoured
 
     def __repr__(self) -> str:
         return f"<AgvView {self.id} at {self.edge} {self.state}>"

@@ -35,7 +35,8 @@ Measures (report 6.2.3; seconds and metres, with the report's per-step forms):
   assigned or on board;
 * ``distance_per_transport_m``: all metres driven by all AGVs over the transports dropped;
 * ``throughput_per_100s`` and ``_per_hour``; ``messages_per_100s`` (transmissions: a
-  broadcast counts once) and ``deliveries_per_100_steps`` (every message received);
+  broadcast counts once) and ``deliveries_per_100_steps`` (every message received by an
+  agent that listens);
 * ``wait_steps``, ``throughput_per_100_steps``, ``messages_per_100_steps``: the same in
   steps of the run's step length.
 """

@@ -26,6 +26,11 @@ Choices where the report leaves a detail open (all settable with ``--set``):
   station), so the ratio of step 2 extra stays finite.
 * An AGV knows a transport is gone when it stands on the transport's pick location and the
   packet is not there (local perception); the cache entry is then dropped at once.
+* Who listens (report 4.3.5: after pick-up, no communication): an AGV hears nothing while
+  it picks up or carries a packet, and listens again from the moment it starts putting the
+  packet down, so that it has heard the fields around it when it is free. Only listeners
+  count as receivers (``Channel.listen_only``), so deliveries count messages an agent
+  takes in, not those that reach a carrying AGV.
 * A routing decision is a request to the fleet: the buffer's stations are committed, so an
   AGV whose next station is taken waits for it. Only when the fleet moves it aside to
   resolve a deadlock is its buffer dropped; it then decides again where it stands.

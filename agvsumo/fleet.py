@@ -102,7 +102,8 @@ class Agv:
     path: list[tuple[str, str]]  # path[0]: the direction its front is on; then authorised
     held: set[str] = field(default_factory=set)  # stations and chain ids
     chains: set[str] = field(default_factory=set)  # the chain ids among them
-    standing: bool = True
+    standing: bool = True  # set only through stand() and go()
+    at: str | None = None  # the station it stands on: path[0][1] while standing, else None
     plan: list[str] = field(default_factory=list)
     load: str | None = None
     assigned: str | None = None
@@ -129,6 +130,15 @@ class Agv:
     ahead_m: float | None = None  # metres of path[1:], None: to be summed again
     ahead_state: VehicleState | None = None  # the state ``ahead`` was computed for
     ahead: float = 0.0  # LiveAgvView.committed_distance, while path and state are the same
+
+    def __post_init__(self):
+        self.at = self.path[0][1] if self.standing else None
+
+    def stand(self) -> None:
+        self.standing, self.at = True, self.path[0][1]
+
+    def go(self) -> None:
+        self.standing, self.at = False, None
 
 
 class Fleet:
@@ -294,12 +304,12 @@ class Fleet:
             agv.prev = agv.path.pop(0)
             agv.ahead_m = None
             agv.tail.append(agv.prev[1])
-            agv.standing = False
+            agv.go()
         # arrival at the end of the authorised path (before releasing: standing matters)
         last = agv.path[0]
         at_end = len(agv.path) == 1 and st.offset >= self.length[last] - 10 * HOLD_SLACK
         if at_end and (st.stopped or st.speed < 1e-3) and not agv.standing:
-            agv.standing = True
+            agv.stand()
             agv.idle_since = self.time
         # release what the body has left behind
         clear = st.offset >= min(self.settings.clearance, self.length[agv.path[0]])
@@ -608,7 +618,7 @@ class Fleet:
         name = self.edge_name
         self.sumo.drive(agv.id, [name[d] for d in agv.path], name[last],
                         self.length[last] - HOLD_SLACK, hold=HOLD)  # fmt: skip
-        agv.standing = False
+        agv.go()
 
     def _acquire(self, agv: Agv, resources: list[str]) -> None:
         for r in resources:
@@ -808,9 +818,7 @@ class LiveAgvView:
             raise AttributeError("an AGV view is read-only")
         object.__setattr__(self, name, value)
 
-    @property
-    def station(self) -> str | None:
-        return self._agv.path[0][1] if self._agv.standing else None
+    station = property(attrgetter("_agv.at"), doc="the station it stands on, or None")
 
     @property
     def edge(self) -> tuple[str, str]:

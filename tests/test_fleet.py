@@ -142,9 +142,10 @@ def test_coverage_counts_as_a_fresh_count_each_step():
     assert seen_shared and seen_head_on
 
 
-def test_positions_are_the_views_xy_and_sumos(monkeypatch):
+def test_positions_and_stations_of_the_views(monkeypatch):
     """``Fleet.positions`` (all AGVs at once, as the channel reads them) must equal each
-    view's ``xy`` exactly, every step, and lie where SUMO has the vehicle."""
+    view's ``xy`` exactly, every step, and lie where SUMO has the vehicle; each view's
+    ``station`` must be the fleet's."""
     from agvsumo.fleet import Fleet
 
     seen = []
@@ -155,6 +156,8 @@ def test_positions_are_the_views_xy_and_sumos(monkeypatch):
         xy = self.positions()
         assert xy.tolist() == [list(a.xy) for a in v.agvs]
         assert v.positions() is xy and not xy.flags.writeable
+        # the station each view says it stands on, kept by the fleet as AGVs stand and go
+        assert [a.station for a in v.agvs] == [self.station_of(agv) for agv in self.agvs]
         sumo_xy = [self.sumo.api.vehicle.getPosition(a.id) for a in v.agvs]
         seen.append(max(math.dist(p, q) for p, q in zip(xy.tolist(), sumo_xy, strict=True)))
         return v

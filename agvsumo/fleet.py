@@ -131,8 +131,13 @@ class Agv:
     ahead_state: VehicleState | None = None  # the state ``ahead`` was computed for
     ahead: float = 0.0  # LiveAgvView.committed_distance, while path and state are the same
 
+    # path[-1], the last direction it is committed to (changes only as the path grows)
+    committed_from: str = ""
+    committed: str = ""
+
     def __post_init__(self):
         self.at = self.path[0][1] if self.standing else None
+        self.committed_from, self.committed = self.path[-1]
 
     def stand(self) -> None:
         self.standing, self.at = True, self.path[0][1]
@@ -565,6 +570,7 @@ class Fleet:
             self._acquire(agv, list(need))
             del plan[: len(steps)]
             path.extend(dirs)
+            agv.committed_from, agv.committed = dirs[-1]
             agv.ahead_m = None
             changed = True
         if changed:
@@ -870,13 +876,8 @@ class LiveAgvView:
         load = self._agv.load
         return self._fleet.book.all[load].drop if load else None
 
-    @property
-    def committed(self) -> str:
-        return self._agv.path[-1][1]
-
-    @property
-    def committed_from(self) -> str:
-        return self._agv.path[-1][0]
+    committed = property(attrgetter("_agv.committed"), doc="the last station it holds")
+    committed_from = property(attrgetter("_agv.committed_from"), doc="the one before it")
 
     @property
     def committed_distance(self) -> float:

@@ -158,6 +158,7 @@ def test_positions_and_stations_of_the_views(monkeypatch):
         assert v.positions() is xy and not xy.flags.writeable
         # the station each view says it stands on, kept by the fleet as AGVs stand and go
         assert [a.station for a in v.agvs] == [self.station_of(agv) for agv in self.agvs]
+        assert [(a.committed_from, a.committed) for a in v.agvs] == [a.path[-1] for a in self.agvs]
         sumo_xy = [self.sumo.api.vehicle.getPosition(a.id) for a in v.agvs]
         seen.append(max(math.dist(p, q) for p, q in zip(xy.tolist(), sumo_xy, strict=True)))
         return v

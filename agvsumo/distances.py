@@ -12,6 +12,7 @@ import functools
 import hashlib
 import os
 import tempfile
+from itertools import repeat
 from pathlib import Path
 
 import numpy as np
@@ -73,8 +74,7 @@ class Distances:
         """Distances from station ``a`` to the stations with these indices (as floats)."""
         if len(columns) > 8:  # numpy pays off for many columns, Python for a few
             return self.matrix[self.index[a]][columns].tolist()
-        item, i = self.matrix.item, self.index[a]
-        return [item(i, c) for c in columns]
+        return list(map(self.matrix.item, repeat(self.index[a], len(columns)), columns))
 
     def via(self, station: str, nxt: str, target: str) -> float:
         """Distance from ``station`` to ``target`` when leaving over the segment to ``nxt``."""

@@ -113,7 +113,9 @@ def partial_fields(
         if t.pick == target:
             out[t.id] = {HOLD: 1.0}
         else:
-            out[t.id] = {j: first + rest[k] for j, first, rest in via}
+            row = out[t.id] = {}
+            for j, first, rest in via:
+                row[j] = first + rest[k]
     return out
 
 
@@ -172,7 +174,10 @@ def combine(fields: dict[str, dict], p: FieldParams) -> dict:
         if j is HOLD:
             out[j] = (fmin, best)
             continue
-        rest = sum(fmin / v for v, tid in values if tid != best and v > 0)
+        rest = 0.0  # summed left to right (as sum() did before Python 3.12)
+        for v, tid in values:
+            if tid != best and v > 0:
+                rest += fmin / v
         out[j] = (fmin + fmin * p.cluster / (1.0 + rest), best)
     return out
 
@@ -186,10 +191,12 @@ class CalculatedField(NamedTuple):
     def choice(self) -> tuple[str | None, str | None] | None:
         """(direction, transport) of the smallest value; None for an empty field.
         Ties go to hold-position, then to the direction first in name order."""
-        if not self.values:
-            return None
-        j = min(self.values, key=lambda d: (self.values[d][0], d is not HOLD, d or ""))
-        return j, self.values[j][1]
+        best = key = None
+        for d, (value, tid) in self.values.items():
+            k = (value, d is not HOLD, d or "")
+            if key is None or k < key:  # the first of equal ones, as min() would
+                best, key = (d, tid), k
+        return best
 
     def describe(self) -> str:
         parts = [
@@ -216,7 +223,10 @@ def calculated_field(
 ) -> CalculatedField:
     """Steps 1 to 4 of report 4.4 on ``target`` (see the functions above)."""
     fields = partial_fields(target, distances.successors[target], transports, distances)
-    apply_priority_and_freshness(fields, {t.id: t for t in transports}, p)
+    by_id = {}
+    for t in transports:
+        by_id[t.id] = t
+    apply_priority_and_freshness(fields, by_id, p)
     apply_repulsion(fields, agvs, my_distance, p)
     apply_turn_around(fields, came_from, p)
     return CalculatedField(target, came_from, combine(fields, p))
@@ -423,23 +433,24 @@ class FieldController:
             return [], []
         now, half = view.time, self.params["freshHalfLife"]
         here = view.transports
-        gone = [tid for tid, v in agent.transports.items() if v[0] == station and tid not in here]
-        for tid in gone:  # standing on its pick location, and the packet is not there
-            del agent.transports[tid]
+        cache = agent.transports
+        if station is not None:  # standing on a pick location, and the packet is not there
+            for tid in [tid for tid, v in cache.items() if v[0] == station and tid not in here]:
+                del cache[tid]
         oldest = now - self.lifetime  # older entries are below the freshness threshold
         new = tuple.__new__  # TransportField(..., freshness(now - t, half)), inlined
-        transports = [
-            new(TransportField, (tid, pick, prio, 0.5 ** (max(0.0, now - t) / half)))
-            for tid, (pick, prio, t) in agent.transports.items()
-            if t >= oldest
-        ]
+        transports, ids = [], set()
+        for tid, (pick, prio, t) in cache.items():
+            if t >= oldest:
+                transports.append(
+                    new(TransportField, (tid, pick, prio, 0.5 ** (max(0.0, now - t) / half)))
+                )
+                ids.add(tid)
         # only AGVs whose most important transport is among these can repel (report 4.4.2)
-        ids = {t.id for t in transports}
-        agvs = [
-            new(AgvField, (a, mit, d, 0.5 ** (max(0.0, now - t) / half)))
-            for a, ((mit, d), t) in agent.agvs.items()
-            if t >= oldest and mit in ids
-        ]
+        agvs = []
+        for a, ((mit, d), t) in agent.agvs.items():
+            if mit in ids and t >= oldest:
+                agvs.append(new(AgvField, (a, mit, d, 0.5 ** (max(0.0, now - t) / half))))
         return transports, agvs
 
     def _fill_buffer(self, view: View, agv, agent: AgvAgent, station: str | None,
@@ -452,8 +463,10 @@ class FieldController:
         appended: list[str] = []
         transports, agvs = self._fields_for(view, agent, station)  # the same on every pass
         d = self.distances
-        cols = [d.index[t.pick] for t in transports]
-        picks = {t.id: t.pick for t in transports}
+        index, cols, picks = d.index, [], {}
+        for t in transports:
+            cols.append(index[t.pick])
+            picks[t.id] = t.pick
         for _ in range(64):  # each pass adds one station; the look-ahead bounds them
             if dist > self.params["lookAhead"]:
                 break
@@ -461,8 +474,9 @@ class FieldController:
                 self._set_mit(agent, None, out)
                 break
             # {t.id: dist + self.distances(target, t.pick)}, one row of the table at once
-            row = d.row(target, cols)
-            mine = {t.id: dist + r for t, r in zip(transports, row, strict=True)}
+            mine = {}  # {t.id: dist + self.distances(target, t.pick)}
+            for t, r in zip(transports, d.row(target, cols)):  # noqa: B905 (equal lengths)
+                mine[t.id] = dist + r
             cf = calculated_field(target, came_from, transports, agvs, mine, self.distances,
                                   self.p)  # fmt: skip
             direction, tid = cf.choice

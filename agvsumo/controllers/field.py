@@ -418,8 +418,13 @@ class FieldController:
                 s = stations[t.pick]
                 agent = agents[tid] = TransportAgent(tid, t.pick, s.x, s.y, q["transportRange"])
             else:
-                msgs = inbox.get(tid)
-                n = len({m.sender for m in msgs if m.kind == "ack"}) if msgs else 0
+                msgs, n = inbox.get(tid), 0
+                if msgs:  # the interested AGVs: those that acknowledged
+                    ackers = set()
+                    for kind, sender, _, _ in msgs:
+                        if kind == "ack":
+                            ackers.add(sender)
+                    n = len(ackers)
                 agent.interested = n
                 agent.range = min(top, agent.range + (shared / n if n else alone) * dt)
             payloads.append((tid, t.pick, t.priority))

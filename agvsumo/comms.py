@@ -98,6 +98,8 @@ class Channel:
             r = np.full(len(x), float(radius))
         else:
             r = np.asarray(radius, float)
+        if not len(x) == len(y) == len(r) == len(msgs):
+            raise ValueError(f"{len(msgs)} senders, but {len(x)} x, {len(y)} y, {len(r)} ranges")
         self._batches.append(_Batch(kind, msgs, senders, to, x, y, r))
 
     def _batch_singles(self) -> None:

@@ -144,3 +144,11 @@ def test_unicasts_at_once_are_unicasts_one_by_one():
     assert many.end_step({}) == one.end_step({})
     assert many.transmitted == one.transmitted and many.delivered == one.delivered
     assert list(many.transmitted) == ["ack"]
+
+
+def test_broadcasts_at_once_need_a_position_and_range_per_sender():
+    ch = Channel()
+    with pytest.raises(ValueError, match="2 senders, but 1 x"):
+        ch.broadcast_each("f", ["a", "b"], [1, 2], "agv", [0.0], [0.0, 1.0], 5.0)
+    with pytest.raises(ValueError, match="3 ranges"):
+        ch.broadcast_each("f", ["a", "b"], [1, 2], "agv", [0.0, 1.0], [0.0, 1.0], [1, 2, 3])

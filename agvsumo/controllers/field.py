@@ -30,7 +30,8 @@ Choices where the report leaves a detail open (all settable with ``--set``):
   it picks up or carries a packet, and listens again from the moment it starts putting the
   packet down, so that it has heard the fields around it when it is free. Only listeners
   count as receivers (``Channel.listen_only``), so deliveries count messages an agent
-  takes in, not those that reach a carrying AGV.
+  takes in, not those that reach a carrying AGV (and with ``msg_loss`` only they draw a
+  loss).
 * A routing decision is a request to the fleet: the buffer's stations are committed, so an
   AGV whose next station is taken waits for it. Only when the fleet moves it aside to
   resolve a deadlock is its buffer dropped; it then decides again where it stands.

@@ -125,8 +125,6 @@ class Agv:
     still_since: float = 0.0
     park_retry: float = 0.0  # no free park station before this time
     covers: tuple = ((), ())  # (direction, stations its body reaches): see Fleet.sync
-    xy: tuple[float, float] = (0.0, 0.0)  # position, valid while xy_fresh
-    xy_fresh: bool = False  # cleared whenever SUMO's state (and so path[0]) changes
     ahead_m: float | None = None  # metres of path[1:], None: to be summed again
     ahead_state: VehicleState | None = None  # the state ``ahead`` was computed for
     ahead: float = 0.0  # LiveAgvView.committed_distance, while path and state are the same
@@ -172,12 +170,6 @@ class Fleet:
         self.park_set = frozenset(self.parks)
         self.edge_dir = {edge_id(u, v): (u, v) for u, v, _ in layout.directions()}
         self.edge_name = {d: e for e, d in self.edge_dir.items()}
-        st = layout.stations
-        #: per direction: its start's x, y and the x, y it spans (for positions)
-        self.span = {
-            (u, v): (st[u].x, st[u].y, st[v].x - st[u].x, st[v].y - st[u].y)
-            for u, v, _ in layout.directions()
-        }
         self.owner: dict[str, int] = {}
         # who waits for a resource, with (since, index): the earliest waiter goes first
         self.queue: dict[str, dict[int, tuple[float, int]]] = {}
@@ -203,11 +195,16 @@ class Fleet:
         self._coverage = Coverage(self.chain)
         self.ids = tuple(a.id for a in self.agvs)
         self._transport_views: dict[str, TransportView] = {}  # open ones, last built
-        # for positions(): each AGV's path[0] (as a row of _spans) and its offset on it, as
-        # SUMO last reported them (the AGV's length along path[0] before it entered)
-        directions = list(self.span)
+        # for positions(): per direction its start's x, y and the x, y it spans; each AGV's
+        # path[0] (as a row of _spans) and its offset on it, as SUMO last reported them (the
+        # AGV's length along path[0] before it entered)
+        st = layout.stations
+        directions = [(u, v) for u, v, _ in layout.directions()]
         self._row_of = {d: k for k, d in enumerate(directions)}
-        self._spans = np.array([self.span[d] for d in directions], float).reshape(-1, 4)
+        self._spans = np.array(
+            [(st[u].x, st[u].y, st[v].x - st[u].x, st[v].y - st[u].y) for u, v in directions],
+            float,
+        ).reshape(-1, 4)
         self._lengths = np.array([self.length[d] for d in directions], float)
         self._front = [self._row_of[a.path[0]] for a in self.agvs]
         self._front_offset = [self.length[a.path[0]] for a in self.agvs]
@@ -252,7 +249,6 @@ class Fleet:
                     agv.still_since = now
                     agv.last_offset = offset
                 agv.state = st
-                agv.xy_fresh = False
                 front[agv.index] = row_of[agv.path[0]]
                 front_offset[agv.index] = offset
                 # what it covers: the segment direction it is on and the stations its
@@ -370,7 +366,7 @@ class Fleet:
     # ------------------------------------------------------------ the view
 
     def station_of(self, agv: Agv) -> str | None:
-        return agv.path[0][1] if agv.standing else None
+        return agv.at
 
     def view(self, step: int, step_length: float) -> View:
         agvs = self._views
@@ -401,8 +397,9 @@ class Fleet:
         )
 
     def positions(self) -> np.ndarray:
-        """Each AGV's (x, y) in fleet order, an (n, 2) array, read-only: its view's ``xy``
-        (the same arithmetic, for all AGVs at once), computed once per step."""
+        """Each AGV's (x, y) in fleet order, an (n, 2) array, read-only, computed once per
+        step (its view's ``xy``): its front on path[0] as SUMO last reported it, the
+        direction's start + min(1, offset / length) * its span."""
         if self._xy is None:
             rows = np.array(self._front, np.intp)
             span = self._spans[rows]  # x, y, dx, dy
@@ -837,15 +834,8 @@ class LiveAgvView:
 
     @property
     def xy(self) -> tuple[float, float]:
-        agv = self._agv
-        if not agv.xy_fresh:  # most AGVs stand still most of the time: keep the last one
-            d = agv.path[0]
-            length = self._fleet.length[d]
-            x, y, dx, dy = self._fleet.span[d]
-            frac = min(1.0, (agv.state.offset if agv.state else length) / length)
-            agv.xy = x + frac * dx, y + frac * dy
-            agv.xy_fresh = True
-        return agv.xy
+        x, y = self._fleet.positions()[self.index].tolist()  # computed once per step
+        return x, y
 
     @property
     def x(self) -> float:

@@ -143,21 +143,31 @@ def test_coverage_counts_as_a_fresh_count_each_step():
 
 
 def test_positions_and_stations_of_the_views(monkeypatch):
-    """``Fleet.positions`` (all AGVs at once, as the channel reads them) must equal each
-    view's ``xy`` exactly, every step, and lie where SUMO has the vehicle; each view's
-    ``station`` must be the fleet's."""
+    """``Fleet.positions`` (all AGVs at once, as the channel and each view's ``xy`` read
+    them) must be each AGV's front worked out one by one from its path and SUMO's offset,
+    exactly, every step, and lie where SUMO has the vehicle; each view's ``station`` and
+    last committed direction must be what the AGV's path says."""
     from agvsumo.fleet import Fleet
 
     seen = []
     original = Fleet.view
+    layout = read_layout(ROOT / "networks" / "warehouse.xml")
+    st, length = layout.stations, {(u, v): seg.length for u, v, seg in layout.directions()}
+
+    def front(agv):
+        (u, v), d = agv.path[0], length[agv.path[0]]
+        frac = min(1.0, (agv.state.offset if agv.state else d) / d)
+        return [st[u].x + frac * (st[v].x - st[u].x), st[u].y + frac * (st[v].y - st[u].y)]
 
     def view(self, step, step_length):
         v = original(self, step, step_length)
         xy = self.positions()
-        assert xy.tolist() == [list(a.xy) for a in v.agvs]
+        assert xy.tolist() == [front(agv) for agv in self.agvs]
+        assert [list(a.xy) for a in v.agvs] == xy.tolist()
         assert v.positions() is xy and not xy.flags.writeable
-        # the station each view says it stands on, kept by the fleet as AGVs stand and go
-        assert [a.station for a in v.agvs] == [self.station_of(agv) for agv in self.agvs]
+        assert [a.station for a in v.agvs] == [
+            agv.path[0][1] if agv.standing else None for agv in self.agvs
+        ]
         assert [(a.committed_from, a.committed) for a in v.agvs] == [a.path[-1] for a in self.agvs]
         sumo_xy = [self.sumo.api.vehicle.getPosition(a.id) for a in v.agvs]
         seen.append(max(math.dist(p, q) for p, q in zip(xy.tolist(), sumo_xy, strict=True)))

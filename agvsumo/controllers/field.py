@@ -312,7 +312,7 @@ class FieldController:
         senders, payloads, rows = [], [], []  # the AGV fields, sent at once
         lifetime, length = self.lifetime, self.distances.length
         ackers, acked = [], []  # the acknowledgements, sent at once
-        listeners = []  # the AGVs that listen this step
+        dropping = []  # they listen as well as those that send their field
         for agv in view.agvs:
             if agv.load is not None:  # carrying: no communication (report 4.3.5)
                 if agv.station is not None:  # standing: route to the drop, or drop
@@ -320,7 +320,7 @@ class FieldController:
                     if task is None:
                         out.extend(self._carry(view, agv))
                     elif task == "drop":  # putting its packet down: it listens again
-                        listeners.append(agv.id)
+                        dropping.append(agv.id)
                 continue
             if agv.task is not None:
                 continue  # picking up: nothing to decide
@@ -328,7 +328,6 @@ class FieldController:
             if agent is None:
                 agent = agents[agv.id] = AgvAgent(agv.id)
             station = agv.station
-            listeners.append(agv.id)  # not loaded, not busy: it listens
             messages = inbox.get(agv.id)
             if messages:  # self._receive, inlined
                 transports, agvs, mit = agent.transports, agent.agvs, agent.mit
@@ -352,7 +351,6 @@ class FieldController:
                 # _fill_buffer would find), a pick-up only if a packet is right here
                 if station is not None and station in at and not agv.plan:
                     out.extend(self._pick_up(agent, agv, at[station]))
-                    listeners.pop()  # it picks up: no longer listens
                     continue
                 senders.append(agv.id)
                 payloads.append(NO_TRANSPORT)
@@ -360,11 +358,13 @@ class FieldController:
                 continue
             plan = agv.plan
             # the end of the look-ahead buffer: the last station planned (else the last
-            # committed), and the metres to it (those along a plan kept while it stays the same)
+            # committed), the one before it, and the metres to it (those along a plan kept
+            # while it stays the same)
             if not plan or agv.parking:
-                target, dist = agv.committed, agv.committed_distance
+                target, came_from, dist = agv.committed, agv.committed_from, agv.committed_distance
             else:
                 committed = agv.committed
+                came_from = plan[-2] if len(plan) > 1 else committed
                 if agent.plan_key != (committed, plan):
                     agent.plan_key = (committed, plan)
                     agent.plan_m = sum(
@@ -373,17 +373,12 @@ class FieldController:
                 target, dist = plan[-1], agv.committed_distance + agent.plan_m
             if dist <= look_ahead:
                 if agent.transports:
-                    if not plan or agv.parking:
-                        came_from = agv.committed_from
-                    else:
-                        came_from = plan[-2] if len(plan) > 1 else committed
                     buffer = (target, came_from, dist)
                     out.extend(self._fill_buffer(view, agv, agent, station, buffer))
                 else:  # an empty cache: nothing to decide for, idle (what _fill_buffer does)
                     self._set_mit(agent, None, out)
             if station is not None and not plan and station in at:
                 out.extend(self._pick_up(agent, agv, at[station]))
-                listeners.pop()  # it picks up: no longer listens
                 continue
             # report 4.3.1: the AGV field: id, most important transport, distance to it
             pick = agent.mit_pick
@@ -397,7 +392,8 @@ class FieldController:
             payloads.append(payload)
             rows.append(agv.index)
         self.channel.unicast_each("ack", ackers, acked, acked)
-        self.channel.listen_only("agv", listeners)
+        # who listens: not loaded, not busy (all of them send their field), or dropping
+        self.channel.listen_only("agv", dropping + senders)
         xy = view.positions()[rows]
         self.channel.broadcast_each("agv-field", senders, payloads, "agv", xy[:, 0], xy[:, 1],
                                     self.params["agvRange"])  # fmt: skip

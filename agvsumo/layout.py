@@ -7,11 +7,20 @@ Format (version 1)::
       <station id="p1" x="8" y="0" type="pick"/>          <!-- pick drop park charge -->
       <segment from="s1" to="p1"/>                        <!-- one way -->
       <segment from="p1" to="s1" length="9" speed="0.5" bidirectional="true"/>
+      <block id="B1" type="single-vehicle">              <!-- or same-direction -->
+        <member station="p1"/>                          <!-- a station -->
+        <member from="s1" to="p1"/>                     <!-- a segment direction -->
+      </block>
     </layout>
 
 Coordinates and lengths are metres, speeds m/s. A segment's length defaults to the
 straight-line distance and may only be longer (a curve). A bidirectional segment is one
 track driven both ways: two directions in the graph, one physical resource.
+
+A block (openTCS's blocks, a mutex group of the report's realistic maps, 2.2) is a set of
+stations and segment directions the fleet treats as one resource: ``single-vehicle``, at
+most one AGV inside; ``same-direction``, several AGVs only if none drives a member segment
+against another. An AGV is inside while its body covers a member.
 
 IO comes as :func:`read_layout` / :func:`parse_layout` / :func:`write_layout`; every
 violation raises :class:`~agvsumo.errors.LayoutError` naming the file, the line and the
@@ -36,6 +45,7 @@ from agvsumo.errors import LayoutError
 from agvsumo.files import write_atomically
 
 STATION_TYPES = ("pick", "drop", "park", "charge")
+BLOCK_TYPES = ("single-vehicle", "same-direction")
 #: Letters, digits, ``.`` and ``-``, joined by single underscores: no ``__`` (the edge id
 #: separator), no leading or trailing ``_`` (which would make ``a___b`` ambiguous), no
 #: characters SUMO refuses in ids.
@@ -45,6 +55,8 @@ LENGTH_TOLERANCE = 1e-6  # m: a given length may undercut the straight line by r
 _ROOT_ATTRS = {"name", "version"}
 _STATION_ATTRS = {"id", "x", "y", "type"}
 _SEGMENT_ATTRS = {"from", "to", "length", "speed", "bidirectional"}
+_BLOCK_ATTRS = {"id", "type"}
+_MEMBER_ATTRS = ({"station"}, {"from", "to"})
 
 
 def edge_id(start: str, end: str) -> str:
@@ -102,6 +114,16 @@ class Segment:
         return ((self.start, self.end),)
 
 
+@dataclass(frozen=True)
+class Block:
+    """Stations and segment directions used as one resource (see the module doc)."""
+
+    id: str
+    type: str  # one of BLOCK_TYPES
+    stations: tuple[str, ...] = ()
+    directions: tuple[tuple[str, str], ...] = ()
+
+
 @dataclass
 class Layout:
     """Stations and segments, with the directed graph AGVs drive on.
@@ -116,6 +138,7 @@ class Layout:
     stations: dict[str, Station]
     segments: list[Segment]
     source: str | None = field(default=None, compare=False)
+    blocks: tuple[Block, ...] = ()
     lines: dict[tuple, int] = field(default_factory=dict, compare=False, repr=False)
     graph: nx.DiGraph = field(default_factory=nx.DiGraph, compare=False, repr=False)
 
@@ -128,11 +151,14 @@ class Layout:
         source: str | None = None,
         station_lines: Sequence[int | None] = (),
         segment_lines: Sequence[int | None] = (),
+        blocks: Iterable[Block] = (),
+        block_lines: Sequence[int | None] = (),
     ) -> Layout:
-        """Check stations and segments against every rule of the format and build the graph.
+        """Check stations, segments and blocks against every rule of the format and build
+        the graph.
 
-        ``station_lines`` and ``segment_lines`` give the file line of each item, in order,
-        for error messages.
+        ``station_lines``, ``segment_lines`` and ``block_lines`` give the file line of each
+        item, in order, for error messages.
         """
         stations, segments = list(stations), list(segments)
         st_lines = list(station_lines) + [None] * (len(stations) - len(station_lines))
@@ -167,7 +193,14 @@ class Layout:
                         line,
                     )
                 graph.add_edge(u, v, length=seg.length, segment=seg)
-        layout = cls(name, by_id, segs, source, lines, graph)
+        blocks = list(blocks)
+        blk_lines = list(block_lines) + [None] * (len(blocks) - len(block_lines))
+        seen: set[str] = set()
+        for blk, line in zip(blocks, blk_lines, strict=True):
+            _check_block(blk, graph, seen, source, line)
+            if line is not None:
+                lines[("block", blk.id)] = line
+        layout = cls(name, by_id, segs, source, tuple(blocks), lines, graph)
         _check_roles(layout)
         _check_connected(layout)
         return layout
@@ -261,6 +294,36 @@ def _check_segment(
     return seg
 
 
+def _check_block(
+    blk: Block, graph: nx.DiGraph, seen: set[str], source: str | None, line: int | None
+) -> None:
+    if not STATION_ID.fullmatch(blk.id):
+        raise LayoutError(f"block id {blk.id!r} is not allowed (as station ids)", source, line)
+    if blk.id in seen:
+        raise LayoutError(f"duplicate block id {blk.id!r}", source, line)
+    seen.add(blk.id)
+    if blk.type not in BLOCK_TYPES:
+        raise LayoutError(
+            f"block {blk.id!r}: unknown type {blk.type!r} (known: {' '.join(BLOCK_TYPES)})",
+            source,
+            line,
+        )
+    if not blk.stations and not blk.directions:
+        raise LayoutError(f"block {blk.id!r} has no member", source, line)
+    for sid in blk.stations:
+        if sid not in graph:
+            raise LayoutError(f"block {blk.id!r} names unknown station {sid!r}", source, line)
+    for u, v in blk.directions:
+        if not graph.has_edge(u, v):
+            raise LayoutError(
+                f"block {blk.id!r} names {u!r} -> {v!r}, which no segment drives", source, line
+            )
+    for kind, members in (("station", blk.stations), ("direction", blk.directions)):
+        if len(set(members)) != len(members):
+            twice = next(m for m in members if members.count(m) > 1)
+            raise LayoutError(f"block {blk.id!r} names the {kind} {twice!r} twice", source, line)
+
+
 def _check_roles(layout: Layout) -> None:
     for kind in ("pick", "drop"):
         if not layout.with_type(kind):
@@ -352,8 +415,10 @@ def parse_layout(text: str | bytes, source: str = "<string>") -> Layout:
 
     stations: list[Station] = []
     segments: list[Segment] = []
+    blocks: list[Block] = []
     station_lines: list[int] = []
     segment_lines: list[int] = []
+    block_lines: list[int] = []
     for el in root:
         if not isinstance(el.tag, str):  # processing instructions
             continue
@@ -363,11 +428,16 @@ def parse_layout(text: str | bytes, source: str = "<string>") -> Layout:
         elif el.tag == "segment":
             segments.append(_parse_segment(el, source))
             segment_lines.append(el.sourceline)
+        elif el.tag == "block":
+            blocks.append(_parse_block(el, source))
+            block_lines.append(el.sourceline)
         else:
             raise LayoutError(f"unknown element <{el.tag}>", source, el.sourceline)
         if el.text and el.text.strip():
             raise LayoutError(f"unexpected text in <{el.tag}>", source, el.sourceline)
-    return Layout.build(name, stations, segments, source, station_lines, segment_lines)
+    return Layout.build(
+        name, stations, segments, source, station_lines, segment_lines, blocks, block_lines
+    )
 
 
 def parse_xml(data: bytes, source: str) -> etree._Element:
@@ -433,6 +503,33 @@ def _parse_segment(el: etree._Element, source: str) -> Segment:
     return Segment(start, end, length, speed, bidi_raw == "true")
 
 
+def _parse_block(el: etree._Element, source: str) -> Block:
+    _check_attrs(el, _BLOCK_ATTRS, source)
+    bid, kind = required_attr(el, "id", source), required_attr(el, "type", source)
+    stations: list[str] = []
+    directions: list[tuple[str, str]] = []
+    for member in el:
+        if not isinstance(member.tag, str):
+            continue
+        if member.tag != "member":
+            raise LayoutError(
+                f"unknown element <{member.tag}> in <block>", source, member.sourceline
+            )
+        keys = set(member.attrib)
+        if keys not in _MEMBER_ATTRS:
+            raise LayoutError(
+                f'block {bid!r}: a <member> names either station="ID" or from="ID" to="ID" '
+                f"(got {' '.join(sorted(keys)) or 'nothing'})",
+                source,
+                member.sourceline,
+            )
+        if "station" in keys:
+            stations.append(member.get("station"))
+        else:
+            directions.append((member.get("from"), member.get("to")))
+    return Block(bid, kind, tuple(stations), tuple(directions))
+
+
 # ---------------------------------------------------------------- writing
 
 
@@ -462,6 +559,12 @@ def layout_to_xml(layout: Layout, comment: str | None = None) -> bytes:
             el.set("speed", _num(seg.speed))
         if seg.bidirectional:
             el.set("bidirectional", "true")
+    for blk in layout.blocks:
+        el = etree.SubElement(root, "block", id=blk.id, type=blk.type)
+        for sid in blk.stations:
+            etree.SubElement(el, "member", station=sid)
+        for u, v in blk.directions:
+            etree.SubElement(el, "member", {"from": u, "to": v})
     return etree.tostring(
         root.getroottree(), xml_declaration=True, encoding="UTF-8", pretty_print=True
     )

@@ -33,6 +33,7 @@ from lxml import etree
 from agvsumo.errors import ScenarioError
 from agvsumo.files import write_atomically
 from agvsumo.layout import Layout, edge_id, read_layout
+from agvsumo.topology import Topology
 
 SETTINGS_SUFFIX = ".agvsumo.toml"
 STEP_LENGTH = 1.0  # s: one simulation step, the report's "time step"
@@ -55,17 +56,18 @@ AGV_VTYPE = {
 }
 
 
-def start_stations(layout: Layout, n: int) -> list[str]:
-    """The first ``n`` start stations by the default rule: park stations, then plain
-    stations, then charge, drop and pick stations, each group in file order.
+def start_stations(
+    layout: Layout, n: int, given: tuple[str, ...] = (), topology: Topology | None = None
+) -> list[str]:
+    """``given``, then start stations by the default rule, ``n`` in all: park stations,
+    then plain stations, then charge, drop and pick stations, each group in file order,
+    never two in a zone that holds one AGV (a dead-end region, a one-track chain, a
+    single-vehicle block: :mod:`agvsumo.topology`).
 
     Stations where AGVs do work come last so a fresh fleet blocks as little as possible.
     """
-    if n > len(layout.stations):
-        raise ScenarioError(
-            f"{n} AGVs do not fit on the {len(layout.stations)} stations of {layout.name!r}",
-            layout.source,
-        )
+    topology = topology or Topology(layout)
+    topology.check_capacity(n)
 
     def rank(sid: str) -> int:
         st = layout.stations[sid]
@@ -78,7 +80,12 @@ def start_stations(layout: Layout, n: int) -> list[str]:
         return 3 if st.is_drop and not st.is_pick else 4
 
     ids = list(layout.stations)
-    return sorted(ids, key=lambda s: (rank(s), ids.index(s)))[:n]
+    ranked = sorted(ids, key=lambda s: (rank(s), ids.index(s)))
+    chosen = topology.start_stations(ranked, n, given)
+    if len(chosen) < n:  # not reached within the capacity; a guard for given stations
+        raise ScenarioError(f"{n} AGVs do not fit on the stations of {layout.name!r}",
+                            layout.source)  # fmt: skip
+    return chosen
 
 
 def arrival(layout: Layout, station: str) -> tuple[str, float]:
@@ -180,20 +187,9 @@ class Scenario:
     start: tuple[str, ...]
     settings: dict
 
-    def starts(self, n: int) -> list[str]:
+    def starts(self, n: int, topology: Topology | None = None) -> list[str]:
         """Start stations for ``n`` AGVs: the listed ones first, then the default rule."""
-        chosen = list(self.start[:n])
-        for sid in start_stations(self.layout, len(self.layout.stations)):
-            if len(chosen) >= n:
-                break
-            if sid not in chosen:
-                chosen.append(sid)
-        if len(chosen) < n:
-            raise ScenarioError(
-                f"{n} AGVs do not fit on the {len(self.layout.stations)} stations",
-                str(self.sumocfg),
-            )
-        return chosen
+        return start_stations(self.layout, n, self.start, topology)
 
 
 def load_scenario(sumocfg: str | Path) -> Scenario:

@@ -32,6 +32,7 @@ from agvsumo.fleet import Fleet, FleetSettings
 from agvsumo.metrics import Recorder, RunInfo, measures, wait_by_pick, wait_by_priority
 from agvsumo.scenario import AGV_VTYPE, load_scenario, routes_xml
 from agvsumo.sumo import Sumo, SumoError
+from agvsumo.topology import Topology
 from agvsumo.transports import RandomDemand, ReplayDemand, TransportBook, write_demand
 
 #: Creation rate per simulated second of one empty pick location; see docs/transports.md
@@ -135,7 +136,9 @@ def run(config: RunConfig) -> RunResult:
     )
     layout = scenario.layout
     n_agvs = config.agvs if config.agvs is not None else scenario.agvs
-    starts = scenario.starts(n_agvs)
+    topology = Topology(layout)
+    starts = scenario.starts(n_agvs, topology)
+    topology.check_fleet(starts)  # before SUMO starts: a one-line error
     distances = Distances(layout)
     seeds = np.random.SeedSequence(config.seed).spawn(4)
     demand_rng, packet_rng, ctrl_rng, comm_rng = (np.random.default_rng(s) for s in seeds)
@@ -181,7 +184,7 @@ def run(config: RunConfig) -> RunResult:
         )
         try:
             dt = sumo.api.simulation.getDeltaT()
-            fleet = Fleet(layout, distances, sumo, starts, book, rec, fleet_settings)
+            fleet = Fleet(layout, distances, sumo, starts, book, rec, fleet_settings, topology)
             try:
                 status = _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt)
                 for agv_id, odo in fleet.odometers().items():
@@ -197,7 +200,7 @@ def run(config: RunConfig) -> RunResult:
         collisions=float(fleet.collisions),
         shared_station_steps=float(fleet.shared_station_steps),
         head_on_steps=float(fleet.head_on_steps),
-        teleports=0.0,
+        teleports=float(fleet.teleports),
         agvs=float(n_agvs),
         simulated_s=fleet.time,
     )

@@ -220,6 +220,33 @@ class TransportBook:
     def busy_picks(self) -> set[str]:
         return {t.pick for t in self.open.values()}
 
+    # a transport's life at the stations: waiting -> picking -> carried -> dropped
+
+    def start_pick(self, tid: str, agv: str, station: str) -> Transport | None:
+        """``agv`` starts picking ``tid`` up at ``station``; None if ``tid`` does not wait
+        there."""
+        t = self.open.get(tid)
+        if t is None or t.pick != station:
+            return None
+        del self.open[tid]
+        t.state, t.agv = PICKING, agv
+        return t
+
+    def finish_pick(self, tid: str) -> Transport:
+        t = self.all[tid]
+        t.state = CARRIED
+        return t
+
+    def drop_free(self, station: str) -> bool:
+        """No dropped packet lies on ``station``: a packet may be put down there."""
+        return station not in self.dropped_packets
+
+    def finish_drop(self, tid: str, station: str) -> Transport:
+        t = self.all[tid]
+        t.state = DROPPED
+        self.dropped_packets[station] = tid
+        return t
+
     def remove_packets(self) -> list[tuple[str, str]]:
         """Remove each dropped packet with probability ``deletion``; returns (station, id)."""
         if not self.dropped_packets:

@@ -41,14 +41,16 @@ def check_invariants(steps, layout, n_agvs):
         assert len(states) == n_agvs, f"t={time}: {len(states)} AGVs"
         assert teleports == 0
         owner = {}
-        edges = {}
+        edges = {}  # directions driven by fronts that are not at the end (at a station)
         for vid, (edge, offset) in states.items():
             u, v = edge.split("__")
-            covered = [v] if offset >= length[u, v] - 0.5 else []
+            at_end = offset >= length[u, v] - 0.5
+            covered = [v] if at_end else []
             covered += [u] if offset < BODY else []
             for s in covered:
                 assert owner.setdefault(s, vid) == vid, f"t={time}: {s} shared"
-            edges.setdefault((u, v), []).append(vid)
+            if not at_end:
+                edges.setdefault((u, v), []).append(vid)
         for u, v in edges:
             if (u, v) in bidi:
                 assert (v, u) not in edges, f"t={time}: head-on on {u}-{v}"
@@ -115,31 +117,34 @@ def test_dwell_time_is_spent_at_pick_and_drop():
 
 def test_coverage_counts_as_a_fresh_count_each_step():
     """The fleet keeps shared stations and head-on meetings up to date as AGVs move; that
-    must say what counting every AGV afresh says (the check the fleet used to run)."""
+    must say what counting every AGV afresh says. Head-on: the two directions of a two-way
+    segment driven at once by fronts not at their direction's end."""
     import random
 
     from agvsumo.fleet import Coverage
 
-    chain = {("a", "b"): "chain:0", ("b", "a"): "chain:0"}
+    two_way = frozenset({("a", "b"), ("b", "a")})
     edges = [("a", "b"), ("b", "a"), ("b", "c"), ("c", "a")]
     rng = random.Random(3)
-    cov = Coverage(chain)
+    cov = Coverage(two_way)
     covers = [((), ()) for _ in range(4)]
-    seen_shared = seen_head_on = False
-    for _ in range(2000):
+    seen_shared = seen_head_on = seen_ends = False
+    for _ in range(3000):
         i = rng.randrange(4)
         u, v = rng.choice(edges)
-        new = ((u, v), tuple(rng.sample([v, u], rng.randrange(3))))
+        new = (((u, v), rng.random() < 0.4), tuple(rng.sample([v, u], rng.randrange(3))))
         cov.move(covers[i], new)
         covers[i] = new
         stations = [s for _, ss in covers for s in ss]
-        fronts = {e for e, _ in covers if e}
+        driving = {e for (e, at_end), _ in (c for c in covers if c[0]) if not at_end}
+        ends = {e for (e, at_end), _ in (c for c in covers if c[0]) if at_end}
         shared = len(stations) != len(set(stations))
-        head_on = any((v, u) in fronts for u, v in fronts if (u, v) in chain)
+        head_on = any((v, u) in driving for u, v in driving if (u, v) in two_way)
         assert (cov.shared, cov.head_on) == (shared, head_on)
         seen_shared |= shared
         seen_head_on |= head_on
-    assert seen_shared and seen_head_on
+        seen_ends |= not head_on and any((v, u) in ends | driving for u, v in ends)
+    assert seen_shared and seen_head_on and seen_ends
 
 
 def test_positions_and_stations_of_the_views(monkeypatch):

@@ -94,7 +94,7 @@ def test_settings_layering():
         (["--duration", "-5"], "'-5' must be a positive"),
         (["--duration", "nan"], "'nan'"),
         (["--agvs", "0"], "'0'"),
-        (["--agvs", "500"], "500 AGVs do not fit"),
+        (["--agvs", "500"], "500 AGVs are more than the traffic rules keep deadlock-free"),
         (["--demand", "missing.csv"], "missing.csv: no such demand file"),
     ],
 )

@@ -26,6 +26,7 @@ from itertools import combinations, pairwise
 from pathlib import Path
 
 from agvsumo.convert import convert_layout
+from agvsumo.generate import grid_layout  # noqa: F401 (the benchmark grid, here for the tools)
 from agvsumo.layout import Layout, Segment, Station, read_layout, write_layout
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -101,42 +102,6 @@ def warehouse_layout(source: str | None = None) -> Layout:
         c = st(f"c{r + 1}", west_x - STEP, ROW_GAP * r, "park", "charge")
         seg(west[r], c, bidirectional=True)
     return Layout.build("warehouse", stations, segments, source=source)
-
-
-def grid_layout(
-    rows: int = 40, cols: int = 46, step: float = 8.0, every: int = 3, park_every: int = 4
-) -> Layout:
-    """A Manhattan grid for benchmarks (2,060 stations and 2,864 segments at the defaults).
-
-    Rows are one-way, alternating east and west (the bottom one eastbound, the top one
-    westbound, so ``rows`` must be even); every ``every``-th column is one-way, alternating
-    south and north (the first southbound, the last, which must be one of them, northbound).
-    Every 10th grid station is a pick location, every 10th shifted by 5 a drop location.
-    Park stations sit on one-way sidings 3 m beside the even rows, one every ``park_every``
-    segments, so parked AGVs block no road.
-    """
-    if rows % 2 or (cols - 1) % every or ((cols - 1) // every) % 2 == 0:
-        raise ValueError("the grid would not be strongly connected")
-    stations, segments = [], []
-    for i in range(rows):
-        for j in range(cols):
-            idx = i * cols + j
-            types = {"pick"} if idx % 10 == 0 else {"drop"} if idx % 10 == 5 else set()
-            stations.append(Station(f"g{i}_{j}", j * step, i * step, frozenset(types)))
-    for i in range(rows):
-        for j in range(cols - 1):
-            a, b = f"g{i}_{j}", f"g{i}_{j + 1}"
-            segments.append(Segment(a, b) if i % 2 == 0 else Segment(b, a))
-    for c, j in enumerate(range(0, cols, every)):
-        for i in range(rows - 1):
-            a, b = f"g{i + 1}_{j}", f"g{i}_{j}"
-            segments.append(Segment(a, b) if c % 2 == 0 else Segment(b, a))
-    for i in range(0, rows, 2):  # even rows run east
-        for j in range(1, cols - 1, park_every):
-            park = f"k{i}_{j}"
-            stations.append(Station(park, (j + 0.5) * step, i * step + 3.0, frozenset({"park"})))
-            segments += [Segment(f"g{i}_{j}", park), Segment(park, f"g{i}_{j + 1}")]
-    return Layout.build(f"grid{len(stations)}", stations, segments)
 
 
 def crossings(layout: Layout) -> list[tuple[Segment, Segment]]:

@@ -1,0 +1,239 @@
+"""The AGVs as SUMO drives them, made safe: the layer between the controllers and SUMO.
+
+Controllers talk to the fleet (decisions from :mod:`agvsumo.view`), never to SUMO. Each
+step the :class:`Fleet` calls its parts in one order:
+
+1. :meth:`Fleet.sync`: :mod:`~agvsumo.fleet.motion` follows SUMO (progress, arrivals,
+   releases), :mod:`~agvsumo.fleet.tasks` ends dwell times, :mod:`~agvsumo.fleet.monitor`
+   counts time per state and violations;
+2. :meth:`Fleet.view`: the controllers' read-only view (:mod:`~agvsumo.fleet.views`);
+3. :meth:`Fleet.apply`: the controller's decisions become plans and tasks;
+4. :meth:`Fleet.advance`: parking (:mod:`~agvsumo.fleet.parking`), reservations granted
+   (:mod:`~agvsumo.fleet.reservations`, :mod:`~agvsumo.fleet.motion`), then the traffic
+   rules of :mod:`agvsumo.fleet.traffic`.
+
+The zones the rules use (chains, dead-end regions, blocks) and the layout's capacity come
+from :mod:`agvsumo.topology`; ``docs/running.md`` states the rules and what they guarantee.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from agvsumo.distances import Distances
+from agvsumo.errors import AgvsumoError
+from agvsumo.fleet.agv import Agv, ControllerError, FleetSettings, is_idle
+from agvsumo.fleet.deadlock import Escapes
+from agvsumo.fleet.monitor import Coverage, Monitor
+from agvsumo.fleet.motion import Driver, Motion
+from agvsumo.fleet.parking import Parking
+from agvsumo.fleet.reservations import Reservations
+from agvsumo.fleet.tasks import Tasks
+from agvsumo.fleet.traffic import Traffic
+from agvsumo.fleet.views import LiveAgvView, TransportViews
+from agvsumo.layout import Layout
+from agvsumo.metrics import Recorder
+from agvsumo.topology import Topology
+from agvsumo.transports import TransportBook
+from agvsumo.view import (
+    Append,
+    Assign,
+    Consider,
+    Decision,
+    Drop,
+    PickUp,
+    Reroute,
+    Stay,
+    View,
+)
+
+__all__ = ["ControllerError", "Coverage", "Fleet", "FleetSettings", "LiveAgvView"]
+
+
+class Fleet:
+    """All AGVs of a run, between the controller and SUMO."""
+
+    def __init__(self, layout: Layout, distances: Distances, sumo: Driver, starts: list[str],
+                 book: TransportBook, recorder: Recorder, settings: FleetSettings,
+                 topology: Topology | None = None):  # fmt: skip
+        self.layout = layout
+        self.distances = distances
+        self.sumo = sumo
+        self.book = book
+        self.rec = recorder
+        self.settings = settings
+        self.length = distances.length
+        self.topology = topo = topology or Topology(layout)
+        topo.check_fleet(starts)
+        self.agvs: list[Agv] = []
+        self.res = Reservations(topo, self.agvs)
+        for i, station in enumerate(starts):
+            pred = next(iter(layout.graph.predecessors(station)))
+            agv = Agv(f"agv{i}", i, [(pred, station)])
+            self.agvs.append(agv)
+            self.res.acquire(agv, [station, *topo.exclusive_zones(station)])
+        self.monitor = Monitor(topo.two_way)
+        self.motion = Motion(topo, self.length, self.res, sumo, settings, self.monitor.coverage)
+        self.tasks = Tasks(book, recorder, sumo.odometer, settings.dwell)
+        succ = distances.successors
+        self.parking = Parking(distances, self.res, recorder, settings, topo.enters, succ)
+        escapes = Escapes(self.agvs, self.res, succ, topo.enters, topo.station_zones)
+        self.traffic = Traffic(self, escapes)
+        self._views = tuple(LiveAgvView(self, a) for a in self.agvs)
+        self._transport_views = TransportViews(book)
+        self.ids = tuple(a.id for a in self.agvs)
+        self._by_id = {a.id: a for a in self.agvs}
+        self.time = 0.0
+        self.status = "ok"
+        self._entered = False  # every AGV has been seen in SUMO
+        # for positions(): per direction its start's x, y and the x, y it spans; each AGV's
+        # path[0] (as a row of _spans) and its offset on it, as SUMO last reported them (the
+        # AGV's length along path[0] before it entered)
+        st = layout.stations
+        directions = [(u, v) for u, v, _ in layout.directions()]
+        self._row_of = {d: k for k, d in enumerate(directions)}
+        self._spans = np.array(
+            [(st[u].x, st[u].y, st[v].x - st[u].x, st[v].y - st[u].y) for u, v in directions],
+            float,
+        ).reshape(-1, 4)
+        self._lengths = np.array([self.length[d] for d in directions], float)
+        self._xy: np.ndarray | None = None  # positions() since the last sync
+
+    # the monitor's counts, as the run reports them
+    state_seconds = property(lambda self: self.monitor.state_seconds)
+    busy_seconds = property(lambda self: self.monitor.busy_seconds)
+    collisions = property(lambda self: self.monitor.collisions)
+    teleports = property(lambda self: self.monitor.teleports)
+    shared_station_steps = property(lambda self: self.monitor.shared_station_steps)
+    head_on_steps = property(lambda self: self.monitor.head_on_steps)
+
+    # ------------------------------------------------------------ reading SUMO
+
+    def sync(self, now: float, dt: float) -> None:
+        """Read SUMO's state after a step: progress, releases, arrivals, finished tasks,
+        time per state and violations."""
+        self.time = now
+        states = self.sumo.vehicles(len(self.agvs))
+        if self.sumo.count() != len(self.agvs) or self.sumo.arrived():
+            raise AgvsumoError(f"AGVs left the simulation at t={now:g}")
+        self.traffic.clear_detours()
+        self._xy = None
+        self.motion.sync(self._by_id, states, now)
+        if not self._entered:
+            for agv in self.agvs:
+                if agv.state is None:
+                    raise AgvsumoError(f"{agv.id} did not enter the simulation")
+            self._entered = True
+        for agv in self.agvs:
+            if agv.task:
+                self.tasks.finish(agv, now)
+        self.monitor.count_states(self.agvs, dt)
+        teleported = self.sumo.teleports()
+        self.monitor.count_step(len(self.sumo.collisions()), teleported)
+        if teleported:  # never with --time-to-teleport -1; if it happens, it is a deadlock
+            self.rec.event(now, "deadlock", None, None, "teleport")
+            self.status = "deadlock"
+
+    # ------------------------------------------------------------ the view
+
+    def station_of(self, agv: Agv) -> str | None:
+        return agv.at
+
+    def view(self, step: int, step_length: float) -> View:
+        return View(
+            self.time,
+            step,
+            step_length,
+            self._views,
+            self._transport_views.now(self.time),
+            self.layout,
+            self.distances,
+            frozenset(self.book.dropped_packets),
+            tuple(a.index for a in self.agvs if is_idle(a)),
+            self.positions,
+        )
+
+    def positions(self) -> np.ndarray:
+        """Each AGV's (x, y) in fleet order, an (n, 2) array, read-only, computed once per
+        step (its view's ``xy``): its front on path[0] as SUMO last reported it, the
+        direction's start + min(1, offset / length) * its span."""
+        if self._xy is None:
+            row_of, length = self._row_of, self.length
+            rows = np.array([row_of[a.path[0]] for a in self.agvs], np.intp)
+            frac = np.array(
+                [a.state.offset if a.state else length[a.path[0]] for a in self.agvs], float
+            )
+            span = self._spans[rows]  # x, y, dx, dy
+            frac /= self._lengths[rows]
+            np.minimum(frac, 1.0, out=frac)
+            xy = span[:, 2:] * frac[:, None]
+            xy += span[:, :2]  # x + frac * dx (addition commutes exactly)
+            xy.flags.writeable = False
+            self._xy = xy
+        return self._xy
+
+    # ------------------------------------------------------------ decisions
+
+    def apply(self, decisions: list[Decision]) -> None:
+        now = self.time
+        for d in decisions:
+            agv = self._agv(d.agv)
+            if isinstance(d, Append):
+                if agv.parking:
+                    Parking.unpark(agv)
+                self._check_path(agv, agv.plan[-1] if agv.plan else agv.path[-1][1], d.stations)
+                agv.plan.extend(d.stations)
+            elif isinstance(d, Reroute):
+                Parking.unpark(agv)
+                self._check_path(agv, agv.path[-1][1], d.stations)
+                agv.plan = list(d.stations)
+            elif isinstance(d, Stay):
+                Parking.unpark(agv)
+                agv.plan.clear()
+            elif isinstance(d, PickUp):
+                self.tasks.pick_up(agv, d.transport, now)
+            elif isinstance(d, Drop):
+                self.tasks.drop(agv, now)
+            elif isinstance(d, Assign):
+                agv.assigned = d.transport
+                self.rec.event(now, "considered", agv.id, d.transport, None)
+                self.rec.event(now, "assigned", agv.id, d.transport, None)
+            elif isinstance(d, Consider):
+                self.rec.event(now, "considered", agv.id, d.transport, None)
+            else:
+                raise ControllerError(f"unknown decision {d!r}")
+
+    def _agv(self, agv_id: str) -> Agv:
+        try:
+            return self.agvs[int(agv_id.removeprefix("agv"))]
+        except (ValueError, IndexError):
+            raise ControllerError(f"no AGV {agv_id!r}") from None
+
+    def _check_path(self, agv: Agv, start: str, stations: tuple[str, ...]) -> None:
+        prev = start
+        for s in stations:
+            if (prev, s) not in self.length:
+                raise ControllerError(f"{agv.id}: no segment {prev!r} -> {s!r} in its plan")
+            prev = s
+
+    # ------------------------------------------------------------ moving
+
+    def advance(self) -> None:
+        """Park idle AGVs, authorise what the plans ask for, then the traffic rules: way
+        made for those who wait, deadlocks broken, stalls found."""
+        horizon = self.settings.reserve_ahead
+        now, agvs = self.time, self.agvs
+        tick, authorise = self.parking.tick, self.motion.authorise
+        for agv in agvs:
+            tick(agv, agvs, now)
+            if agv.request is None and len(agv.path) - agv.standing >= horizon:
+                agv.blocked_by = agv.waiting_since = None  # full horizon: nothing to reserve
+            elif agv.plan or agv.request is not None or agv.blocked_by is not None:
+                authorise(agv, now)
+            if agv.request is None and is_idle(agv):  # waits for nothing: blocks nobody now
+                agv.blocked_by, agv.blocked_at = None, ()
+        if self.traffic.apply_rules(now):
+            self.status = "deadlock"
+
+    def odometers(self) -> dict[str, float]:
+        return {a.id: self.sumo.odometer(a.id) for a in self.agvs}

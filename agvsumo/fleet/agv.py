@@ -1,0 +1,119 @@
+"""One AGV as the fleet keeps it, the fleet's settings, and the one state classifier."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from agvsumo.errors import AgvsumoError
+from agvsumo.sumo import VehicleState
+from agvsumo.view import DWELLING, IDLE, MOVING, WAITING
+
+Direction = tuple[str, str]
+
+HOLD = 1e9  # s: the hold stop's duration, "forever"
+#: m before a segment's end where the hold stop is: the network stores lengths rounded to
+#: 0.1 mm, and a stop past the lane's end is refused.
+HOLD_SLACK = 1e-3
+
+
+class ControllerError(AgvsumoError):
+    """A controller made a decision the fleet cannot carry out (a bug in the controller)."""
+
+
+@dataclass(frozen=True)
+class FleetSettings:
+    dwell: float = 10.0  # s to pick up or drop (report 5.1: as long as driving 10 m)
+    reserve_ahead: int = 2  # stations authorised ahead of a moving AGV
+    park_after: float = 10.0  # s idle before an AGV drives to a park station
+    stall_timeout: float = 300.0  # s with AGVs wanting to move and none moving: a deadlock
+    clearance: float = 1.5  # m: AGV length + min gap, the body's reach behind its front
+
+
+@dataclass(eq=False)
+class Agv:
+    """An AGV's state. ``path`` is what SUMO drives it along: ``path[0]`` the direction its
+    front is on, then the directions it is authorised to drive. ``at``, ``committed_from``
+    and ``committed`` are read for every AGV every step, so they are fields, each set in
+    one place: ``at`` by :meth:`stand` and :meth:`go`, the committed pair by
+    :meth:`extend`."""
+
+    id: str
+    index: int
+    path: list[Direction]
+    held: set[str] = field(default_factory=set)  # stations and zone ids
+    zones: set[str] = field(default_factory=set)  # the zone ids among them
+    standing: bool = True
+    at: str | None = None  # the station it stands on (path[0][1]), None while driving
+    plan: list[str] = field(default_factory=list)  # stations after the authorised path
+    load: str | None = None
+    assigned: str | None = None
+    task: str | None = None  # pick | drop | wait-drop
+    task_transport: str | None = None
+    task_until: float = math.inf
+    parking: bool = False
+    park_target: str | None = None
+    park_retry: float = 0.0  # no free park station before this time
+    idle_since: float = 0.0
+    request: tuple[tuple[str, ...], float] | None = None  # what it waits for, since when
+    blocked_by: int | None = None  # index of the AGV standing in the way of its request
+    blocked_at: tuple[str, ...] = ()  # that request
+    waiting_since: float | None = None  # standing, its request refused since
+    detoured: bool = False  # moved aside by the fleet this step
+    prev: Direction | None = None  # the direction it drove before path[0]
+    tail: list[str] = field(default_factory=list)  # stations its body may still cover
+    state: VehicleState | None = None  # as SUMO last reported it
+    last_offset: float = 0.0
+    still_since: float = 0.0  # the last time its front moved
+    covers: tuple = ((), ())  # (front direction, stations its body reaches): the monitor's
+    # committed_distance of its view, kept while neither the path nor SUMO's state change
+    ahead_m: float | None = None  # metres of path[1:], None: to be summed again
+    ahead_state: VehicleState | None = None
+    ahead: float = 0.0
+    committed_from: str = ""
+    committed: str = ""
+
+    def __post_init__(self):
+        self.at = self.path[0][1] if self.standing else None
+        self.committed_from, self.committed = self.path[-1]
+
+    def stand(self) -> None:
+        self.standing, self.at = True, self.path[0][1]
+
+    def go(self) -> None:
+        self.standing, self.at = False, None
+
+    def extend(self, directions: list[Direction]) -> None:
+        """Authorised to drive ``directions`` after its path."""
+        self.path.extend(directions)
+        self.committed_from, self.committed = directions[-1]
+        self.ahead_m = None
+
+    def pass_front(self) -> None:
+        """Its front has left ``path[0]`` for ``path[1]``."""
+        self.prev = self.path.pop(0)
+        self.ahead_m = None
+        self.tail.append(self.prev[1])
+        self.go()
+
+
+def state_of(agv: Agv) -> str:
+    """Idle, moving, waiting or dwelling: the one classification the fleet's time per state,
+    its views and its rules use."""
+    task = agv.task
+    if task == "pick" or task == "drop":
+        return DWELLING
+    if not agv.standing:
+        return MOVING
+    return WAITING if agv.plan or task == "wait-drop" else IDLE
+
+
+def is_idle(agv: Agv) -> bool:
+    """Standing with nothing to do (:func:`state_of` is ``idle``). A standing AGV has only
+    the direction it stands on in its path: any authorised station sets it going."""
+    return agv.standing and not agv.plan and not agv.task
+
+
+def is_busy(agv: Agv) -> bool:
+    """Working for a transport: assigned to one, carrying one or picking one up."""
+    return bool(agv.load or agv.assigned or agv.task == "pick")

@@ -1,0 +1,219 @@
+"""Routes and hold stops: turning reservations into what SUMO drives, and following it.
+
+Each AGV's SUMO route runs from its current edge to the end of the last segment it is
+*authorised* to drive, where a hold stop of practically infinite duration waits (a vehicle
+at the end of its route would leave SUMO). Authorising one more station extends the route
+and moves the stop (``shared/SUMO-NOTES.md``). The route is kept on the Python side.
+
+What the rules ask of one step of a plan (:meth:`Motion.needs`): the station, the zones
+the AGV is inside once it drives there; and, when the station after it enters a zone the
+AGV does not hold, that station and that zone too (an AGV never waits in front of a
+chain, a region or a block it is about to enter: it waits before).
+
+The driver is anything with the few calls of :class:`Driver` (:class:`agvsumo.sumo.Sumo`,
+or a fake in the tests).
+"""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+from agvsumo.fleet.agv import HOLD, HOLD_SLACK, Agv, Direction, FleetSettings
+from agvsumo.fleet.monitor import Coverage
+from agvsumo.fleet.reservations import Reservations
+from agvsumo.layout import edge_id
+from agvsumo.sumo import VehicleState
+from agvsumo.topology import Topology
+
+NO_ENTRIES: dict = {}
+
+
+class Driver(Protocol):
+    """What the fleet asks of SUMO."""
+
+    def vehicles(self, expected: int) -> dict[str, VehicleState]: ...
+    def rest(self, vid: str) -> None: ...
+    def drive(self, vid: str, edges: list[str], hold_edge: str, hold_pos: float,
+              hold: float) -> None: ...  # fmt: skip
+    def count(self) -> int: ...
+    def arrived(self) -> int: ...
+    def collisions(self) -> list[tuple[str, str]]: ...
+    def teleports(self) -> int: ...
+    def odometer(self, vid: str) -> float: ...
+
+
+class Motion:
+    def __init__(self, topology: Topology, length: dict[Direction, float],
+                 reservations: Reservations, driver: Driver, settings: FleetSettings,
+                 coverage: Coverage):  # fmt: skip
+        self.enters = topology.enters
+        self.station_zones = topology.station_zones
+        self.shared = reservations.shared
+        self.length = length
+        self.res = reservations
+        self.driver = driver
+        self.settings = settings
+        self.coverage = coverage
+        self.edge_dir = {edge_id(u, v): (u, v) for u, v in length}
+        self.edge_name = {d: e for e, d in self.edge_dir.items()}
+
+    # ------------------------------------------------------------ authorising
+
+    def needs(self, agv: Agv, start: str, plan: list[str]) -> tuple:
+        """``(steps, directions, need, entries)`` of the next step of ``plan`` from
+        ``start`` (see the module doc); ``entries``: the way into each same-direction
+        block of ``need``."""
+        first = plan[0]
+        steps, dirs = [first], [(start, first)]
+        zones = self.enters.get(dirs[0], ())
+        if len(plan) > 1:
+            ahead = self.enters.get((first, plan[1]))
+            if ahead and not all(z in zones or z in agv.zones for z in ahead):
+                steps.append(plan[1])  # it would wait in front of a zone: take it too
+                dirs.append((first, plan[1]))
+                zones = (*zones, *ahead)
+        need = (*steps, *sorted(set(zones))) if zones else tuple(steps)
+        entries = NO_ENTRIES
+        if zones and self.shared:
+            entries = {}
+            for d in dirs:
+                for z in self.enters.get(d, ()):
+                    if z in self.shared:
+                        entries.setdefault(z, d)
+        return steps, dirs, need, entries
+
+    def authorise(self, agv: Agv, now: float) -> None:
+        """Authorise the stations of the plan that the reservations grant, up to
+        ``reserve_ahead`` ahead; an AGV refused waits for the holder (``blocked_by``)."""
+        horizon = self.settings.reserve_ahead
+        if agv.request is None and not agv.task and len(agv.path) - agv.standing >= horizon:
+            agv.blocked_by, agv.waiting_since = None, None
+            return  # cruising with a full horizon: nothing to reserve yet
+        agv.blocked_by, agv.blocked_at = None, ()
+        res = self.res
+        if agv.task or not agv.plan:
+            res.dequeue(agv)
+        if agv.task:
+            return
+        changed = False
+        plan, path = agv.plan, agv.path
+        horizon += 1 if agv.standing else 0
+        while plan and len(path) < horizon:
+            steps, dirs, need, entries = self.needs(agv, path[-1][1], plan)
+            if any(d in path for d in dirs):
+                break  # SUMO would put the hold stop on the first occurrence of the edge
+            blocker = res.blocker(agv, need, now, entries)
+            if blocker is not None:
+                agv.blocked_by, agv.blocked_at = blocker, need
+                res.enqueue(agv, need, now, entries)
+                break
+            res.dequeue(agv)
+            res.acquire(agv, need, entries)
+            del plan[: len(steps)]
+            agv.extend(dirs)
+            changed = True
+        if changed:
+            self.send_route(agv, now)
+        # waiting = standing with somewhere to go; blocked further ahead while moving is not
+        if agv.blocked_by is not None and agv.standing and not changed:
+            if agv.waiting_since is None:
+                agv.waiting_since = now
+        else:
+            agv.waiting_since = None
+
+    def send_route(self, agv: Agv, now: float) -> None:
+        if agv.standing:  # what sync leaves on a standing AGV, one at rest included
+            agv.still_since = now
+        last = agv.path[-1]
+        name = self.edge_name
+        self.driver.drive(agv.id, [name[d] for d in agv.path], name[last],
+                          self.length[last] - HOLD_SLACK, hold=HOLD)  # fmt: skip
+        agv.go()
+
+    # ------------------------------------------------------------ following SUMO
+
+    def sync(self, by_id: dict[str, Agv], states: dict[str, VehicleState], now: float) -> None:
+        """Follow what SUMO reports of the AGVs that can move: progress along the path,
+        arrival, releases, and what each body covers (for the monitor).
+
+        Only AGVs SUMO reports are looked at: those put to rest (:meth:`Sumo.rest`) stand
+        at their hold stop, so nothing about them changes. A standing AGV's ``still_since``
+        is "now"; for a resting one that is implied and set when it drives off
+        (:meth:`send_route`)."""
+        coverage, driver = self.coverage, self.driver
+        edge_dir, length, clearance = self.edge_dir, self.length, self.settings.clearance
+        for vid, st in states.items():
+            agv = by_id[vid]
+            old = agv.state
+            if st != old:
+                edge, offset, stopped, _ = st
+                if (
+                    old is None
+                    or edge != old.edge
+                    or agv.tail
+                    or agv.zones
+                    or stopped != old.stopped
+                    or len(agv.path) == 1
+                ):
+                    self.progress(agv, st, now)
+                else:  # cruising along one segment: only the front moved
+                    agv.still_since = now
+                    agv.last_offset = offset
+                agv.state = st
+                # what it covers: the segment direction it is on and the stations its
+                # body (with its min gap) reaches, from SUMO's position alone
+                d = edge_dir[edge]
+                near_end = offset >= length[d] - 0.5
+                covers = (
+                    (d, near_end),
+                    ((d[1],) if near_end else ()) + ((d[0],) if offset < clearance else ()),
+                )
+                if covers != agv.covers:
+                    coverage.move(agv.covers, covers)
+                    agv.covers = covers
+            elif agv.standing:
+                agv.still_since = now
+                if st.stopped:
+                    driver.rest(vid)  # held at its stop: no need to read it again
+
+    def progress(self, agv: Agv, st: VehicleState, now: float) -> None:
+        while self.edge_dir[st.edge] != agv.path[0]:
+            if len(agv.path) == 1:
+                break  # never skip past the authorised path
+            agv.pass_front()
+        # arrival at the end of the authorised path (before releasing: standing matters)
+        last = agv.path[0]
+        at_end = len(agv.path) == 1 and st.offset >= self.length[last] - 10 * HOLD_SLACK
+        if at_end and (st.stopped or st.speed < 1e-3) and not agv.standing:
+            agv.stand()
+            agv.idle_since = now
+        clear = st.offset >= min(self.settings.clearance, self.length[agv.path[0]])
+        if agv.tail:  # release the stations the body has left behind
+            keep_tail = None if clear else agv.path[0][0]
+            ahead = {d[1] for d in agv.path}
+            for s in list(agv.tail):
+                if s != keep_tail and s not in ahead:
+                    self.res.release(agv, s)
+                    agv.tail.remove(s)
+        if agv.zones:
+            self._release_zones(agv, clear)
+        if abs(st.offset - agv.last_offset) > 1e-6 or agv.standing:
+            agv.still_since = now
+        agv.last_offset = st.offset
+
+    def _release_zones(self, agv: Agv, clear: bool) -> None:
+        """Release the zones the AGV is no longer inside: it stands on none of their
+        stations, its body has left their directions, and it is not authorised into them
+        (an AGV standing at a zone's outer end is outside)."""
+        enters, station_zones = self.enters, self.station_zones
+        needed: set[str] = set()
+        for d in agv.path[1:] if agv.standing else agv.path:
+            needed.update(enters.get(d, ()))
+        if agv.standing:
+            needed.update(station_zones.get(agv.at, ()))
+        elif not clear and agv.prev is not None:
+            needed.update(enters.get(agv.prev, ()))
+        for s in agv.tail:
+            needed.update(station_zones.get(s, ()))
+        for z in [z for z in agv.zones if z not in needed]:
+            self.res.release(agv, z)

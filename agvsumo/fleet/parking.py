@@ -1,0 +1,109 @@
+"""Idle AGVs: parking after ``park_after`` seconds, and making way for those they block.
+
+An AGV standing with nothing to do for ``park_after`` seconds off a park station drives to
+the nearest free park station (by route distance; one AGV per park; if another AGV takes
+that station meanwhile, it picks the next free one). An idle AGV that another AGV waits
+for makes way at once: to a free park station whose route uses nothing the other needs,
+else to a free next station, else to a next station held by another idle AGV (which then
+makes way in turn), else along the shortest way out (:meth:`Escapes.escape`).
+"""
+
+from __future__ import annotations
+
+from itertools import pairwise
+
+from agvsumo.distances import Distances
+from agvsumo.fleet.agv import Agv, FleetSettings, is_idle
+from agvsumo.fleet.reservations import Reservations
+from agvsumo.metrics import Recorder
+
+
+class Parking:
+    def __init__(self, distances: Distances, res: Reservations, rec: Recorder,
+                 settings: FleetSettings, enters, successors):  # fmt: skip
+        self.distances = distances
+        self.res = res
+        self.rec = rec
+        self.settings = settings
+        self.enters = enters
+        self.successors = successors
+        self.parks = distances.layout.parks
+        self.park_index = {p: distances.index[p] for p in self.parks}
+        self.park_set = frozenset(self.parks)
+
+    def tick(self, agv: Agv, agvs: list[Agv], now: float) -> None:
+        """Parking rules of one AGV this step: find another park station if its own was
+        taken, or go and park after ``park_after`` seconds idle with no load duty."""
+        owner = self.res.owner
+        if agv.parking and agv.plan and owner.get(agv.park_target, agv.index) != agv.index:
+            self.unpark(agv)  # another AGV took its park station: find another one
+            self.send(agv, agvs, now)
+        if (
+            is_idle(agv)
+            and not agv.load
+            and not agv.assigned
+            and self.parks
+            and agv.at not in self.park_set
+            and now - agv.idle_since >= self.settings.park_after
+            and now >= agv.park_retry
+            and not self.send(agv, agvs, now)
+        ):
+            agv.park_retry = now + self.settings.park_after  # all taken: look again later
+
+    def send(self, agv: Agv, agvs: list[Agv], now: float,
+             avoid: frozenset[str] = frozenset()) -> bool:  # fmt: skip
+        """Plan the way to the nearest free park station whose route uses nothing in
+        ``avoid`` (what a waiting AGV needs: driving through it would block it again).
+        The way starts where the AGV is committed to (the end of its authorised path)."""
+        here = agv.path[-1][1]
+        taken = {a.park_target for a in agvs if a.parking and a is not agv}
+        row = self.distances.matrix[self.distances.index[here]]
+        owner = self.res.owner
+        free = sorted(
+            (row[self.park_index[p]], k, p)
+            for k, p in enumerate(self.parks)
+            if p != here and p not in taken and owner.get(p, agv.index) == agv.index
+        )
+        target = route = None
+        for _, _, p in free:  # nearest first; a route is built only for the candidates
+            route = self.distances.path(here, p)
+            if not avoid or not self._uses(route, avoid):
+                target = p
+                break
+        if target is None:
+            return False
+        agv.plan = route[1:]
+        agv.parking, agv.park_target = True, target
+        self.rec.event(now, "park", agv.id, None, target)
+        return True
+
+    def _uses(self, route: list[str], resources: frozenset[str]) -> bool:
+        return any(s in resources for s in route[1:]) or any(
+            z in resources for d in pairwise(route) for z in self.enters.get(d, ())
+        )
+
+    @staticmethod
+    def unpark(agv: Agv) -> None:
+        if agv.parking:
+            agv.parking = False
+            agv.park_target = None
+            agv.plan.clear()
+
+    def step_aside(self, agv: Agv, agvs: list[Agv], avoid: frozenset[str]) -> bool:
+        """Plan a move to a next station outside ``avoid``: a free one if there is one, else
+        one whose holders are idle and will make way in turn."""
+        here, owner = agv.at, self.res.owner
+        options = []
+        for nxt in self.successors[here]:
+            if nxt in avoid:
+                continue
+            need = [nxt, *self.enters.get((here, nxt), ())]
+            holders = {owner[r] for r in need if r in owner} - {agv.index}
+            if not holders:
+                options.append((0, nxt))
+            elif all(is_idle(agvs[h]) for h in holders):
+                options.append((1, nxt))
+        if not options:
+            return False
+        agv.plan = [min(options)[1]]
+        return True

@@ -1,0 +1,79 @@
+"""Picking up and dropping: the dwell at a station, through the transport book.
+
+An AGV picks up or drops only standing free at a station (no plan, no task). Picking takes
+``dwell`` seconds, then the packet is on board. Dropping waits (``wait-drop``) while the
+drop location still holds a packet, then takes ``dwell`` seconds.
+"""
+
+from __future__ import annotations
+
+from agvsumo.fleet.agv import Agv, ControllerError
+from agvsumo.metrics import Recorder
+from agvsumo.transports import TransportBook
+
+EPS = 1e-9
+
+
+class Tasks:
+    def __init__(self, book: TransportBook, recorder: Recorder, odometer, dwell: float):
+        self.book = book
+        self.rec = recorder
+        self.odometer = odometer  # vehicle id -> metres driven
+        self.dwell = dwell
+
+    def _standing_free(self, agv: Agv, what: str) -> str:
+        if not agv.standing or agv.plan or agv.task:
+            raise ControllerError(f"{agv.id} cannot {what}: it is not standing free at a station")
+        return agv.at
+
+    def pick_up(self, agv: Agv, tid: str, now: float) -> None:
+        station = self._standing_free(agv, "pick up")
+        t = None if agv.load else self.book.start_pick(tid, agv.id, station)
+        if t is None:
+            raise ControllerError(f"{agv.id} cannot pick up {tid} at {station}")
+        agv.task, agv.task_transport = "pick", tid
+        agv.task_until = now + self.dwell
+        agv.parking = False
+        self.rec.event(now, "pickup", agv.id, tid, station, self.odometer(agv.id))
+
+    def drop(self, agv: Agv, now: float) -> None:
+        station = self._standing_free(agv, "drop")
+        if agv.load is None or self.book.all[agv.load].drop != station:
+            raise ControllerError(f"{agv.id} cannot drop at {station}")
+        agv.task, agv.task_transport = "wait-drop", agv.load
+        if self.book.drop_free(station):
+            self._start_drop(agv, now)
+
+    def _start_drop(self, agv: Agv, now: float) -> None:
+        agv.task = "drop"
+        agv.task_until = now + self.dwell
+        self.rec.event(now, "drop", agv.id, agv.task_transport, agv.at)
+
+    def finish(self, agv: Agv, now: float) -> None:
+        """Advance the AGV's task: a pick-up or a drop whose dwell is over, or a waiting
+        drop whose location has become free."""
+        task = agv.task
+        if task == "pick" and now >= agv.task_until - EPS:
+            t = self.book.finish_pick(agv.task_transport)
+            agv.load = t.id
+            agv.task = agv.task_transport = None
+            self.rec.event(now, "picked", agv.id, t.id, agv.at)
+            agv.idle_since = now
+        elif task == "wait-drop":
+            if self.book.drop_free(agv.at):
+                self._start_drop(agv, now)
+        elif task == "drop" and now >= agv.task_until - EPS:
+            station = agv.at
+            t = self.book.finish_drop(agv.task_transport, station)
+            agv.load = agv.task = agv.task_transport = None
+            if agv.assigned == t.id:
+                agv.assigned = None
+            self.rec.event(now, "dropped", agv.id, t.id, station)
+            self.rec.event(now, "trip", agv.id, None, station, self.odometer(agv.id))
+            agv.idle_since = now
+
+    def cancel_wait(self, agv: Agv) -> None:
+        """A loaded AGV waiting for its drop location to clear gives the drop up for now
+        (it is moved aside; its controller sends it back)."""
+        if agv.task == "wait-drop":
+            agv.task = agv.task_transport = None

@@ -1,0 +1,194 @@
+"""The traffic rules that act on more than one AGV, applied after the step's reservations.
+
+In order (``docs/running.md`` states what they guarantee):
+
+1. **Dead-end regions keep their way out.** An AGV standing on a region's mouth never waits
+   there for the region while another AGV holds it: the holder's only way out is that
+   station. It *yields*: it drives on to the nearest station outside (pushing standing
+   AGVs one station on where needed), its plan dropped; its controller plans again from
+   there. (An AGV that knows its plan waits before the mouth instead: the mouth, the
+   region and its first station are reserved together, see :mod:`~agvsumo.fleet.motion`.)
+2. **Idle AGVs make way** for an AGV waiting for them (:mod:`~agvsumo.fleet.parking`).
+3. **Cycles are broken.** A cycle of standing AGVs waiting on each other is recorded as a
+   ``deadlock`` event (time, AGVs, stations), except the pair of an AGV waiting at a zone's
+   entrance for it and the zone's holder waiting for that entrance, which is a ``yield``
+   as in 1. Either is broken by moving one member off what its predecessor in the cycle
+   needs, the one that moves the fewest AGVs (:meth:`Escapes.escape`); failing that, a
+   member only driving to a park station gives that trip up.
+4. **Stalls end the run**: AGVs want to move and none has moved for ``stall_timeout``
+   seconds, or one that SUMO should drive has not moved for that long: the run ends with
+   status ``deadlock``.
+"""
+
+from __future__ import annotations
+
+from agvsumo.fleet import deadlock
+from agvsumo.fleet.agv import Agv, is_idle
+from agvsumo.fleet.deadlock import Escapes
+
+
+class Traffic:
+    def __init__(self, fleet, escapes: Escapes):
+        self.agvs: list[Agv] = fleet.agvs
+        self.res = fleet.res
+        self.motion = fleet.motion
+        self.parking = fleet.parking
+        self.tasks = fleet.tasks
+        self.rec = fleet.rec
+        self.zones = fleet.topology.zones
+        self.stall_timeout = fleet.settings.stall_timeout
+        self.successors = fleet.distances.successors
+        self.escapes = escapes
+        self.mouths: dict[str, tuple[str, ...]] = {}  # station -> regions it is the mouth of
+        for z in fleet.topology.regions:
+            self.mouths[z.mouth] = (*self.mouths.get(z.mouth, ()), z.id)
+        self._cycles: set[frozenset[int]] = set()  # cycles met in the last step
+        self._detoured: list[Agv] = []  # AGVs whose detoured flag is set
+        self.last_progress = 0.0  # the last time an AGV that wants to move moved
+        self.stalled = False
+
+    def clear_detours(self) -> None:
+        for agv in self._detoured:
+            agv.detoured = False
+        self._detoured.clear()
+
+    def apply_rules(self, now: float) -> bool:
+        """Rules 1 to 4 of the module doc; True if the fleet has stalled."""
+        self._region_yields(now)
+        self._make_way(now)
+        self._break_cycles(now)
+        self._check_stall(now)
+        return self.stalled
+
+    # ------------------------------------------------------------ 1. regions
+
+    def _region_yields(self, now: float) -> None:
+        mouths, owner = self.mouths, self.res.owner
+        if not mouths:
+            return
+        for agv in self.agvs:
+            if agv.waiting_since is None or agv.at not in mouths:
+                continue
+            need = agv.request[0] if agv.request else ()
+            held = [z for z in mouths[agv.at] if z in need and owner.get(z, agv.index) != agv.index]
+            if held:
+                moves = self.escapes.escape(agv, frozenset((agv.at, *held)))
+                if moves:
+                    self._move(moves, "yield", now)
+
+    # ------------------------------------------------------------ 2. making way
+
+    def _make_way(self, now: float) -> None:
+        """Idle AGVs that others wait for move on: to a park, a next station, or along the
+        shortest way out. One that cannot move now is given the shortest route out and
+        waits for it, so a ring of AGVs closed by an idle one is a cycle, broken by rule 3.
+        (Idle AGVs that wait for nothing have been unblocked in :meth:`Fleet.advance`.)"""
+        agvs, parking = self.agvs, self.parking
+        for agv in list(agvs):
+            if agv.blocked_by is None:
+                continue
+            other = agvs[agv.blocked_by]
+            if not is_idle(other) or other.load or other.assigned or other.blocked_by:
+                continue
+            avoid = frozenset(agv.blocked_at)
+            if parking.send(other, agvs, now, avoid) or parking.step_aside(other, agvs, avoid):
+                self.rec.event(now, "make_way", other.id, None, other.path[0][1])
+                self.motion.authorise(other, now)
+                continue
+            moves = self._way_out(other, agv.blocked_at)
+            if not moves:  # no way out now: it waits for one, so cycles show
+                route = self.escapes.route_out(other, avoid)
+                moves = [(other, route)] if route else None
+            if moves:
+                self._move(moves, "make_way", now)
+
+    # ------------------------------------------------------------ 3. cycles
+
+    def _break_cycles(self, now: float) -> None:
+        agvs = self.agvs
+        active = set()
+        for cycle in deadlock.cycles(agvs):
+            key = frozenset(cycle)
+            active.add(key)
+            kind = "yield" if self._zone_entrance(cycle) else "detour"
+            if key not in self._cycles and kind == "detour":
+                members = [agvs[i] for i in sorted(cycle)]
+                stations = sorted({s for m in members for s in m.blocked_at if ":" not in s})
+                self.rec.event(now, "deadlock", " ".join(m.id for m in members), None,
+                               " ".join(stations))  # fmt: skip
+            self._break(cycle, kind, now)
+        self._cycles = active
+
+    def _zone_entrance(self, cycle: list[int]) -> bool:
+        """A pair: one waits for a zone the other holds, the other for the first's station."""
+        if len(cycle) != 2:
+            return False
+        a, b = (self.agvs[i] for i in cycle)
+        return any(
+            x.at in y.blocked_at and any(r in self.zones and r in x.blocked_at for r in y.held)
+            for x, y in ((a, b), (b, a))
+        )
+
+    def _break(self, cycle: list[int], kind: str, now: float) -> bool:
+        """Move the member whose way out off what its predecessor needs moves the fewest
+        AGVs (then the fewest stations, then the lowest index)."""
+        agvs, best = self.agvs, None
+        for k, i in enumerate(cycle):
+            waiter, mover = agvs[i], agvs[cycle[(k + 1) % len(cycle)]]
+            if mover.task in ("pick", "drop") or not mover.held.intersection(waiter.blocked_at):
+                continue
+            moves = self._way_out(mover, waiter.blocked_at)
+            if moves:
+                cost = (len(moves), sum(len(s) for _, s in moves), mover.index)
+                if best is None or cost < best[0]:
+                    best = (cost, moves)
+        if best is not None:
+            self._move(best[1], kind, now)
+            return True
+        for i in sorted(cycle):
+            m = agvs[i]
+            if m.parking:  # it needs to go nowhere: it gives the trip up, for a while
+                self.parking.unpark(m)
+                m.park_retry = now + self.parking.settings.park_after
+                self.rec.event(now, kind, m.id, None, m.path[-1][1])
+                m.blocked_by, m.blocked_at = None, ()
+                self.res.dequeue(m)
+                return True
+        return False
+
+    def _way_out(self, mover: Agv, need: tuple[str, ...]):
+        """The moves that take ``mover`` to a station outside what a waiter needs, else to
+        one outside what it holds of that (ahead along the waiter's way, where a one-way
+        track leaves no other): :meth:`Escapes.escape`."""
+        escape = self.escapes.escape
+        return escape(mover, frozenset(need)) or escape(
+            mover, frozenset(mover.held.intersection(need))
+        )
+
+    def _move(self, moves: list[tuple[Agv, list[str]]], kind: str, now: float) -> None:
+        """Send each AGV along its stations (its plan dropped, its controller plans again
+        from where it stops)."""
+        for agv, stations in moves:
+            self.tasks.cancel_wait(agv)
+            agv.parking, agv.park_target = False, None
+            agv.plan = list(stations)
+            agv.blocked_by, agv.blocked_at = None, ()
+            self.res.dequeue(agv)
+            if not agv.detoured:
+                agv.detoured = True
+                self._detoured.append(agv)
+            self.rec.event(now, kind, agv.id, None, stations[-1])
+        for agv, _ in moves:
+            self.motion.authorise(agv, now)
+
+    # ------------------------------------------------------------ 4. stalls
+
+    def _check_stall(self, now: float) -> None:
+        progress, culprits = deadlock.stall(self.agvs, now, self.stall_timeout, self.last_progress)
+        self.last_progress = progress
+        if culprits is None or self.stalled:
+            return
+        where = sorted({s for a in culprits for s in (a.blocked_at or (a.path[0][1],))
+                        if ":" not in s})  # fmt: skip
+        self.rec.event(now, "deadlock", " ".join(a.id for a in culprits), None, " ".join(where))
+        self.stalled = True

@@ -18,19 +18,29 @@ its body still covers one. Three kinds:
   a region holds one AGV at a time. A layout that is one tree has no core; its core is
   then one station (the one with the most segments, the first in file order on a tie).
 * ``block`` -- a block of the layout (openTCS's blocks): ``single-vehicle``, one AGV at a
-  time; ``same-direction``, several only if they entered it by the same segment direction
-  (openTCS's rule for these blocks).
+  time; ``same-direction``, several only if they all drive it one way. A block's member
+  directions that follow each other (the end of one is the start of the next, not turning
+  back onto the same segment) go one way; an AGV inside drives one way once it drives a
+  member direction, and may not enter a member direction of another way while another
+  AGV inside drives that one. (openTCS lets AGVs share such a block when they entered by
+  the same path; this is the same for a block with one way in per direction, and also
+  right for blocks entered at several stations.)
 
-Capacity: the largest fleet the rules keep deadlock-free (see ``docs/running.md``). Count
-the core's *units*: each core station is one unit, except that the inner stations of a
-chain, and the core stations of a single-vehicle block, are one unit together (one AGV
-there keeps the others out). With at most ``units - 1`` AGVs a unit of the core is always
-free, even with every AGV in the core; regions only add room.
+Capacity: the largest fleet the rules keep deadlock-free (see ``docs/running.md``). The
+stations fall into *units* that hold one AGV each: every station is a unit of its own,
+except that the stations of a region, the inner stations of a chain and the stations of a
+single-vehicle block are one unit together (one AGV there keeps the others out). AGVs can
+only lock each other in for good by filling a *trap*: units, each holding an AGV, out of
+which none can drive into a unit outside. The capacity is one AGV fewer than the smallest
+trap (:meth:`Topology._trap`): in a layout without blocks that is every unit, so the fleet
+may be one smaller than the number of units; a single-vehicle block driven one way can
+make a part of the layout a trap on its own.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 
 import networkx as nx
 
@@ -48,8 +58,11 @@ class Zone:
     kind: str
     stations: frozenset[str]  # standing on one of these is being inside
     directions: frozenset[tuple[str, str]]  # driving one of these is being inside
-    shared: bool = False  # a same-direction block: several AGVs, by one way in
+    shared: bool = False  # a same-direction block: several AGVs, all one way
     mouth: str | None = None  # a region's mouth
+    #: a same-direction block: each member direction's way (directions that follow each
+    #: other, other than turning back, go the same way)
+    senses: Mapping[tuple[str, str], int] = field(default_factory=dict)
 
 
 class Topology:
@@ -84,8 +97,12 @@ class Topology:
         #: bidirectional directions (both ways of every two-way segment)
         self.two_way = frozenset(d for seg in layout.segments if seg.bidirectional
                                  for d in seg.directions())  # fmt: skip
+        #: stations grouped into units, each holding one AGV at the most (see _units)
         self.units = self._units()
-        self.capacity = max(1, self.units - 1)
+        self.unit_of = {s: k for k, unit in enumerate(self.units) for s in unit}
+        #: the fewest units a fleet must fill to trap itself (see _trap)
+        self.trap = self._trap()
+        self.capacity = max(1, self.trap - 1)
 
     # ------------------------------------------------------------ zones
 
@@ -126,30 +143,54 @@ class Topology:
         return chains
 
     def _blocks(self) -> list[Zone]:
-        return [
-            Zone(
-                f"{BLOCK}:{b.id}",
-                BLOCK,
-                frozenset(b.stations),
-                frozenset(b.directions),
-                shared=b.type == "same-direction",
-            )
-            for b in self.layout.blocks
-        ]
+        zones = []
+        for b in self.layout.blocks:
+            shared = b.type == "same-direction"
+            zones.append(Zone(f"{BLOCK}:{b.id}", BLOCK, frozenset(b.stations),
+                              frozenset(b.directions), shared=shared,
+                              senses=_senses(b.directions) if shared else {}))  # fmt: skip
+        return zones
 
     # ------------------------------------------------------------ capacity and starts
 
-    def _units(self) -> int:
-        """Core stations, the inner stations of each chain and the core stations of each
-        single-vehicle block counted as one unit together."""
+    def _units(self) -> list[frozenset[str]]:
+        """Stations grouped into units: the stations of each zone that holds one AGV at a
+        time (a region, the inner stations of a chain, a single-vehicle block) are one unit
+        together, overlapping zones merged; every other station is a unit of its own."""
         groups = nx.Graph()
-        groups.add_nodes_from(self.core)
+        groups.add_nodes_from(self.layout.stations)
         for z in self.zones.values():
-            members = sorted(s for s in z.stations if s in self.core)
-            if z.kind == REGION or z.shared or len(members) < 2:
-                continue
-            nx.add_path(groups, members)
-        return nx.number_connected_components(groups)
+            if not z.shared:
+                nx.add_path(groups, sorted(z.stations))
+        order = {s: k for k, s in enumerate(self.layout.stations)}
+        parts = nx.connected_components(groups)
+        return sorted((frozenset(p) for p in parts), key=lambda p: min(order[s] for s in p))
+
+    def _trap(self) -> int:
+        """The fewest units AGVs must fill so that none of them can move: a lower bound on
+        the size of every *trap*, a set of units, each holding an AGV, out of which no AGV
+        can drive into a unit outside it.
+
+        From a unit, an AGV can drive into the units its ways out lead to, those it can
+        reach inside its unit from where it stands. A unit whose ways out depend on where
+        its AGV stands (a block that is driven one way) is taken at its worst: only the
+        units every position leads to. Every trap holding a unit holds all the units it
+        reaches that way, so the smallest set closed under it (a sink of the graph of
+        units) bounds every trap from below."""
+        succ = self.layout.graph.succ
+        graph = nx.DiGraph()
+        graph.add_nodes_from(range(len(self.units)))
+        for k, unit in enumerate(self.units):
+            common = None
+            for p in sorted(unit):
+                inside = nx.descendants(self.layout.graph.subgraph(unit), p) | {p}
+                nxt = {self.unit_of[t] for u in inside for t in succ[u]} - {k}
+                common = nxt if common is None else common & nxt
+            graph.add_edges_from((k, m) for m in common)
+        condensed = nx.condensation(graph)
+        sinks = [n for n in condensed if condensed.out_degree(n) == 0]
+        return min(sum(len(self.units[k]) > 0 for k in condensed.nodes[n]["members"])
+                   for n in sinks)  # fmt: skip
 
     def exclusive_zones(self, station: str) -> tuple[str, ...]:
         """The zones of ``station`` that hold one AGV at a time."""
@@ -205,5 +246,20 @@ class Topology:
         return (
             f"core {len(self.core)} stations, {kinds.count(REGION)} dead-end regions "
             f"({sum(len(z.stations) for z in self.regions)} stations), {kinds.count(CHAIN)} "
-            f"one-track chains, {kinds.count(BLOCK)} blocks; capacity {self.capacity} AGVs"
+            f"one-track chains, {kinds.count(BLOCK)} blocks, {len(self.units)} units; "
+            f"capacity {self.capacity} AGVs"
         )
+
+
+def _senses(directions) -> dict[tuple[str, str], int]:
+    """Each direction's way: directions that follow each other (not turning back onto the
+    same segment) are one way, numbered in order of the first direction of each."""
+    follows = nx.Graph()
+    follows.add_nodes_from(directions)
+    for a in directions:
+        for b in directions:
+            if a[1] == b[0] and b != (a[1], a[0]):
+                follows.add_edge(a, b)
+    order = {d: k for k, d in enumerate(directions)}
+    parts = sorted(nx.connected_components(follows), key=lambda c: min(order[d] for d in c))
+    return {d: k for k, part in enumerate(parts) for d in part}

@@ -18,6 +18,7 @@ from collections import deque
 
 from agvsumo.fleet.agv import Agv
 from agvsumo.fleet.reservations import Reservations
+from agvsumo.topology import Topology
 
 
 def cycle_from(agvs: list[Agv], start: Agv) -> list[int] | None:
@@ -56,46 +57,54 @@ def pushable(agv: Agv, station: str) -> bool:
 
 
 class Escapes:
-    """Ways out for an AGV over the fleet's current state."""
+    """Ways out for an AGV over the fleet's current state, unit by unit: a unit
+    (:attr:`Topology.units`) holds one AGV, which drives through it alone."""
 
-    def __init__(self, agvs: list[Agv], res: Reservations, successors, enters, station_zones):
+    def __init__(self, agvs: list[Agv], res: Reservations, topology: Topology, successors):
         self.agvs, self.res = agvs, res
         self.successors = successors  # station -> next stations, in name order
-        self.enters = enters
-        self.station_zones = station_zones
+        self.enters = topology.enters
+        self.station_zones = topology.station_zones
+        self.units, self.unit_of = topology.units, topology.unit_of
+        self.zone_stations = {z.id: z.stations for z in topology.zones.values()}
+        unit_of = self.unit_of
+        # each unit's ways out: (u, t), u in the unit and t not, in name order
+        self.exits = [
+            sorted((u, t) for u in unit for t in successors[u] if unit_of[t] != k)
+            for k, unit in enumerate(self.units)
+        ]
 
     def escape(self, mover: Agv, avoid: frozenset[str]) -> list[tuple[Agv, list[str]]] | None:
         """Moves that take ``mover`` to a station outside ``avoid`` (station and zone ids):
-        along free stations, then pushing standing AGVs one station on each, up to the
-        first free station; the fewest stations, ties to the next stations in name order.
-        Returns ``(agv, stations to drive)`` for each AGV that moves (the mover first), or
-        None if there is no way. Zones are entered only where they are free for the AGV
-        that drives in."""
+        through free units, then pushing the AGV of each unit on the way one unit on, up to
+        the first free unit; the fewest units, ties to the ways out in name order. Returns
+        ``(agv, stations to drive)`` for each AGV that moves (the mover first), or None if
+        there is no way."""
         start = mover.at
         if start is None:
             return None
-        owner, agvs = self.res.owner, self.agvs
-        parent: dict[tuple[str, int], tuple[str, int] | None] = {(start, 0): None}
-        frontier = deque([(start, 0)])
+        first = (self.unit_of[start], 0, start, mover)
+        parent: dict[tuple, tuple | None] = {first[:2]: None}
+        frontier = deque([first])
         while frontier:
-            u, phase = node = frontier.popleft()
-            driver = mover.index if phase == 0 else owner[u]
-            for t in self.successors[u]:
-                if not self._may_enter(driver, u, t):
+            node = frontier.popleft()
+            k, phase, pos, driver = node
+            for u, t in self.exits[k]:
+                inner = self._inside(k, pos, u)
+                if inner is None or not self._may_enter(driver.index, u, t):
                     continue
-                occ = owner.get(t)
-                if occ is None:  # free
+                m = self.unit_of[t]
+                occ = self._occupant(m)
+                if occ is None:  # a free unit
                     if phase or self._lands(t, avoid):
-                        return self._moves(parent, node, t, mover)
-                    nxt = (t, 0)  # drive on through it
-                elif occ == mover.index or not pushable(agvs[occ], t):
+                        return self._moves(parent, node, [*inner, t])
+                    nxt = (m, 0, t, mover)  # drive on through it
+                elif occ is False or occ is mover or not (phase or self._lands(t, avoid)):
                     continue
-                elif phase or self._lands(t, avoid):
-                    nxt = (t, 1)  # its AGV is pushed on
-                else:
-                    continue
-                if nxt not in parent:
-                    parent[nxt] = node
+                else:  # its AGV is pushed on (it leaves the unit before this one enters)
+                    nxt = (m, 1, occ.at, occ)
+                if nxt[:2] not in parent:
+                    parent[nxt[:2]] = (node, [*inner, t])
                     frontier.append(nxt)
         return None
 
@@ -125,20 +134,61 @@ class Escapes:
         )
 
     def _may_enter(self, driver: int, u: str, t: str) -> bool:
-        return all(self.res.free_for(driver, z, (u, t)) for z in self.enters.get((u, t), ()))
+        """The zones of the direction ``u -> t`` that are not part of ``t``'s unit (those
+        go with the unit) are free for the AGV that drives it."""
+        unit = self.units[self.unit_of[t]]
+        free_for = self.res.free_for
+        for z in self.enters.get((u, t), ()):
+            stations = self.zone_stations[z]
+            apart = z in self.res.shared or not stations or not stations <= unit
+            if apart and not free_for(driver, z, (u, t)):
+                return False
+        return True
 
-    def _moves(self, parent, node, free: str, mover: Agv) -> list[tuple[Agv, list[str]]]:
-        chain = [(free, 1)]
-        while node is not None:
-            chain.append(node)
-            node = parent[node]
-        chain.reverse()  # (start, 0), ..., (free, 1)
-        stations = [s for s, _ in chain]
-        landing = next((k for k, (_, ph) in enumerate(chain) if ph == 1), len(chain) - 1)
-        moves = [(mover, stations[1 : landing + 1])]
+    def _occupant(self, k: int):
+        """The AGV in unit ``k`` if it is the only one holding any of it and may be pushed
+        on; None for a free unit; False for a unit that cannot be entered now."""
         owner = self.res.owner
-        for k in range(landing, len(chain) - 1):
-            moves.append((self.agvs[owner[stations[k]]], [stations[k + 1]]))
+        holders = {owner[s] for s in self.units[k] if s in owner}
+        if not holders:
+            return None
+        if len(holders) > 1:
+            return False
+        p = self.agvs[holders.pop()]
+        if p.at is None or self.unit_of[p.at] != k or not pushable(p, p.at):
+            return False
+        return p
+
+    def _inside(self, k: int, start: str, goal: str) -> list[str] | None:
+        """The stations after ``start`` up to ``goal`` within unit ``k``, or None."""
+        if start == goal:
+            return []
+        unit, parent = self.units[k], {start: None}
+        frontier = deque([start])
+        while frontier:
+            u = frontier.popleft()
+            for t in self.successors[u]:
+                if t in unit and t not in parent:
+                    parent[t] = u
+                    if t == goal:
+                        route = [t]
+                        while parent[route[-1]] != start:
+                            route.append(parent[route[-1]])
+                        return route[::-1]
+                    frontier.append(t)
+        return None
+
+    def _moves(self, parent, node, steps: list[str]) -> list[tuple[Agv, list[str]]]:
+        """Who drives what: the mover through the free units to where it stops, each
+        pushed AGV out of its unit into the next."""
+        legs = [(node, steps)]
+        while parent[node[:2]] is not None:
+            node, steps = parent[node[:2]]
+            legs.append((node, steps))
+        legs.reverse()
+        mover = legs[0][0][3]
+        moves = [(mover, [s for n, st in legs if n[1] == 0 for s in st])]
+        moves += [(n[3], st) for n, st in legs if n[1] == 1]
         return moves
 
 

@@ -25,7 +25,7 @@ from agvsumo.layout import edge_id
 from agvsumo.sumo import VehicleState
 from agvsumo.topology import Topology
 
-NO_ENTRIES: dict = {}
+NO_WAYS: dict = {}
 
 
 class Driver(Protocol):
@@ -48,7 +48,7 @@ class Motion:
                  coverage: Coverage):  # fmt: skip
         self.enters = topology.enters
         self.station_zones = topology.station_zones
-        self.shared = reservations.shared
+        self.senses = reservations.senses
         self.length = length
         self.res = reservations
         self.driver = driver
@@ -60,9 +60,9 @@ class Motion:
     # ------------------------------------------------------------ authorising
 
     def needs(self, agv: Agv, start: str, plan: list[str]) -> tuple:
-        """``(steps, directions, need, entries)`` of the next step of ``plan`` from
-        ``start`` (see the module doc); ``entries``: the way into each same-direction
-        block of ``need``."""
+        """``(steps, directions, need, ways)`` of the next step of ``plan`` from ``start``
+        (see the module doc); ``ways``: the way it drives each same-direction block it
+        drives a member direction of."""
         first = plan[0]
         steps, dirs = [first], [(start, first)]
         zones = self.enters.get(dirs[0], ())
@@ -73,14 +73,15 @@ class Motion:
                 dirs.append((first, plan[1]))
                 zones = (*zones, *ahead)
         need = (*steps, *sorted(set(zones))) if zones else tuple(steps)
-        entries = NO_ENTRIES
-        if zones and self.shared:
-            entries = {}
+        ways = NO_WAYS
+        if zones and self.senses:
+            ways = {}
             for d in dirs:
                 for z in self.enters.get(d, ()):
-                    if z in self.shared:
-                        entries.setdefault(z, d)
-        return steps, dirs, need, entries
+                    way = self.senses[z].get(d) if z in self.senses else None
+                    if way is not None:
+                        ways.setdefault(z, way)
+        return steps, dirs, need, ways
 
     def authorise(self, agv: Agv, now: float) -> None:
         """Authorise the stations of the plan that the reservations grant, up to
@@ -99,16 +100,16 @@ class Motion:
         plan, path = agv.plan, agv.path
         horizon += 1 if agv.standing else 0
         while plan and len(path) < horizon:
-            steps, dirs, need, entries = self.needs(agv, path[-1][1], plan)
+            steps, dirs, need, ways = self.needs(agv, path[-1][1], plan)
             if any(d in path for d in dirs):
                 break  # SUMO would put the hold stop on the first occurrence of the edge
-            blocker = res.blocker(agv, need, now, entries)
+            blocker = res.blocker(agv, need, now, ways)
             if blocker is not None:
                 agv.blocked_by, agv.blocked_at = blocker, need
-                res.enqueue(agv, need, now, entries)
+                res.enqueue(agv, need, now, ways)
                 break
             res.dequeue(agv)
-            res.acquire(agv, need, entries)
+            res.acquire(agv, need, ways)
             del plan[: len(steps)]
             agv.extend(dirs)
             changed = True
@@ -187,6 +188,8 @@ class Motion:
         if at_end and (st.stopped or st.speed < 1e-3) and not agv.standing:
             agv.stand()
             agv.idle_since = now
+            if self.senses:
+                self.res.stand(agv)
         clear = st.offset >= min(self.settings.clearance, self.length[agv.path[0]])
         if agv.tail:  # release the stations the body has left behind
             keep_tail = None if clear else agv.path[0][0]

@@ -1,8 +1,9 @@
 """Who holds which resource and who waits for what: pure Python, no SUMO.
 
 A resource is a station id or a zone id (:mod:`agvsumo.topology`). Stations and most zones
-have one owner. A same-direction block has several: the AGVs inside it, each with the
-direction it entered by; another may join only by that direction too.
+have one owner. A same-direction block has several: the AGVs inside it, each with the way
+it drives it (None until it drives a member direction); an AGV may drive a member
+direction only if no other inside drives another way.
 
 Requests are granted whole or not at all, first come, first served: an AGV waits behind
 an earlier waiter for a resource, unless that waiter cannot go anyway because another
@@ -20,21 +21,25 @@ class Reservations:
     def __init__(self, topology: Topology, agvs: list[Agv]):
         self.agvs = agvs
         self.owner: dict[str, int] = {}  # exclusive resource -> AGV index
-        self.users: dict[str, dict[int, Direction]] = {}  # shared zone -> AGV -> entry
-        self.shared = frozenset(z.id for z in topology.zones.values() if z.shared)
+        self.users: dict[str, dict[int, int | None]] = {}  # shared zone -> AGV -> its way
+        self.senses = {z.id: z.senses for z in topology.zones.values() if z.shared}
+        self.shared = frozenset(self.senses)
         self.zone_ids = frozenset(topology.zones)
         # resource -> {AGV index: (since, index)} of those waiting for it
         self.queue: dict[str, dict[int, tuple[float, int]]] = {}
-        self.entries: dict[int, dict[str, Direction]] = {}  # a waiter's ways into blocks
+        self.ways: dict[int, dict[str, int]] = {}  # a waiter's ways through shared zones
 
     def holder(self, resource: str) -> int | None:
         """The owner of an exclusive resource (shared zones: None)."""
         return self.owner.get(resource)
 
-    def acquire(self, agv: Agv, resources, entries: dict[str, Direction] | None = None) -> None:
+    def acquire(self, agv: Agv, resources, ways: dict[str, int] | None = None) -> None:
         for r in resources:
-            if r in self.shared:  # the way in is kept from the first time
-                self.users.setdefault(r, {}).setdefault(agv.index, (entries or {}).get(r))
+            if r in self.shared:
+                users = self.users.setdefault(r, {})
+                way = (ways or {}).get(r)
+                if way is not None or agv.index not in users:
+                    users[agv.index] = way
             else:
                 self.owner[r] = agv.index
             agv.held.add(r)
@@ -53,13 +58,20 @@ class Reservations:
         agv.held.discard(resource)
         agv.zones.discard(resource)
 
+    def stand(self, agv: Agv) -> None:
+        """The AGV has stopped: it drives no way through the same-direction blocks it is
+        in until it drives a member direction again."""
+        for z in agv.zones:
+            if z in self.shared:
+                self.users[z][agv.index] = None
+
     def blocker(
-        self, agv: Agv, need: tuple[str, ...], now: float, entries: dict[str, Direction]
+        self, agv: Agv, need: tuple[str, ...], now: float, ways: dict[str, int]
     ) -> int | None:
         """Who stands in the way of ``need``: a holder (for a same-direction block, one
-        that entered it another way), or an earlier waiter that could go."""
+        inside that drives it another way), or an earlier waiter that could go."""
         index = agv.index
-        holder = self._holder(index, need, entries)
+        holder = self._holder(index, need, ways)
         if holder is not None:
             return holder
         mine = agv.request[1] if agv.request and agv.request[0] == need else now
@@ -70,38 +82,38 @@ class Reservations:
                 if other == index or key >= (mine, index):
                     continue
                 theirs = self.agvs[other].request
-                if (
-                    theirs
-                    and self._holder(other, theirs[0], self.entries.get(other, {})) is not None
-                ):
+                if theirs and self._holder(other, theirs[0], self.ways.get(other, {})) is not None:
                     continue  # it waits for a holder (maybe this AGV): it would not go first
                 return other
         return None
 
-    def _holder(self, index: int, need: tuple[str, ...], entries: dict[str, Direction]):
+    def _holder(self, index: int, need: tuple[str, ...], ways: dict[str, int]):
         """An AGV holding part of ``need`` against AGV ``index``, or None."""
         owner = self.owner
         for r in need:
             holder = owner.get(r, index)
             if holder != index:
                 return holder
-            if r in self.shared:  # a way in unlike the way those inside came
-                users = self.users.get(r, {})
-                entry = entries.get(r)
-                if index not in users and entry is not None:
-                    for other, theirs in users.items():
-                        if theirs != entry:
-                            return other
+            if r in self.shared:
+                other = self._other_way(index, r, ways.get(r))
+                if other is not None:
+                    return other
         return None
 
-    def enqueue(
-        self, agv: Agv, need: tuple[str, ...], now: float, entries: dict[str, Direction]
-    ) -> None:
+    def _other_way(self, index: int, zone: str, way: int | None) -> int | None:
+        """An AGV inside the shared ``zone`` driving it another way than ``way``."""
+        if way is not None:
+            for other, theirs in self.users.get(zone, {}).items():
+                if other != index and theirs is not None and theirs != way:
+                    return other
+        return None
+
+    def enqueue(self, agv: Agv, need: tuple[str, ...], now: float, ways: dict[str, int]) -> None:
         if agv.request is None or agv.request[0] != need:
             self.dequeue(agv)
             agv.request = (need, now)
-            if entries:
-                self.entries[agv.index] = entries
+            if ways:
+                self.ways[agv.index] = ways
             for r in need:
                 self.queue.setdefault(r, {})[agv.index] = (now, agv.index)
 
@@ -114,12 +126,12 @@ class Reservations:
                     if not waiters:
                         del self.queue[r]
             agv.request = None
-            self.entries.pop(agv.index, None)
+            self.ways.pop(agv.index, None)
 
-    def free_for(self, agv_index: int, resource: str, entry: Direction | None = None) -> bool:
-        """No other AGV holds ``resource``; a shared zone: the AGV is inside, or all inside
-        entered by ``entry``."""
+    def free_for(self, agv_index: int, resource: str, direction: Direction | None = None) -> bool:
+        """No other AGV holds ``resource``; a shared zone: none inside drives it another way
+        than ``direction`` does."""
         if resource in self.shared:
-            users = self.users.get(resource, {})
-            return agv_index in users or all(e == entry for e in users.values())
+            way = self.senses[resource].get(direction) if direction else None
+            return self._other_way(agv_index, resource, way) is None
         return self.owner.get(resource, agv_index) == agv_index

@@ -129,8 +129,11 @@ class Escapes:
         return None
 
     def _lands(self, station: str, avoid: frozenset[str]) -> bool:
+        """The AGV may stop on ``station``: not in ``avoid``, nor in a zone of it that
+        holds one AGV (several may share a same-direction block)."""
+        shared = self.res.shared
         return station not in avoid and not any(
-            z in avoid for z in self.station_zones.get(station, ())
+            z in avoid and z not in shared for z in self.station_zones.get(station, ())
         )
 
     def _may_enter(self, driver: int, u: str, t: str) -> bool:

@@ -135,7 +135,8 @@ class Traffic:
         agvs, best = self.agvs, None
         for k, i in enumerate(cycle):
             waiter, mover = agvs[i], agvs[cycle[(k + 1) % len(cycle)]]
-            if mover.task in ("pick", "drop") or not mover.held.intersection(waiter.blocked_at):
+            held = mover.held.intersection(waiter.blocked_at) - self.res.shared
+            if mover.task in ("pick", "drop") or not held:
                 continue
             moves = self._way_out(mover, waiter.blocked_at)
             if moves:

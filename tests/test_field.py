@@ -242,3 +242,37 @@ def test_a_vanished_transport_is_forgotten_on_its_pick_location():
     out = fc.decide(view(2, [agv(0, "N2", edge=("N", "N2"))], []), {})
     assert "t1" not in fc.agents["agv0"].transports
     assert not [d for d in out if isinstance(d, (Append, PickUp))]
+
+
+# P1 and P2 4 m apart on a one-way loop P1 -> P2 -> Q -> R -> P1
+PAIR = parse_layout("""<layout name="pair">
+  <station id="P1" x="0" y="0" type="pick"/><station id="P2" x="4" y="0" type="pick"/>
+  <station id="Q" x="4" y="8" type="drop"/><station id="R" x="0" y="8"/>
+  <segment from="P1" to="P2"/><segment from="P2" to="Q"/><segment from="Q" to="R"/>
+  <segment from="R" to="P1"/>
+</layout>""")
+
+
+def test_no_pick_up_when_the_fill_chose_a_direction():
+    """Report 4.3: fill the buffer, then act; a pick-up needs an empty buffer. Standing on
+    P1 (a priority 1 transport) with a priority 10 transport 4 m on and paramPrior 100, the
+    calculated field on P1 points to P2 (4 * 11 * 2 = 88 against hold 1 * 101): the AGV
+    drives on and does not also pick up (which the fleet would refuse)."""
+    d = Distances(PAIR)
+    fc = FieldController(PAIR, d, Channel(), {"paramPrior": 100.0}, None)
+    s = PAIR.stations["P1"]
+    a = AgvView("agv0", 0, "P1", ("R", "P1"), 8.0, s.x, s.y, "idle", None, None, "P1", "R",
+                0.0, (), None, False, False)  # fmt: skip
+    ts = [TransportView("t1", "P1", "Q", 1, 1, 0.0, "waiting"),
+          TransportView("t2", "P2", "Q", 10, 10, 0.0, "waiting")]  # fmt: skip
+    v = View(1.0, 1, 1.0, (a,), MappingProxyType({t.id: t for t in ts}), PAIR, d, frozenset(),
+             (0,))  # fmt: skip
+    msgs = {"agv0": [Message("transport-field", "t1", ("t1", "P1", 1)),
+                     Message("transport-field", "t2", ("t2", "P2", 10))]}  # fmt: skip
+    out = fc.decide(v, msgs)
+    assert Append("agv0", ("P2",)) in out
+    assert not [x for x in out if isinstance(x, PickUp)]
+    # with the default paramPrior the field holds on P1 (1 * 6 against 4 * 1.5 * 2): pick-up
+    fc = FieldController(PAIR, d, Channel(), {}, None)
+    out = fc.decide(v, msgs)
+    assert PickUp("agv0", "t1") in out and not [x for x in out if isinstance(x, Append)]

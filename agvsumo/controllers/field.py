@@ -32,6 +32,10 @@ Choices where the report leaves a detail open (all settable with ``--set``):
   count as receivers (``Channel.listen_only``), so deliveries count messages an agent
   takes in, not those that reach a carrying AGV (and with ``msg_loss`` only they draw a
   loss).
+* The order within a step is the report's (4.3, the behaviour procedure): communicate, fill
+  the look-ahead buffer, act. An AGV standing on a pick location with an empty buffer picks
+  up only if the fill left the buffer empty (the calculated field chose hold-position);
+  if it chose a direction, the AGV drives on (4.3.4: a pick-up needs an empty buffer).
 * A routing decision is a request to the fleet: the buffer's stations are committed, so an
   AGV whose next station is taken waits for it. Only when the fleet moves it aside to
   resolve a deadlock is its buffer dropped; it then decides again where it stands.
@@ -371,13 +375,17 @@ class FieldController:
                         length[a, b] for a, b in zip((committed, *plan[:-1]), plan, strict=True)
                     )
                 target, dist = plan[-1], agv.committed_distance + agent.plan_m
+            filled = False  # the fill put a station into the buffer
             if dist <= look_ahead:
                 if agent.transports:
                     buffer = (target, came_from, dist)
-                    out.extend(self._fill_buffer(view, agv, agent, station, buffer))
+                    decided = self._fill_buffer(view, agv, agent, station, buffer)
+                    filled = bool(decided) and isinstance(decided[-1], Append)
+                    out.extend(decided)
                 else:  # an empty cache: nothing to decide for, idle (what _fill_buffer does)
                     self._set_mit(agent, None, out)
-            if station is not None and not plan and station in at:
+            # report 4.3: fill the buffer, then act; a pick-up only with the buffer empty
+            if station is not None and not plan and not filled and station in at:
                 out.extend(self._pick_up(agent, agv, at[station]))
                 continue
             # report 4.3.1: the AGV field: id, most important transport, distance to it

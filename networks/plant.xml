@@ -1,11 +1,8 @@
 <?xml version='1.0' encoding='UTF-8'?>
 <!--
   Imported by agvsumo from plant.opentcs.xml (openTCS plant model 7.0.0).
-  Mutex group 'Block charger 1' (SINGLE_VEHICLE_ONLY, not enforced yet): stations CH1; directions B2>CH1 CH1>B2
-  Mutex group 'Block charger 2' (SINGLE_VEHICLE_ONLY, not enforced yet): stations CH2; directions B6>CH2 CH2>B6
-  Mutex group 'Block charger 3' (SINGLE_VEHICLE_ONLY, not enforced yet): stations CH3; directions B10>CH3 CH3>B10
   Notice: plant.opentcs.xml:879: 8 vehicles give the default fleet size; their speeds, sizes and energy levels are not used (agvsumo's AGV type applies)
-  Notice: plant.opentcs.xml:1040: blocks kept as mutex groups, not enforced yet (3): 'Block charger 1' (SINGLE_VEHICLE_ONLY: stations CH1, 2 directions), 'Block charger 2' (SINGLE_VEHICLE_ONLY: stations CH2, 2 directions), 'Block charger 3' (SINGLE_VEHICLE_ONLY: stations CH3, 2 directions)
+  Notice: plant.opentcs.xml:1040: block names written as valid ids (3): 'Block charger 1' -> 'Block_charger_1', 'Block charger 2' -> 'Block_charger_2', 'Block charger 3' -> 'Block_charger_3'
 -->
 <layout name="plant" version="1">
   <station id="B0" x="0" y="0"/>
@@ -184,4 +181,19 @@
   <segment from="B2" to="CH1" speed="0.4" bidirectional="true"/>
   <segment from="B6" to="CH2" speed="0.4" bidirectional="true"/>
   <segment from="B10" to="CH3" speed="0.4" bidirectional="true"/>
+  <block id="Block_charger_1" type="single-vehicle">
+    <member station="CH1"/>
+    <member from="B2" to="CH1"/>
+    <member from="CH1" to="B2"/>
+  </block>
+  <block id="Block_charger_2" type="single-vehicle">
+    <member station="CH2"/>
+    <member from="B6" to="CH2"/>
+    <member from="CH2" to="B6"/>
+  </block>
+  <block id="Block_charger_3" type="single-vehicle">
+    <member station="CH3"/>
+    <member from="B10" to="CH3"/>
+    <member from="CH3" to="B10"/>
+  </block>
 </layout>

@@ -14,7 +14,7 @@ from agvsumo.errors import LayoutError
 from agvsumo.importers import import_comment, parse_any, write_import
 from agvsumo.importers.draft import safe_ids
 from agvsumo.importers.lif import nurbs, nurbs_length, nurbs_point
-from agvsumo.layout import STATION_ID, read_layout
+from agvsumo.layout import STATION_ID, Block, read_layout
 
 # ---------------------------------------------------------------- openTCS documents
 
@@ -200,22 +200,28 @@ def test_vehicles_give_the_default_fleet_size():
     assert imp(model()).agvs is None
 
 
-def test_blocks_become_mutex_groups():
+def test_blocks_become_layout_blocks(tmp_path):
     rest = (
         '<block name="B1" type="SINGLE_VEHICLE_ONLY"><member name="P1"/>'
         '<member name="P1 --- P2"/><member name="Src"/></block>\n'
-        '<block name="B2" type="SAME_DIRECTION_ONLY"><member name="P1 --- P3"/></block>\n'
+        '<block name="B 2" type="SAME_DIRECTION_ONLY"><member name="P2 --- P3"/></block>\n'
+        '<block name="B3" type="SAME_DIRECTION_ONLY"><member name="P1 --- P3"/></block>\n'
     )
     r = imp(model(paths=path("P1", "P3", 14143, locked="true"), rest=rest))
-    b1, b2 = r.mutex_groups
-    assert (b1.name, b1.kind, b1.stations, b1.segments) == (
-        "B1",
-        "SINGLE_VEHICLE_ONLY",
-        ("P1", "P2"),
-        (("P1", "P2"),),
-    )
-    assert (b2.stations, b2.segments) == ((), ())  # its only path is locked
-    assert "blocks kept as mutex groups, not enforced yet (2)" in notices(r)
+    b1, b2 = r.layout.blocks
+    assert b1 == Block("B1", "single-vehicle", ("P1", "P2"), (("P1", "P2"),))
+    assert b2 == Block("B_2", "same-direction", (), (("P2", "P3"),))
+    assert "blocks with no member left, not used (1): 'B3'" in notices(r)  # its path is locked
+    assert "block names written as valid ids (1): 'B 2' -> 'B_2'" in notices(r)
+    # written as <block> elements and read back the same
+    write_import(r, tmp_path / "b.xml")
+    assert read_layout(tmp_path / "b.xml").blocks == r.layout.blocks
+
+
+def test_an_unknown_block_type_is_a_one_line_error():
+    rest = '<block name="B1" type="FIRST_COME"><member name="P1"/></block>\n'
+    with pytest.raises(LayoutError, match="block 'B1': type 'FIRST_COME' is none of"):
+        imp(model(rest=rest))
 
 
 def test_ids_are_mapped_to_distinct_valid_station_ids(tmp_path):

@@ -96,10 +96,11 @@ def test_the_import_maps_every_element(doc, result):
         assert s.speed == int(p.get("maxVelocity")) / 1000
     assert result.agvs == len(doc.findall("vehicle"))
     blocks = doc.findall("block")
-    assert [g.name for g in result.mutex_groups] == [b.get("name") for b in blocks]
-    for g in result.mutex_groups:
-        assert len(g.stations) == 1 and lay.stations[g.stations[0]].is_charge
-        assert {d for seg in g.segments for d in seg} == {g.stations[0], g.segments[0][0]}
+    assert [b.id for b in lay.blocks] == [b.get("name").replace(" ", "_") for b in blocks]
+    for b in lay.blocks:
+        assert b.type == "single-vehicle"
+        assert len(b.stations) == 1 and lay.stations[b.stations[0]].is_charge
+        assert {s for d in b.directions for s in d} == {b.stations[0], b.directions[0][0]}
     assert not result.renamed
 
 

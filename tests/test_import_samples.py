@@ -57,7 +57,7 @@ def test_opentcs_sample_parses_into_its_points_paths_and_locations():
     }
     assert linked and {n for n, q in draft.points.items() if "pick" in q.types} == linked
     assert draft.agvs == len(root.findall("vehicle"))
-    assert [g[0] for g in draft.groups] == [b.get("name") for b in root.findall("block")]
+    assert [b[0] for b in draft.blocks] == [b.get("name") for b in root.findall("block")]
     text = "\n".join(n.message for n in draft.notices())
     for needle in (
         "locked paths left out",
@@ -67,7 +67,6 @@ def test_opentcs_sample_parses_into_its_points_paths_and_locations():
         "vehicle orientations not used",
         "maximum vehicle bounding boxes not used",
         "locked locations not used",
-        "blocks kept as mutex groups",
     ):
         assert needle in text
 

@@ -3,8 +3,8 @@
 :func:`load_any` reads an agvsumo layout, an openTCS plant model (model version 6 or 7) or
 a LIF file (``.json``), recognised by the content, never by the file name, and returns an
 :class:`ImportResult`: the checked layout, the notices (one line each) about whatever the
-source holds that agvsumo cannot use, the renamed ids, the openTCS blocks as mutex groups,
-and the fleet size the source suggests. :func:`write_import` writes the layout with a
+source holds that agvsumo cannot use, the renamed ids and the fleet size the source
+suggests; openTCS blocks become blocks of the layout. :func:`write_import` writes the layout with a
 comment that records where it came from.
 
 >>> from agvsumo.importers import load_any, write_import
@@ -22,7 +22,6 @@ from agvsumo.errors import LayoutError, located
 from agvsumo.importers.draft import (
     AGVSUMO_FORMAT,
     ImportResult,
-    MutexGroup,
     Notice,
     TypeMap,
 )
@@ -32,7 +31,6 @@ from agvsumo.layout import parse_layout, parse_xml, read_bytes, write_layout
 
 __all__ = [
     "ImportResult",
-    "MutexGroup",
     "Notice",
     "TypeMap",
     "import_comment",
@@ -95,18 +93,11 @@ def parse_any(
 
 
 def import_comment(result: ImportResult) -> str:
-    """The comment :func:`write_import` puts at the top: origin, renamed ids, mutex
-    groups and notices (file names without their folder, so it does not depend on where
-    the import ran)."""
+    """The comment :func:`write_import` puts at the top: origin, renamed ids and notices
+    (file names without their folder, so it does not depend on where the import ran)."""
     name = Path(result.layout.source or "<layout>").name
     lines = [f"Imported by agvsumo from {name} ({result.format})."]
     lines += [f"Renamed: {old!r} -> {new!r}" for old, new in result.renamed.items()]
-    for g in result.mutex_groups:
-        dirs = " ".join(f"{a}>{b}" for a, b in g.segments)
-        lines.append(
-            f"Mutex group {g.name!r} ({g.kind}, not enforced yet): stations "
-            f"{' '.join(g.stations) or '-'}; directions {dirs or '-'}"
-        )
     lines += [f"Notice: {located(n.message, name, n.line)}" for n in result.notices]
     return "\n  " + "\n  ".join(lines) + "\n"
 

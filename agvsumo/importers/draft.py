@@ -28,7 +28,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from agvsumo.errors import LayoutError, located
-from agvsumo.layout import STATION_ID, STATION_TYPES, Layout, Segment, Station
+from agvsumo.layout import STATION_ID, STATION_TYPES, Block, Layout, Segment, Station
 
 ROUNDING = 0.001  # m: a given length this much below the straight line is rounding (1 mm)
 TOLERANCE = 0.01  # m, m/s: opposite tracks differing by more are reported when merged
@@ -48,17 +48,6 @@ class Notice:
 
 
 @dataclass(frozen=True)
-class MutexGroup:
-    """Stations and segment directions that at most one AGV may use at a time (an openTCS
-    block). Kept for later use: the fleet does not enforce them yet."""
-
-    name: str
-    kind: str
-    stations: tuple[str, ...]
-    segments: tuple[tuple[str, str], ...]
-
-
-@dataclass(frozen=True)
 class ImportResult:
     """A checked layout and what the import learned beside it.
 
@@ -70,7 +59,6 @@ class ImportResult:
     format: str
     notices: tuple[Notice, ...] = ()
     renamed: Mapping[str, str] = field(default_factory=dict)
-    mutex_groups: tuple[MutexGroup, ...] = ()
     agvs: int | None = None
 
     @property
@@ -206,7 +194,7 @@ class Draft:
         self.tracks: list[_Track] = []
         self.directions: dict[tuple[str, str], _Track] = {}
         self.agvs: int | None = None
-        self.groups: list[tuple[str, str, list[str], list[tuple[str, str]]]] = []
+        self.blocks: list[tuple[str, str, list[str], list[tuple[str, str]], int | None]] = []
         self.untyped_names: dict[str, None] = {}  # operations or actions with no type
         self._notices: list[Notice] = []
         self._grouped: dict[str, tuple[int | None, list[str]]] = {}
@@ -317,11 +305,11 @@ class Draft:
             )
         return length
 
-    def add_group(
-        self, name: str, kind: str, points: list[str], tracks: list[tuple[str, str]]
-    ) -> None:
-        """A mutex group over points and track directions (source ids)."""
-        self.groups.append((name, kind, points, tracks))
+    def add_block(self, name: str, kind: str, points: list[str],
+                  tracks: list[tuple[str, str]], line: int | None) -> None:  # fmt: skip
+        """A block (``single-vehicle`` or ``same-direction``) over points and track
+        directions (source ids)."""
+        self.blocks.append((name, kind, points, tracks, line))
 
     # ------------------------------------------------------------ result
 
@@ -339,6 +327,7 @@ class Draft:
             Segment(ids[t.start], ids[t.end], t.length, t.speed, t.bidirectional)
             for t in self.tracks
         ]
+        blocks, block_lines = self._layout_blocks(ids)
         try:
             layout = Layout.build(
                 name,
@@ -347,6 +336,8 @@ class Draft:
                 self.source,
                 [q.line for q in self.points.values()],
                 [t.line for t in self.tracks],
+                blocks,
+                block_lines,
             )
         except LayoutError as exc:
             kinds = set().union(*(q.types for q in self.points.values()))
@@ -358,13 +349,22 @@ class Draft:
                     exc.line,
                 ) from None
             raise
-        groups = tuple(
-            MutexGroup(
-                gname,
-                kind,
-                tuple(ids[p] for p in points),
-                tuple((ids[a], ids[b]) for a, b in tracks),
-            )
-            for gname, kind, points, tracks in self.groups
-        )
-        return ImportResult(layout, self.format, self.notices(), renamed, groups, self.agvs)
+        return ImportResult(layout, self.format, self.notices(), renamed, self.agvs)
+
+    def _layout_blocks(self, ids: dict[str, str]) -> tuple[list[Block], list[int | None]]:
+        """The blocks with station ids (block names made valid ids too); a block left
+        with no member (its paths were not used) is dropped, with a notice."""
+        names = safe_ids([b[0] for b in self.blocks])
+        blocks, lines = [], []
+        for bname, kind, points, tracks, line in self.blocks:
+            if not points and not tracks:
+                self.item("blocks with no member left, not used", repr(bname), line)
+                continue
+            if names[bname] != bname:
+                self.item(
+                    "block names written as valid ids", f"{bname!r} -> {names[bname]!r}", line
+                )
+            blocks.append(Block(names[bname], kind, tuple(ids[p] for p in points),
+                                tuple((ids[a], ids[b]) for a, b in tracks)))  # fmt: skip
+            lines.append(line)
+        return blocks, lines

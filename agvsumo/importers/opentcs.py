@@ -14,8 +14,10 @@ The mapping (``docs/import.md`` explains each choice):
   ``Load cargo`` -> pick, ``Unload cargo`` -> drop, ``CHARGE`` -> charge (``NOP`` sets
   nothing), other names by ``--map OPERATION=TYPE``;
 * the ``<vehicle>`` elements give the default fleet size;
-* a ``<block>`` becomes a :class:`~agvsumo.importers.draft.MutexGroup` (its points, its
-  paths' directions, the points its locations are linked to).
+* a ``<block>`` becomes a layout block (:class:`~agvsumo.layout.Block`): its points, its
+  paths' directions and the points its locations are linked to; ``SINGLE_VEHICLE_ONLY``
+  -> ``single-vehicle``, ``SAME_DIRECTION_ONLY`` -> ``same-direction``. The fleet enforces
+  them (``docs/running.md``).
 
 Envelopes, bounding boxes, orientations, peripheral operations, properties, locked
 locations and the vehicles' own speeds and energy levels are not used: each is a notice.
@@ -43,6 +45,7 @@ DEFAULT_OPERATIONS: dict[str, str | None] = {
     "NOP": None,  # openTCS's "no operation"
 }
 POINT_TYPES = {"HALT_POSITION": None, "PARK_POSITION": "park"}
+BLOCK_TYPES = {"SINGLE_VEHICLE_ONLY": "single-vehicle", "SAME_DIRECTION_ONLY": "same-direction"}
 DEFAULT_BOUNDING_BOX = {"length": "1000", "width": "1000", "height": "1000"}
 _VERSION = re.compile(r"(\d+)\.\d+\.\d+")
 
@@ -309,11 +312,9 @@ def _blocks(
                 points += links[ref]
             else:
                 raise _error(member, source, f"block {name!r} names unknown member {ref!r}")
+        if kind not in BLOCK_TYPES:
+            known = " ".join(BLOCK_TYPES)
+            raise _error(el, source, f"block {name!r}: type {kind!r} is none of {known}")
         points = list(dict.fromkeys(points))
-        draft.add_group(name, kind, points, tracks)
-        draft.item(
-            "blocks kept as mutex groups, not enforced yet",
-            f"{name!r} ({kind}: stations {' '.join(points) or '-'}, {len(tracks)} directions)",
-            el.sourceline,
-        )
+        draft.add_block(name, BLOCK_TYPES[kind], points, tracks, el.sourceline)
         _unused_children(draft, el, f"block {name!r}")

@@ -172,6 +172,58 @@ CASES = {
 }
 
 
+def blocked(block: str) -> str:
+    """GOOD with one block element after the segments (on line 9)."""
+    return GOOD.replace("</layout>", block + "\n</layout>")
+
+
+CASES.update({
+    "empty block": (blocked('<block id="B1" type="single-vehicle"/>'), 9, "'B1' has no member"),
+    "unknown block type": (
+        blocked('<block id="B1" type="first-come"><member station="s1"/></block>'), 9,
+        "unknown type 'first-come'"),
+    "block of an unknown station": (
+        blocked('<block id="B1" type="single-vehicle"><member station="x9"/></block>'), 9,
+        "unknown station 'x9'"),
+    "block of a direction nobody drives": (
+        blocked('<block id="B1" type="single-vehicle"><member from="p1" to="s1"/></block>'), 9,
+        "'p1' -> 's1', which no segment drives"),
+    "block member twice": (
+        blocked('<block id="B1" type="single-vehicle"><member station="s1"/>'
+                '<member station="s1"/></block>'), 9, "the station 's1' twice"),
+    "block member of both kinds": (
+        blocked('<block id="B1" type="single-vehicle"><member station="s1" from="s1"/></block>'),
+        9, "either station"),
+    "block without id": (blocked('<block type="single-vehicle"/>'), 9, "'id'"),
+    "bad block id": (
+        blocked('<block id="B 1" type="single-vehicle"><member station="s1"/></block>'), 9,
+        "'B 1'"),
+    "duplicate block": (
+        blocked('<block id="B1" type="single-vehicle"><member station="s1"/></block>\n'
+                '<block id="B1" type="same-direction"><member station="p1"/></block>'), 10,
+        "duplicate block id 'B1'"),
+    "unknown block element": (
+        blocked('<block id="B1" type="single-vehicle"><station ref="s1"/></block>'), 9,
+        "<station> in <block>"),
+})  # fmt: skip
+
+
+def test_blocks_round_trip(tmp_path):
+    text = blocked(
+        '<block id="B1" type="single-vehicle"><member station="p1"/>'
+        '<member from="p1" to="d1"/><member from="d1" to="p1"/></block>\n'
+        '<block id="B2" type="same-direction"><member station="s1"/></block>'
+    )
+    lay = parse_layout(text)
+    assert [(b.id, b.type, b.stations, b.directions) for b in lay.blocks] == [
+        ("B1", "single-vehicle", ("p1",), (("p1", "d1"), ("d1", "p1"))),
+        ("B2", "same-direction", ("s1",), ()),
+    ]
+    write_layout(lay, tmp_path / "b.xml")
+    assert read_layout(tmp_path / "b.xml").blocks == lay.blocks
+    assert layout_to_xml(read_layout(tmp_path / "b.xml")) == layout_to_xml(lay)
+
+
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_validation_errors_name_file_line_and_value(case):
     text, line, needle = CASES[case]

@@ -34,7 +34,8 @@ only lock each other in for good by filling a *trap*: units, each holding an AGV
 which none can drive into a unit outside. The capacity is one AGV fewer than the smallest
 trap (:meth:`Topology._trap`): in a layout without blocks that is every unit, so the fleet
 may be one smaller than the number of units; a single-vehicle block driven one way can
-make a part of the layout a trap on its own.
+make a part of the layout a trap on its own. A layout that is a tree takes one AGV: two
+could never pass each other.
 """
 
 from __future__ import annotations
@@ -72,7 +73,9 @@ class Topology:
         self.layout = layout
         undirected = nx.Graph(layout.graph.to_undirected(as_view=True))
         core = set(nx.k_core(undirected, 2)) if undirected.number_of_edges() else set()
-        if not core:  # a tree: one station stands for the core
+        #: the layout is a tree: AGVs can pass each other nowhere
+        self.tree = not core
+        if self.tree:  # one station stands for the core
             core = {max(layout.stations, key=lambda s: undirected.degree(s))}
         self.core = frozenset(core)
         zones = [*self._regions(undirected), *self._chains(), *self._blocks()]
@@ -102,7 +105,7 @@ class Topology:
         self.unit_of = {s: k for k, unit in enumerate(self.units) for s in unit}
         #: the fewest units a fleet must fill to trap itself (see _trap)
         self.trap = self._trap()
-        self.capacity = max(1, self.trap - 1)
+        self.capacity = 1 if self.tree else max(1, self.trap - 1)
 
     # ------------------------------------------------------------ zones
 

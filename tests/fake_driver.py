@@ -1,0 +1,108 @@
+"""A stand-in for SUMO that satisfies the fleet's driver protocol, for rule tests.
+
+Each vehicle drives its route at 1 m/s, never past its hold stop, with no car following:
+it moves exactly as far as the fleet authorised, so whatever safety a test sees comes from
+the fleet's rules alone.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from agvsumo.distances import Distances
+from agvsumo.fleet import Fleet, FleetSettings
+from agvsumo.layout import Layout
+from agvsumo.metrics import Recorder
+from agvsumo.sumo import VehicleState
+from agvsumo.transports import TransportBook
+
+SPEED = 1.0  # m per step
+
+
+class FakeDriver:
+    def __init__(self, layout: Layout, starts: list[str]):
+        self.length = {f"{u}__{v}": seg.length for u, v, seg in layout.directions()}
+        self.veh: dict[str, dict] = {}
+        for i, station in enumerate(starts):
+            pred = next(iter(layout.graph.predecessors(station)))
+            edge = f"{pred}__{station}"
+            self.veh[f"agv{i}"] = {"route": [edge], "k": 0, "offset": self.length[edge],
+                                   "hold": (edge, self.length[edge]), "odo": 0.0}  # fmt: skip
+
+    def step(self) -> None:
+        for v in self.veh.values():
+            left = SPEED
+            while left > 0:
+                edge = v["route"][v["k"]]
+                end = v["hold"][1] if edge == v["hold"][0] else self.length[edge]
+                room = end - v["offset"]
+                if room > left:
+                    v["offset"] += left
+                    v["odo"] += left
+                    break
+                v["offset"] = end
+                v["odo"] += max(room, 0.0)
+                left -= max(room, 0.0)
+                if edge == v["hold"][0] or v["k"] + 1 >= len(v["route"]):
+                    break
+                v["k"] += 1
+                v["offset"] = 0.0
+
+    def _state(self, v: dict) -> VehicleState:
+        edge = v["route"][v["k"]]
+        stopped = edge == v["hold"][0] and v["offset"] >= v["hold"][1] - 1e-9
+        return VehicleState(edge, v["offset"], stopped, 0.0 if stopped else SPEED)
+
+    # ---------------------------------------------------------------- the protocol
+
+    def vehicles(self, expected: int) -> dict[str, VehicleState]:
+        return {vid: self._state(v) for vid, v in self.veh.items()}
+
+    def rest(self, vid: str) -> None:
+        pass
+
+    def drive(self, vid, edges, hold_edge, hold_pos, hold) -> None:
+        v = self.veh[vid]
+        assert edges[0] == v["route"][v["k"]], "a route must start on the current edge"
+        v["route"], v["k"], v["hold"] = list(edges), 0, (hold_edge, hold_pos)
+
+    def count(self) -> int:
+        return len(self.veh)
+
+    def arrived(self) -> int:
+        return 0
+
+    def collisions(self) -> list:
+        return []
+
+    def teleports(self) -> int:
+        return 0
+
+    def odometer(self, vid: str) -> float:
+        return self.veh[vid]["odo"]
+
+
+class FakeRun:
+    """A fleet on a layout driven by :class:`FakeDriver`, stepped by hand."""
+
+    def __init__(self, layout: Layout, starts: list[str], **settings):
+        self.layout = layout
+        self.driver = FakeDriver(layout, starts)
+        self.book = TransportBook(layout, 100.0, 1.0, np.random.default_rng(0))
+        self.rec = Recorder()
+        self.fleet = Fleet(layout, Distances(layout, cache=False), self.driver, starts,
+                           self.book, self.rec, FleetSettings(**settings))  # fmt: skip
+        self.time = 0.0
+
+    def step(self, decisions=()) -> None:
+        self.driver.step()
+        self.time += 1.0
+        self.fleet.sync(self.time, 1.0)
+        self.fleet.apply(list(decisions))
+        self.fleet.advance()
+
+    def events(self, kind: str) -> list[tuple]:
+        return [e for e in self.rec.events if e[1] == kind]
+
+    def at(self) -> list[str | None]:
+        return [a.at for a in self.fleet.agvs]

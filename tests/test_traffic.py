@@ -1,0 +1,222 @@
+"""The traffic rules without SUMO: topology (zones, regions, capacity), reservations, and
+the fleet's rules on a fake driver that drives exactly what the fleet authorises."""
+
+import pytest
+from fake_driver import FakeRun
+
+from agvsumo.errors import AgvsumoError
+from agvsumo.fleet.agv import Agv
+from agvsumo.fleet.reservations import Reservations
+from agvsumo.layout import parse_layout
+from agvsumo.topology import Topology
+from agvsumo.view import Append, Reroute
+
+
+def ring(name, n, step=8.0, extra="", types=None, bidi=()):
+    """A one-way ring r0 -> r1 -> ... -> r(n-1) -> r0 (``bidi``: the k-th segment two-way);
+    r(n-1) is a pick and drop station unless ``types`` says otherwise."""
+    types = {f"r{n - 1}": 'type="pick drop"', **(types or {})}
+    st = "".join(f'<station id="r{k}" x="{k * step}" y="{0 if k < n / 2 else 8}" '
+                 f'{types.get(f"r{k}", "")}/>' for k in range(n))  # fmt: skip
+    segs = "".join(
+        f'<segment from="r{k}" to="r{(k + 1) % n}"'
+        + (' bidirectional="true"' if k in bidi else "")
+        + "/>"
+        for k in range(n)
+    )
+    return parse_layout(f'<layout name="{name}">{st}{segs}{extra}</layout>')
+
+
+# a one-way ring with a two-station dead-end spur r1 <-> p <-> d (both segments two-way)
+SPUR2 = ring("spur2", 4, types={"r0": 'type="park"'}, extra=(
+    '<station id="p" x="8" y="-6" type="pick"/><station id="d" x="8" y="-12" type="drop"/>'
+    '<segment from="r1" to="p" bidirectional="true"/>'
+    '<segment from="p" to="d" bidirectional="true"/>'))  # fmt: skip
+# a one-way aisle (ring of 6) with a single-station spur r2 <-> s
+AISLE = ring("aisle", 6, extra=(
+    '<station id="s" x="16" y="-5" type="pick drop"/>'
+    '<segment from="r2" to="s" bidirectional="true"/>'))  # fmt: skip
+# a tree: a - b - c, all two-way
+TREE = parse_layout(
+    '<layout name="tree"><station id="a" x="0" y="0" type="pick"/>'
+    '<station id="b" x="8" y="0"/><station id="c" x="16" y="0" type="drop"/>'
+    '<segment from="a" to="b" bidirectional="true"/>'
+    '<segment from="b" to="c" bidirectional="true"/></layout>'
+)
+
+
+def test_regions_chains_and_units():
+    t = Topology(SPUR2)
+    (region,) = t.regions
+    assert region.stations == {"p", "d"} and region.mouth == "r1"
+    assert ("r1", "p") in region.directions and ("p", "r1") in region.directions
+    assert t.core == {"r0", "r1", "r2", "r3"}
+    assert len(t.units) == 5 and t.unit_of["p"] == t.unit_of["d"]
+    assert t.capacity == 4  # every unit but one: no trap smaller than the whole layout
+    a = Topology(AISLE)
+    assert [r.stations for r in a.regions] == [{"s"}] and a.regions[0].mouth == "r2"
+    # a ring with a two-way segment in it: a chain without inner stations
+    c = Topology(ring("c", 5, bidi=(1,)))
+    (chain,) = c.zones.values()
+    assert chain.kind == "chain" and chain.stations == set() and len(chain.directions) == 2
+    assert c.capacity == 4
+
+
+def test_a_tree_takes_one_agv():
+    t = Topology(TREE)
+    assert len(t.core) == 1 and t.capacity == 1
+    with pytest.raises(AgvsumoError, match="2 AGVs are more than .* at most 1"):
+        t.check_capacity(2)
+
+
+def test_a_block_driven_one_way_makes_a_smaller_trap():
+    """Two rings meet at r0: r0 -> r1 -> r2 -> r3 -> r0 and r0 -> q1 -> q2 -> q3 -> r0. A
+    single-vehicle block over r0 and q1: its AGV, once on q1, can only go on to q2. The
+    block, q2 and q3 are then a trap of three units: filled, none can move (r0, the way
+    out, is inside the block). The capacity drops from 6 to 2."""
+    lay = ring("two", 4, extra=(
+        '<station id="q1" x="0" y="-8"/><station id="q2" x="8" y="-8"/>'
+        '<station id="q3" x="8" y="-16"/>'
+        '<segment from="r0" to="q1"/><segment from="q1" to="q2"/><segment from="q2" to="q3"/>'
+        '<segment from="q3" to="r0"/>'))  # fmt: skip
+    free = Topology(lay)
+    assert free.capacity == len(lay.stations) - 1 == 6
+    blocked = Topology(parse_layout(
+        lay_xml(lay).replace("</layout>",
+                             '<block id="B" type="single-vehicle"><member station="r0"/>'
+                             '<member station="q1"/></block></layout>')))  # fmt: skip
+    assert len(blocked.units) == 6
+    assert blocked.trap == 3 and blocked.capacity == 2
+
+
+def lay_xml(layout):
+    from agvsumo.layout import layout_to_xml
+
+    return layout_to_xml(layout).decode()
+
+
+def test_start_stations_keep_one_agv_per_zone():
+    t = Topology(SPUR2)
+    assert t.start_stations(["p", "d", "r0", "r2"], 3) == ["p", "r0", "r2"]
+    with pytest.raises(AgvsumoError, match="'p' and 'd' are both in region:0"):
+        t.check_fleet(["p", "d"])
+
+
+# ------------------------------------------------------------ reservations
+
+
+def agvs(n, station="r0"):
+    return [Agv(f"agv{i}", i, [("x", station)]) for i in range(n)]
+
+
+def test_first_come_first_served_but_not_behind_a_waiter_that_cannot_go():
+    t = Topology(AISLE)
+    fleet = agvs(3)
+    res = Reservations(t, fleet)
+    a, b, c = fleet
+    res.acquire(c, ["r4"])
+    res.enqueue(a, ("r3", "r4"), 1.0, {})  # a waits for r3 and r4 (held by c)
+    assert res.blocker(b, ("r3",), 2.0, {}) is None  # a cannot go anyway: b may take r3
+    res.dequeue(a)
+    res.enqueue(a, ("r3",), 1.0, {})  # a could go: b waits behind it
+    assert res.blocker(b, ("r3",), 2.0, {}) == a.index
+
+
+def test_same_direction_block_admits_one_way_only():
+    lay = parse_layout(lay_xml(ring("sd", 6, bidi=(1, 2))).replace(
+        "</layout>", '<block id="S" type="same-direction"><member from="r1" to="r2"/>'
+        '<member from="r2" to="r3"/><member from="r3" to="r2"/><member from="r2" to="r1"/>'
+        "</block></layout>"))  # fmt: skip
+    t = Topology(lay)
+    senses = t.zones["block:S"].senses
+    assert senses["r1", "r2"] == senses["r2", "r3"] != senses["r3", "r2"] == senses["r2", "r1"]
+    fleet = agvs(3)
+    res = Reservations(t, fleet)
+    east, west = senses["r1", "r2"], senses["r3", "r2"]
+    res.acquire(fleet[0], ["block:S"], {"block:S": east})
+    assert res.blocker(fleet[1], ("block:S",), 0.0, {"block:S": west}) == 0
+    assert res.blocker(fleet[2], ("block:S",), 0.0, {"block:S": east}) is None
+    res.stand(fleet[0])  # standing inside: it drives no way now
+    assert res.blocker(fleet[1], ("block:S",), 0.0, {"block:S": west}) is None
+
+
+# ------------------------------------------------------------ the fleet's rules
+
+
+def inside(run, stations):
+    """The AGVs whose front is on a station of ``stations`` or on a segment into one."""
+    return [vid for vid, st in run.driver.vehicles(0).items()
+            if st.edge.split("__")[1] in stations or st.edge.split("__")[0] in stations]  # fmt: skip
+
+
+def test_a_dead_end_region_is_held_whole_and_entered_from_before_its_mouth():
+    run = FakeRun(SPUR2, ["d", "r3"])
+    run.step([Reroute("agv1", ("r0", "r1", "p"))])
+    for _ in range(60):
+        run.step()
+        a0, a1 = run.fleet.agvs
+        assert len(set(inside(run, {"p", "d"}))) <= 1
+        if "region:0" in a0.held:
+            assert a1.at != "r1" and "r1" not in a1.held  # it waits before the mouth
+    assert run.fleet.agvs[1].at == "p"  # agv0 made way (it was idle), agv1 got in
+    assert run.events("make_way") and not run.events("deadlock")
+
+
+def test_an_agv_never_waits_on_the_mouth_of_a_held_region():
+    """The field method decides one station at a time: agv1 stands on r2, the spur's
+    mouth, and only then asks for the spur s, which idle agv0 holds. It does not wait
+    there (agv0's only way out): it yields, driving on."""
+    run = FakeRun(AISLE, ["s", "r0"], park_after=1e9)
+    run.step([Reroute("agv1", ("r1", "r2"))])
+    for _ in range(30):
+        run.step()
+    assert run.at() == ["s", "r2"]
+    run.step([Append("agv1", ("s",))])
+    assert run.events("yield")[-1][2] == "agv1"
+    for _ in range(20):
+        run.step()
+    assert run.fleet.agvs[1].at == "r3" and run.at()[0] == "s"
+    assert not run.events("deadlock")
+
+
+def test_a_swap_on_a_two_way_segment_is_broken():
+    """agv0 on r1 wants r2, agv1 on r2 wants r1 (the two-way segment r1 <-> r2): a cycle,
+    broken by moving one of them on; the other then gets where it wanted."""
+    lay = ring("swap", 6, bidi=(1,))
+    run = FakeRun(lay, ["r1", "r2"], park_after=1e9)
+    run.step([Reroute("agv0", ("r2",)), Reroute("agv1", ("r1",))])
+    for _ in range(60):
+        run.step()
+        assert not run.fleet.monitor.coverage.head_on
+    assert run.events("deadlock") and run.events("detour")
+    a0, a1 = run.at()
+    assert a0 == "r2" or a1 == "r1"
+    assert run.fleet.status == "ok"
+
+
+def test_a_ring_one_short_of_full_keeps_moving():
+    lay = ring("full", 6)
+    run = FakeRun(lay, ["r0", "r1", "r2", "r3", "r4"], park_after=1e9)
+    assert run.fleet.topology.capacity == 5
+    for k in range(200):
+        decisions = [Reroute(a.id, (f"r{(int(a.at[1]) + 1) % 6}",))
+                     for a in run.fleet.agvs if a.at and not a.plan and k % 3 == 0]  # fmt: skip
+        run.step(decisions)
+        assert run.fleet.monitor.coverage.shared is False
+    assert all(run.driver.odometer(a.id) > 30 for a in run.fleet.agvs)
+    assert run.fleet.status == "ok"
+
+
+def test_a_single_vehicle_block_holds_one_agv():
+    lay = parse_layout(lay_xml(ring("blk", 6)).replace(
+        "</layout>", '<block id="B" type="single-vehicle"><member station="r2"/>'
+        '<member station="r3"/><member from="r2" to="r3"/></block></layout>'))  # fmt: skip
+    run = FakeRun(lay, ["r0", "r1"], park_after=1e9)
+    run.step([Reroute("agv0", ("r1", "r2", "r3", "r4")), Reroute("agv1", ("r2", "r3", "r4"))])
+    seen = 0
+    for _ in range(80):
+        run.step()
+        holders = [a.id for a in run.fleet.agvs if "block:B" in a.held]
+        assert len(holders) <= 1
+        seen += bool(holders)
+    assert seen > 10 and run.at()[0] == "r4"  # agv1 got there first and made way

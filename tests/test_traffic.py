@@ -65,7 +65,7 @@ def test_regions_chains_and_units():
 def test_a_tree_takes_one_agv():
     t = Topology(TREE)
     assert len(t.core) == 1 and t.capacity == 1
-    with pytest.raises(AgvsumoError, match="2 AGVs are more than .* at most 1"):
+    with pytest.raises(AgvsumoError, match=r"2 AGVs are more than .* at most 1"):
         t.check_capacity(2)
 
 
@@ -145,8 +145,8 @@ def test_same_direction_block_admits_one_way_only():
 
 def inside(run, stations):
     """The AGVs whose front is on a station of ``stations`` or on a segment into one."""
-    return [vid for vid, st in run.driver.vehicles(0).items()
-            if st.edge.split("__")[1] in stations or st.edge.split("__")[0] in stations]  # fmt: skip
+    ends = {vid: st.edge.split("__") for vid, st in run.driver.vehicles(0).items()}
+    return [vid for vid, (u, v) in ends.items() if u in stations or v in stations]
 
 
 def test_a_dead_end_region_is_held_whole_and_entered_from_before_its_mouth():

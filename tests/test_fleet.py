@@ -5,8 +5,8 @@ from pathlib import Path
 
 import pytest
 from helpers import SPUR_AND_CORRIDOR, make_scenario
+from invariants import BODY, check_invariants, recording
 
-from agvsumo import sumo as sumo_module
 from agvsumo.controllers import registry
 from agvsumo.layout import read_layout
 from agvsumo.scenario import load_scenario
@@ -14,46 +14,13 @@ from agvsumo.sim import RunConfig, run
 
 ROOT = Path(__file__).resolve().parent.parent
 WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"
-BODY = 1.5  # m: AGV length + min gap
 
 
 @pytest.fixture
-def recorded(monkeypatch):
+def recorded():
     """Every step's vehicle positions, read from SUMO directly (not through the fleet)."""
-    steps = []
-    original = sumo_module.Sumo.step
-
-    def step(self):
-        original(self)
-        veh = self.api.vehicle
-        states = {v: (veh.getRoadID(v), veh.getLanePosition(v)) for v in veh.getIDList()}
-        steps.append((self.time, states, self.teleports()))
-
-    monkeypatch.setattr(sumo_module.Sumo, "step", step)
-    return steps
-
-
-def check_invariants(steps, layout, n_agvs):
-    length = {(u, v): seg.length for u, v, seg in layout.directions()}
-    bidi = {(u, v) for u, v, seg in layout.directions() if seg.bidirectional}
-    assert steps, "no step was recorded"
-    for time, states, teleports in steps:
-        assert len(states) == n_agvs, f"t={time}: {len(states)} AGVs"
-        assert teleports == 0
-        owner = {}
-        edges = {}  # directions driven by fronts that are not at the end (at a station)
-        for vid, (edge, offset) in states.items():
-            u, v = edge.split("__")
-            at_end = offset >= length[u, v] - 0.5
-            covered = [v] if at_end else []
-            covered += [u] if offset < BODY else []
-            for s in covered:
-                assert owner.setdefault(s, vid) == vid, f"t={time}: {s} shared"
-            if not at_end:
-                edges.setdefault((u, v), []).append(vid)
-        for u, v in edges:
-            if (u, v) in bidi:
-                assert (v, u) not in edges, f"t={time}: head-on on {u}-{v}"
+    with recording() as steps:
+        yield steps
 
 
 @pytest.mark.parametrize("controller", sorted(registry()))
@@ -77,11 +44,7 @@ def test_spur_and_corridor_keep_every_invariant(tmp_path, recorded, seed, contro
     result = run(RunConfig(cfg, controller=controller, duration=1800, seed=seed, settings=settings))
     check_invariants(recorded, load_scenario(cfg).layout, 3)
     assert result.measures["transports_done"] >= 3
-    # the tight layout may lock up; then the run ends cleanly and says where
-    assert result.status in ("ok", "deadlock")
-    if result.status == "deadlock":
-        ev = result.events[result.events.kind == "deadlock"]
-        assert len(ev) and ev.iloc[-1].agv and ev.iloc[-1].station
+    assert result.status == "ok"  # the dead-end spur and the corridor lock nothing up
 
 
 def test_agvs_use_the_bidirectional_parts(tmp_path):

@@ -30,6 +30,7 @@ from agvsumo.errors import ConversionError
 from agvsumo.files import write_atomically
 from agvsumo.layout import Layout, edge_id
 from agvsumo.scenario import write_scenario
+from agvsumo.topology import Topology
 
 SUMO_VERSION = metadata.version("eclipse-sumo")
 LENGTH_TOLERANCE = 0.01  # m
@@ -196,9 +197,11 @@ def check_network(layout: Layout, net_path: str | Path) -> None:
 DEFAULT_AGVS = 14  # the report's default fleet (6.2.2)
 
 
-def default_fleet_size(layout: Layout) -> int:
-    """14 AGVs, or one for every two stations on a layout too small for that."""
-    return min(DEFAULT_AGVS, max(1, len(layout.stations) // 2))
+def default_fleet_size(layout: Layout, topology: Topology | None = None) -> int:
+    """14 AGVs, or one for every two stations on a layout too small for that, never more
+    than the traffic rules' capacity (:mod:`agvsumo.topology`)."""
+    capacity = (topology or Topology(layout)).capacity
+    return min(DEFAULT_AGVS, max(1, len(layout.stations) // 2), capacity)
 
 
 def convert_layout(
@@ -216,7 +219,9 @@ def convert_layout(
         raise ConversionError("the layout must come from a file: the scenario refers to it")
     out_dir = Path(out_dir)
     net_path = Path(net_dir if net_dir is not None else out_dir) / f"{layout.name}.net.xml"
+    topology = Topology(layout)
+    fleet = agvs if agvs is not None else default_fleet_size(layout, topology)
+    topology.check_capacity(fleet)  # before anything is written
     build_net(layout, net_path)
-    fleet = agvs if agvs is not None else default_fleet_size(layout)
-    cfg = write_scenario(layout, Path(layout.source), net_path, out_dir, fleet)
+    cfg = write_scenario(layout, Path(layout.source), net_path, out_dir, fleet, topology)
     return net_path, cfg

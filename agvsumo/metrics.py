@@ -16,8 +16,14 @@ pickup     an AGV starts picking a transport up (``value`` = odometer): the end 
 picked     the packet is on board (after the dwell time)
 drop       the AGV starts dropping;  ``dropped``: the transport is done
 removed    a dropped packet left its drop location
-deadlock   AGVs waited on each other (``station`` = the stations, ``agv`` = the AGVs)
-detour     the fleet moved an AGV aside to resolve a deadlock
+park       an idle AGV sets off for a park station (``station`` = it)
+make_way   an idle AGV moves on for one waiting for it
+yield      an AGV drives on rather than wait where a zone's holder must get out
+           (``station`` = where it stops)
+deadlock   AGVs waited on each other in a cycle (``station`` = the stations they waited
+           for, ``agv`` = the AGVs), or a stall ended the run (``station`` ``teleport``:
+           SUMO teleported an AGV)
+detour     the fleet moved an AGV on to break a deadlock (``station`` = where it stops)
 odometer   an AGV's odometer at the end of the run
 ========== ===========================================================================
 

@@ -162,11 +162,16 @@ def _write(path: Path, data: bytes | str) -> None:
 
 
 def write_scenario(
-    layout: Layout, layout_path: Path, net_path: Path, out_dir: Path, agvs: int
+    layout: Layout,
+    layout_path: Path,
+    net_path: Path,
+    out_dir: Path,
+    agvs: int,
+    topology: Topology | None = None,
 ) -> Path:
     """Write ``NAME.rou.xml``, ``NAME.sumocfg`` and ``NAME.agvsumo.toml`` into ``out_dir``."""
+    starts = start_stations(layout, agvs, topology=topology)
     out_dir.mkdir(parents=True, exist_ok=True)
-    starts = start_stations(layout, agvs)
     rel = lambda p: Path(os.path.relpath(Path(p).resolve(), out_dir.resolve())).as_posix()  # noqa: E731
     name = layout.name
     _write(out_dir / f"{name}.rou.xml", routes_xml(layout, starts))
@@ -216,7 +221,7 @@ def load_scenario(sumocfg: str | Path) -> Scenario:
         raise ScenarioError(f"not valid TOML: {exc}", str(settings_path)) from None
     if "layout" not in settings:
         raise ScenarioError("names no layout", str(settings_path))
-    layout = read_layout(settings_path.parent / settings["layout"])
+    layout = read_layout(os.path.normpath(settings_path.parent / settings["layout"]))
     fleet = settings.get("fleet", {})
     start = tuple(fleet.get("start", ()))
     for sid in start:

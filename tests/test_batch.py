@@ -99,7 +99,8 @@ agvs = [500, 3]
     )
     out = run_batch(spec, workers=2, progress=False)
     rows = read_results(out).set_index("agvs")
-    assert rows.loc[500, "status"] == "failed" and "500 AGVs are more than" in rows.loc[500, "error"]
+    assert rows.loc[500, "status"] == "failed"
+    assert "500 AGVs are more than" in rows.loc[500, "error"]
     assert rows.loc[3, "status"] == "ok" and rows.loc[3, "simulated_s"] == 60
 
 

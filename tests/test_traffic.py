@@ -220,3 +220,31 @@ def test_a_single_vehicle_block_holds_one_agv():
         assert len(holders) <= 1
         seen += bool(holders)
     assert seen > 10 and run.at()[0] == "r4"  # agv1 got there first and made way
+
+
+def test_the_monitor_counts_states_as_the_classifier_says():
+    """``Monitor.count_states`` writes ``state_of`` and ``is_busy`` out for speed: for any
+    mix of AGV fields it must count what they say, and call ready exactly the idle ones."""
+    import random
+    from collections import Counter
+
+    from agvsumo.fleet.agv import is_busy, is_idle, state_of
+    from agvsumo.fleet.monitor import Monitor
+
+    rng = random.Random(5)
+    for _ in range(300):
+        fleet = agvs(rng.randrange(1, 12))
+        for a in fleet:
+            a.standing = rng.random() < 0.6
+            a.plan = ["r1"] if rng.random() < 0.4 else []
+            a.task = rng.choice([None, None, "pick", "drop", "wait-drop"])
+            a.load = rng.choice([None, "t1"])
+            a.assigned = rng.choice([None, None, "t2"])
+        m = Monitor(frozenset())
+        ready = m.count_states(fleet, 2.0)
+        want = Counter(state_of(a) for a in fleet)
+        assert {k: v / 2.0 for k, v in m.state_seconds.items()} == {
+            k: float(want[k]) for k in m.state_seconds
+        }
+        assert m.busy_seconds == 2.0 * sum(is_busy(a) for a in fleet)
+        assert ready == tuple(a.index for a in fleet if is_idle(a))

@@ -333,7 +333,7 @@ class FieldController:
                 agent = agents[agv.id] = AgvAgent(agv.id)
             station = agv.station
             messages = inbox.get(agv.id)
-            if messages:  # self._receive, inlined
+            if messages:  # read the inbox into the cache
                 transports, agvs, mit = agent.transports, agent.agvs, agent.mit
                 for kind, sender, payload, _ in messages:
                     if kind == "agv-field":
@@ -448,19 +448,17 @@ class FieldController:
             for tid in [tid for tid, v in cache.items() if v[0] == station and tid not in here]:
                 del cache[tid]
         oldest = now - self.lifetime  # older entries are below the freshness threshold
-        new = tuple.__new__  # TransportField(..., freshness(now - t, half)), inlined
+        new = tuple.__new__  # TransportField(...) without the Python-level __new__
         transports, ids = [], set()
         for tid, (pick, prio, t) in cache.items():
             if t >= oldest:
-                transports.append(
-                    new(TransportField, (tid, pick, prio, 0.5 ** (max(0.0, now - t) / half)))
-                )
+                transports.append(new(TransportField, (tid, pick, prio, freshness(now - t, half))))
                 ids.add(tid)
         # only AGVs whose most important transport is among these can repel (report 4.4.2)
         agvs = []
         for a, ((mit, d), t) in agent.agvs.items():
             if mit in ids and t >= oldest:
-                agvs.append(new(AgvField, (a, mit, d, 0.5 ** (max(0.0, now - t) / half))))
+                agvs.append(new(AgvField, (a, mit, d, freshness(now - t, half))))
         return transports, agvs
 
     def _fill_buffer(self, view: View, agv, agent: AgvAgent, station: str | None,

@@ -98,6 +98,7 @@ class Fleet:
         ).reshape(-1, 4)
         self._lengths = np.array([self.length[d] for d in directions], float)
         self._xy: np.ndarray | None = None  # positions() since the last sync
+        self._ready: tuple[int, ...] = ()  # the idle AGVs, as the last sync counted them
 
     # the monitor's counts, as the run reports them
     state_seconds = property(lambda self: self.monitor.state_seconds)
@@ -127,7 +128,7 @@ class Fleet:
         for agv in self.agvs:
             if agv.task:
                 self.tasks.finish(agv, now)
-        self.monitor.count_states(self.agvs, dt)
+        self._ready = self.monitor.count_states(self.agvs, dt)
         teleported = self.sumo.teleports()
         self.monitor.count_step(len(self.sumo.collisions()), teleported)
         if teleported:  # never with --time-to-teleport -1; if it happens, it is a deadlock
@@ -149,7 +150,7 @@ class Fleet:
             self.layout,
             self.distances,
             frozenset(self.book.dropped_packets),
-            tuple(a.index for a in self.agvs if is_idle(a)),
+            self._ready,
             self.positions,
         )
 
@@ -225,13 +226,14 @@ class Fleet:
         now, agvs = self.time, self.agvs
         tick, authorise = self.parking.tick, self.motion.authorise
         for agv in agvs:
-            tick(agv, agvs, now)
+            if agv.standing or agv.parking:  # the only AGVs parking rules act on (tick)
+                tick(agv, agvs, now)
             if agv.request is None and len(agv.path) - agv.standing >= horizon:
                 agv.blocked_by = agv.waiting_since = None  # full horizon: nothing to reserve
             elif agv.plan or agv.request is not None or agv.blocked_by is not None:
                 authorise(agv, now)
-            if agv.request is None and is_idle(agv):  # waits for nothing: blocks nobody now
-                agv.blocked_by, agv.blocked_at = None, ()
+            if agv.blocked_by is not None and agv.request is None and is_idle(agv):
+                agv.blocked_by, agv.blocked_at = None, ()  # waits for nothing: blocks nobody
         if self.traffic.apply_rules(now):
             self.status = "deadlock"
 

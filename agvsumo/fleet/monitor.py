@@ -11,7 +11,7 @@
 
 from __future__ import annotations
 
-from agvsumo.fleet.agv import Agv, Direction, is_busy, state_of
+from agvsumo.fleet.agv import Agv, Direction
 from agvsumo.view import DWELLING, IDLE, MOVING, WAITING
 
 
@@ -94,16 +94,36 @@ class Monitor:
         self.shared_station_steps = 0
         self.head_on_steps = 0
 
-    def count_states(self, agvs: list[Agv], dt: float) -> None:
-        counts = dict.fromkeys(self.state_seconds, 0)
-        busy = 0
+    def count_states(self, agvs: list[Agv], dt: float) -> tuple[int, ...]:
+        """Add the step's time per state and busy time; returns the indices of the idle
+        AGVs (those standing ready for a decision).
+
+        The classification is :func:`~agvsumo.fleet.agv.state_of` and
+        :func:`~agvsumo.fleet.agv.is_busy` written out: calling the two for each of 200
+        AGVs cost 0.2 ms a step on the 2,060-station grid, 8% of a CNET step (cProfile,
+        900 steps); ``tests/test_traffic.py`` pins the two to each other."""
+        idle = moving = waiting = dwelling = busy = 0
+        ready = []
         for agv in agvs:
-            counts[state_of(agv)] += 1
-            if is_busy(agv):
+            task = agv.task
+            if task == "pick" or task == "drop":
+                dwelling += 1
+            elif not agv.standing:
+                moving += 1
+            elif agv.plan or task:  # task: wait-drop
+                waiting += 1
+            else:
+                idle += 1
+                ready.append(agv.index)
+            if agv.load or agv.assigned or task == "pick":
                 busy += 1
-        for state, n in counts.items():
-            self.state_seconds[state] += n * dt
+        seconds = self.state_seconds
+        seconds[IDLE] += idle * dt
+        seconds[MOVING] += moving * dt
+        seconds[WAITING] += waiting * dt
+        seconds[DWELLING] += dwelling * dt
         self.busy_seconds += busy * dt
+        return tuple(ready)
 
     def count_step(self, collisions: int, teleports: int) -> None:
         """The step's violations: stations shared and head-on meetings (kept up to date in

@@ -39,11 +39,12 @@ class Parking:
             self.unpark(agv)  # another AGV took its park station: find another one
             self.send(agv, agvs, now)
         if (
-            is_idle(agv)
+            agv.standing
+            and agv.at not in self.park_set  # first: most standing AGVs stand parked
+            and is_idle(agv)
             and not agv.load
             and not agv.assigned
             and self.parks
-            and agv.at not in self.park_set
             and now - agv.idle_since >= self.settings.park_after
             and now >= agv.park_retry
             and not self.send(agv, agvs, now)

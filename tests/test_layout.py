@@ -292,7 +292,7 @@ def test_write_is_atomic(tmp_path, monkeypatch):
     def boom(*_args):
         raise RuntimeError("disk full")
 
-    monkeypatch.setattr("agvsumo.layout.layout_to_xml", boom)
+    monkeypatch.setattr("agvsumo.layout.xmlformat.layout_to_xml", boom)
     with pytest.raises(RuntimeError):
         write_layout(lay, path)
     assert path.read_bytes() == before

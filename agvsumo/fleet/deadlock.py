@@ -111,22 +111,7 @@ class Escapes:
     def route_out(self, mover: Agv, avoid: frozenset[str]) -> list[str] | None:
         """The fewest stations from ``mover`` to a station outside ``avoid``, whoever
         stands on the way (the route an AGV that cannot get out now waits for)."""
-        start = mover.at
-        parent: dict[str, str | None] = {start: None}
-        frontier = deque([start])
-        while frontier:
-            u = frontier.popleft()
-            for t in self.successors[u]:
-                if t in parent:
-                    continue
-                parent[t] = u
-                if self._lands(t, avoid):
-                    route = [t]
-                    while parent[route[-1]] != start:
-                        route.append(parent[route[-1]])
-                    return route[::-1]
-                frontier.append(t)
-        return None
+        return shortest_route(self.successors, mover.at, lambda t: self._lands(t, avoid))
 
     def _lands(self, station: str, avoid: frozenset[str]) -> bool:
         """The AGV may stop on ``station``: not in ``avoid``, nor in a zone of it that
@@ -166,20 +151,8 @@ class Escapes:
         """The stations after ``start`` up to ``goal`` within unit ``k``, or None."""
         if start == goal:
             return []
-        unit, parent = self.units[k], {start: None}
-        frontier = deque([start])
-        while frontier:
-            u = frontier.popleft()
-            for t in self.successors[u]:
-                if t in unit and t not in parent:
-                    parent[t] = u
-                    if t == goal:
-                        route = [t]
-                        while parent[route[-1]] != start:
-                            route.append(parent[route[-1]])
-                        return route[::-1]
-                    frontier.append(t)
-        return None
+        unit = self.units[k]
+        return shortest_route(self.successors, start, goal.__eq__, unit.__contains__)
 
     def _moves(self, parent, node, steps: list[str]) -> list[tuple[Agv, list[str]]]:
         """Who drives what: the mover through the free units to where it stops, each
@@ -193,6 +166,27 @@ class Escapes:
         moves = [(mover, [s for n, st in legs if n[1] == 0 for s in st])]
         moves += [(n[3], st) for n, st in legs if n[1] == 1]
         return moves
+
+
+def shortest_route(successors, start: str, goal, allowed=None) -> list[str] | None:
+    """The stations after ``start`` up to the first that ``goal`` accepts, by the fewest
+    stations (breadth first, next stations in the order ``successors`` gives), through
+    stations ``allowed`` accepts (default: all); None if none is reached."""
+    parent: dict[str, str | None] = {start: None}
+    frontier = deque([start])
+    while frontier:
+        u = frontier.popleft()
+        for t in successors[u]:
+            if t in parent or (allowed is not None and not allowed(t)):
+                continue
+            parent[t] = u
+            if goal(t):
+                route = [t]
+                while parent[route[-1]] != start:
+                    route.append(parent[route[-1]])
+                return route[::-1]
+            frontier.append(t)
+    return None
 
 
 def stall(agvs: list[Agv], now: float, limit: float, last_progress: float):

@@ -137,9 +137,6 @@ class Fleet:
 
     # ------------------------------------------------------------ the view
 
-    def station_of(self, agv: Agv) -> str | None:
-        return agv.at
-
     def view(self, step: int, step_length: float) -> View:
         return View(
             self.time,

@@ -29,10 +29,6 @@ class Reservations:
         self.queue: dict[str, dict[int, tuple[float, int]]] = {}
         self.ways: dict[int, dict[str, int]] = {}  # a waiter's ways through shared zones
 
-    def holder(self, resource: str) -> int | None:
-        """The owner of an exclusive resource (shared zones: None)."""
-        return self.owner.get(resource)
-
     def acquire(self, agv: Agv, resources, ways: dict[str, int] | None = None) -> None:
         for r in resources:
             if r in self.shared:

@@ -147,19 +147,8 @@ class Motion:
             agv = by_id[vid]
             old = agv.state
             if st != old:
-                edge, offset, stopped, _ = st
-                if (
-                    old is None
-                    or edge != old.edge
-                    or agv.tail
-                    or agv.zones
-                    or stopped != old.stopped
-                    or len(agv.path) == 1
-                ):
-                    self.progress(agv, st, now)
-                else:  # cruising along one segment: only the front moved
-                    agv.still_since = now
-                    agv.last_offset = offset
+                edge, offset, _, _ = st
+                self.progress(agv, st, now)
                 agv.state = st
                 # what it covers: the segment direction it is on and the stations its
                 # body (with its min gap) reaches, from SUMO's position alone

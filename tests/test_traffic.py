@@ -248,3 +248,35 @@ def test_the_monitor_counts_states_as_the_classifier_says():
         }
         assert m.busy_seconds == 2.0 * sum(is_busy(a) for a in fleet)
         assert ready == tuple(a.index for a in fleet if is_idle(a))
+
+
+def test_following_a_cruising_agv_is_what_progress_does():
+    """``Motion.sync`` follows an AGV that only cruised along its segment (``cruising``)
+    with ``cruise``, a shortcut of ``progress``: both must leave the same fields."""
+    import copy
+    import random
+
+    from agvsumo.fleet.motion import cruise, cruising
+    from agvsumo.sumo import VehicleState
+
+    run = FakeRun(AISLE, ["r0"])
+    motion = run.fleet.motion
+    rng = random.Random(2)
+    seen = 0
+    for _ in range(400):
+        agv = Agv("agv0", 0, [("r0", "r1"), ("r1", "r2"), ("r2", "r3")][: rng.randrange(1, 4)])
+        agv.standing = False
+        agv.tail = [] if rng.random() < 0.7 else ["r0"]
+        agv.last_offset = rng.choice([0.0, 2.0, 3.0])
+        length = motion.length[agv.path[0]]
+        old = VehicleState("r0__r1", agv.last_offset, False, 1.0)
+        offset = rng.choice([agv.last_offset, 3.0, length])
+        st = VehicleState(rng.choice(["r0__r1", "r1__r2"]), offset, False, rng.random())
+        if not cruising(agv, old, st):
+            continue
+        seen += 1
+        a, b = copy.deepcopy(agv), copy.deepcopy(agv)
+        motion.progress(a, st, 5.0)
+        cruise(b, st, 5.0)
+        assert vars(a) == vars(b)
+    assert seen > 50

@@ -73,7 +73,17 @@ class Fleet:
             self.agvs.append(agv)
             self.res.acquire(agv, [station, *topo.station_zones.get(station, ())])
         self.monitor = Monitor(topo.two_way)
-        self.motion = Motion(topo, self.length, self.res, sumo, settings, self.monitor.coverage)
+        # for positions(): per direction (a row) its start's x, y and the x, y it spans
+        st = layout.stations
+        directions = [(u, v) for u, v, _ in layout.directions()]
+        self._spans = np.array(
+            [(st[u].x, st[u].y, st[v].x - st[u].x, st[v].y - st[u].y) for u, v in directions],
+            float,
+        ).reshape(-1, 4)
+        self._lengths = np.array([self.length[d] for d in directions], float)
+        row_of = {d: k for k, d in enumerate(directions)}
+        self.motion = Motion(topo, self.length, self.res, sumo, settings, self.monitor.coverage,
+                             self.agvs, row_of)  # fmt: skip
         self.tasks = Tasks(book, recorder, sumo.odometer, settings.dwell)
         succ = distances.successors
         self.parking = Parking(distances, self.res, recorder, settings, topo.enters, succ)
@@ -86,17 +96,6 @@ class Fleet:
         self.time = 0.0
         self.status = "ok"
         self._entered = False  # every AGV has been seen in SUMO
-        # for positions(): per direction its start's x, y and the x, y it spans; each AGV's
-        # path[0] (as a row of _spans) and its offset on it, as SUMO last reported them (the
-        # AGV's length along path[0] before it entered)
-        st = layout.stations
-        directions = [(u, v) for u, v, _ in layout.directions()]
-        self._row_of = {d: k for k, d in enumerate(directions)}
-        self._spans = np.array(
-            [(st[u].x, st[u].y, st[v].x - st[u].x, st[v].y - st[u].y) for u, v in directions],
-            float,
-        ).reshape(-1, 4)
-        self._lengths = np.array([self.length[d] for d in directions], float)
         self._xy: np.ndarray | None = None  # positions() since the last sync
         self._ready: tuple[int, ...] = ()  # the idle AGVs, as the last sync counted them
 
@@ -153,14 +152,11 @@ class Fleet:
 
     def positions(self) -> np.ndarray:
         """Each AGV's (x, y) in fleet order, an (n, 2) array, read-only, computed once per
-        step (its view's ``xy``): its front on path[0] as SUMO last reported it, the
-        direction's start + min(1, offset / length) * its span."""
+        step (its view's ``xy``): its front on path[0] as SUMO last reported it (kept by
+        :class:`Motion`), the direction's start + min(1, offset / length) * its span."""
         if self._xy is None:
-            row_of, length = self._row_of, self.length
-            rows = np.array([row_of[a.path[0]] for a in self.agvs], np.intp)
-            frac = np.array(
-                [a.state.offset if a.state else length[a.path[0]] for a in self.agvs], float
-            )
+            rows = np.array(self.motion.front_row, np.intp)
+            frac = np.array(self.motion.front_offset, float)
             span = self._spans[rows]  # x, y, dx, dy
             frac /= self._lengths[rows]
             np.minimum(frac, 1.0, out=frac)

@@ -67,7 +67,7 @@ def cruise(agv: Agv, st: VehicleState, now: float) -> None:
 class Motion:
     def __init__(self, topology: Topology, length: dict[Direction, float],
                  reservations: Reservations, driver: Driver, settings: FleetSettings,
-                 coverage: Coverage):  # fmt: skip
+                 coverage: Coverage, agvs: list[Agv], row_of: dict[Direction, int]):  # fmt: skip
         self.enters = topology.enters
         self.station_zones = topology.station_zones
         self.senses = reservations.senses
@@ -78,6 +78,13 @@ class Motion:
         self.coverage = coverage
         self.edge_dir = {edge_id(u, v): (u, v) for u, v in length}
         self.edge_name = {d: e for e, d in self.edge_dir.items()}
+        # each AGV's front as SUMO last reported it: the row (in ``row_of``) of path[0] and
+        # the offset on it (before it entered: path[0]'s length). Kept here, where SUMO is
+        # read, for Fleet.positions: working them out from every AGV each step cost the
+        # field method 0.1 ms a step at 200 AGVs (cProfile, 900 steps of the grid)
+        self.row_of = row_of
+        self.front_row = [row_of[a.path[0]] for a in agvs]
+        self.front_offset = [length[a.path[0]] for a in agvs]
 
     # ------------------------------------------------------------ authorising
 
@@ -165,6 +172,7 @@ class Motion:
         (:meth:`send_route`)."""
         coverage, driver = self.coverage, self.driver
         edge_dir, length, clearance = self.edge_dir, self.length, self.settings.clearance
+        row_of, front_row, front_offset = self.row_of, self.front_row, self.front_offset
         for vid, st in states.items():
             agv = by_id[vid]
             old = agv.state
@@ -175,6 +183,8 @@ class Motion:
                 else:
                     self.progress(agv, st, now)
                 agv.state = st
+                front_row[agv.index] = row_of[agv.path[0]]
+                front_offset[agv.index] = offset
                 # what it covers: the segment direction it is on and the stations its
                 # body (with its min gap) reaches, from SUMO's position alone
                 d = edge_dir[edge]

@@ -182,8 +182,8 @@ class Motion:
                     cruise(agv, st, now)
                 else:
                     self.progress(agv, st, now)
+                    front_row[agv.index] = row_of[agv.path[0]]  # path[0] may have changed
                 agv.state = st
-                front_row[agv.index] = row_of[agv.path[0]]
                 front_offset[agv.index] = offset
                 # what it covers: the segment direction it is on and the stations its
                 # body (with its min gap) reaches, from SUMO's position alone

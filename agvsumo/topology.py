@@ -81,7 +81,6 @@ class Topology:
         zones = [*self._regions(undirected), *self._chains(), *self._blocks()]
         self.zones: dict[str, Zone] = {z.id: z for z in zones}
         self.regions = [z for z in zones if z.kind == REGION]
-        self.region_of = {s: z for z in self.regions for s in z.stations}
         by_station: dict[str, list[str]] = {}
         by_direction: dict[tuple[str, str], list[str]] = {}
         for z in zones:
@@ -185,15 +184,15 @@ class Topology:
         graph.add_nodes_from(range(len(self.units)))
         for k, unit in enumerate(self.units):
             common = None
+            within = self.layout.graph.subgraph(unit)
             for p in sorted(unit):
-                inside = nx.descendants(self.layout.graph.subgraph(unit), p) | {p}
+                inside = nx.descendants(within, p) | {p}
                 nxt = {self.unit_of[t] for u in inside for t in succ[u]} - {k}
                 common = nxt if common is None else common & nxt
             graph.add_edges_from((k, m) for m in common)
         condensed = nx.condensation(graph)
         sinks = [n for n in condensed if condensed.out_degree(n) == 0]
-        return min(sum(len(self.units[k]) > 0 for k in condensed.nodes[n]["members"])
-                   for n in sinks)  # fmt: skip
+        return min(len(condensed.nodes[n]["members"]) for n in sinks)
 
     def exclusive_zones(self, station: str) -> tuple[str, ...]:
         """The zones of ``station`` that hold one AGV at a time."""

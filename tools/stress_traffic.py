@@ -27,6 +27,7 @@ from agvsumo.convert import convert_layout
 from agvsumo.errors import AgvsumoError
 from agvsumo.layout import read_layout, write_layout
 from agvsumo.sim import RunConfig, run
+from agvsumo.topology import Topology
 
 BAD = ("collisions", "shared_station_steps", "head_on_steps", "teleports")
 
@@ -40,13 +41,10 @@ def layout_for(shape: str, seed: int):
     return generate.random_layout(generate.rng_chooser(rng), f"random{seed}")
 
 
-def fleet_size(layout, args, seed: int) -> int:
+def fleet_size(layout, args) -> int:
     if args.agvs:
         return args.agvs
-    from agvsumo.topology import Topology
-
-    cap = Topology(layout).capacity
-    return max(1, int(cap * args.fill))
+    return max(1, int(Topology(layout).capacity * args.fill))
 
 
 def one_layout(job) -> list[dict]:
@@ -56,7 +54,7 @@ def one_layout(job) -> list[dict]:
         layout = layout_for(shape, seed)
         src = Path(tmp) / f"{layout.name}.xml"
         write_layout(layout, src)
-        n = fleet_size(layout, args, seed)
+        n = fleet_size(layout, args)
         _, cfg = convert_layout(read_layout(src), Path(tmp) / "scenario", agvs=n)
         for controller in args.controllers:
             row = {"layout": layout.name, "stations": len(layout.stations), "controller":

@@ -3,12 +3,12 @@
 Pure functions over the fleet's state (its AGVs and reservations); the fleet applies what
 they find. An AGV refused a request waits for one AGV (``blocked_by``): the holder of what
 it needs, or an earlier waiter. A cycle of standing AGVs waiting on each other is broken
-by moving one member off what its predecessor needs (:func:`escape`): along free stations
-to the nearest station it may stay on, pushing standing AGVs ahead of it one station on
-where that station is taken, up to the first free one. With at most ``capacity`` AGVs the
-layout's core always has a free unit (:mod:`agvsumo.topology`), and the core is strongly
-connected, so such a way exists unless AGVs busy at a station (for the dwell) or driving
-stand on every way to it; those finish, so the cycle is broken later.
+by moving one member off what its predecessor needs (:meth:`Escapes.escape`): through free
+units to the nearest station it may stop on, pushing the AGV of each unit on the way one
+unit on, up to the first free unit. With at most ``capacity`` AGVs no trap is full
+(:mod:`agvsumo.topology`), so the units a member reaches through units holding an AGV
+include a free one: such a way exists unless AGVs busy at a station (for the dwell) or
+driving stand on it; those finish, so the cycle is broken later.
 """
 
 from __future__ import annotations
@@ -50,10 +50,10 @@ def cycles(agvs: list[Agv]) -> list[list[int]]:
     return found
 
 
-def pushable(agv: Agv, station: str) -> bool:
-    """The fleet may move ``agv`` on from ``station``: it stands there, not busy picking up
-    or dropping (an AGV waiting for its drop location to clear gives that up)."""
-    return agv.at == station and agv.task not in ("pick", "drop")
+def pushable(agv: Agv) -> bool:
+    """The fleet may move ``agv`` on: it stands, not busy picking up or dropping (an AGV
+    waiting for its drop location to clear gives that up)."""
+    return agv.at is not None and agv.task not in ("pick", "drop")
 
 
 class Escapes:
@@ -143,7 +143,7 @@ class Escapes:
         if len(holders) > 1:
             return False
         p = self.agvs[holders.pop()]
-        if p.at is None or self.unit_of[p.at] != k or not pushable(p, p.at):
+        if not pushable(p) or self.unit_of[p.at] != k:
             return False
         return p
 

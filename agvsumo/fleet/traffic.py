@@ -37,7 +37,6 @@ class Traffic:
         self.rec = fleet.rec
         self.zones = fleet.topology.zones
         self.stall_timeout = fleet.settings.stall_timeout
-        self.successors = fleet.distances.successors
         self.escapes = escapes
         self.mouths: dict[str, tuple[str, ...]] = {}  # station -> regions it is the mouth of
         for z in fleet.topology.regions:
@@ -129,7 +128,7 @@ class Traffic:
             for x, y in ((a, b), (b, a))
         )
 
-    def _break(self, cycle: list[int], kind: str, now: float) -> bool:
+    def _break(self, cycle: list[int], kind: str, now: float) -> None:
         """Move the member whose way out off what its predecessor needs moves the fewest
         AGVs (then the fewest stations, then the lowest index)."""
         agvs, best = self.agvs, None
@@ -145,7 +144,7 @@ class Traffic:
                     best = (cost, moves)
         if best is not None:
             self._move(best[1], kind, now)
-            return True
+            return
         for i in sorted(cycle):
             m = agvs[i]
             if m.parking:  # it needs to go nowhere: it gives the trip up, for a while
@@ -154,8 +153,7 @@ class Traffic:
                 self.rec.event(now, kind, m.id, None, m.path[-1][1])
                 m.blocked_by, m.blocked_at = None, ()
                 self.res.dequeue(m)
-                return True
-        return False
+                return
 
     def _way_out(self, mover: Agv, need: tuple[str, ...]):
         """The moves that take ``mover`` to a station outside what a waiter needs, else to

@@ -1,11 +1,12 @@
 """CNET (report 6.2.1) on a tiny layout with hand-computed bids, without SUMO."""
 
+import numpy as np
 import pytest
 from views import DIAG, DIST, LAYOUT, agv, transport, view
 
 from agvsumo.comms import Channel
 from agvsumo.controllers.cnet import CnetController
-from agvsumo.view import Assign, Drop, PickUp, Reroute
+from agvsumo.view import Assign, Consider, Drop, PickUp, Reroute
 
 
 @pytest.fixture
@@ -75,3 +76,96 @@ def test_assignment_is_permanent(cnet):
         view([agv(0, "x"), agv(1, "a")], [transport("t0", "y"), transport("t1", "y")], step=6), {}
     )
     assert Assign("agv1", "t1") in out and cnet.assigned["agv0"] == "t0"
+
+
+class Scripted(Channel):
+    """A lossy channel (so awards are acknowledged) that loses exactly the messages of
+    the kinds in ``drop``, each the number of times given."""
+
+    def __init__(self, **drop):
+        super().__init__(loss=1e-12)
+        self.drop = {k.replace("_", "-"): n for k, n in drop.items()}
+
+    def _fates(self, kind, n):
+        lost = np.zeros(n, bool)
+        if self.drop.get(kind, 0) > 0:
+            self.drop[kind] -= 1
+            lost[:] = True
+        self.lost[kind] += int(lost.sum())
+        self.delivered[kind] += n - int(lost.sum())
+        return ~lost, lost
+
+
+def run_steps(cnet, agvs, transports, steps):
+    """Decide in each step of ``steps`` with the inbox the channel delivered; the
+    decisions by step."""
+    out, inbox = {}, {}
+    for step in steps:
+        out[step] = cnet.decide(view(agvs, transports, step=step), inbox)
+        inbox = cnet.channel.end_step({})
+    return out
+
+
+def test_on_a_delayed_channel_each_round_takes_the_delay():
+    cnet = CnetController(LAYOUT, DIST, Channel(delay=1), {}, None)
+    agvs, t0 = [agv(0, "x")], transport("t0", "y")
+    out = run_steps(cnet, agvs, [t0], range(5, 14))
+    # request read in step 6, the bid in 7, the award in 8
+    assert out[5] == out[6] == out[7] == []
+    assert out[8] == [Assign("agv0", "t0"), Reroute("agv0", ("y",))]
+    assert cnet.channel.total_transmitted == 3  # no acknowledgement without loss
+    # the transport keeps the award open for a refusal until the round trip + ackTimeout
+    assert "t0" in cnet.calls and cnet.calls["t0"].awarded_at == 7.0
+    cnet.decide(view(agvs, [t0], step=14), {})
+    assert not cnet.calls
+
+
+def test_a_lost_award_is_auctioned_again_after_the_timeout():
+    cnet = CnetController(LAYOUT, DIST, Scripted(cnet_award=1), {}, None)
+    agvs, t0 = [agv(0, "x"), agv(1, "b")], transport("t0", "y")
+    out = run_steps(cnet, agvs, [t0], range(5, 11))
+    assert all(out[s] == [] for s in range(5, 10))
+    assert out[10] == [Assign("agv0", "t0"), Reroute("agv0", ("y",))]
+    assert cnet.channel.transmitted["cnet-ack"] == 1 and not cnet.calls
+
+
+def test_an_agv_whose_acknowledgement_was_lost_acknowledges_again_instead_of_bidding():
+    cnet = CnetController(LAYOUT, DIST, Scripted(cnet_ack=1), {}, None)
+    agvs, t0 = [agv(0, "x"), agv(1, "b")], transport("t0", "y")
+    out = run_steps(cnet, agvs, [t0], range(5, 12))
+    assert out[5] == [Assign("agv0", "t0"), Reroute("agv0", ("y",))]
+    # step 10: the transport asks again; agv0 acknowledges, agv1's bid is not taken
+    assert all(not any(isinstance(d, Assign) for d in out[s]) for s in range(6, 12))
+    assert cnet.channel.transmitted["cnet-request"] == 2
+    assert cnet.channel.transmitted["cnet-ack"] == 2 and not cnet.calls
+
+
+def test_silence_is_no_decline_the_transport_asks_again():
+    cnet = CnetController(LAYOUT, DIST, Scripted(cnet_request=1), {}, None)
+    agvs, t0 = [agv(0, "x")], transport("t0", "y")
+    out = run_steps(cnet, agvs, [t0], range(5, 18))
+    assert cnet.channel.transmitted["cnet-request"] == 2
+    # no reply by the deadline (step 7): waiting, asked again 10 s later
+    assert all(out[s] == [] for s in range(5, 17))
+    assert out[17] == [Assign("agv0", "t0"), Reroute("agv0", ("y",))]
+
+
+def test_an_agv_awarded_twice_refuses_the_second_which_is_auctioned_again():
+    cnet = CnetController(LAYOUT, DIST, Channel(delay=1), {}, None)
+    agvs = [agv(0, "x")]
+    t0, t1 = transport("t0", "y"), transport("t1", "m", created=1.0)
+    out = run_steps(cnet, agvs, [t0, t1], range(5, 12))
+    assigns = [d for s in out for d in out[s] if isinstance(d, Assign)]
+    assert assigns == [Assign("agv0", "t0")]
+    assert cnet.channel.transmitted["cnet-refuse"] == 1
+    assert cnet.channel.transmitted["cnet-request"] == 3  # t0, t1, t1 again
+    assert cnet.waiting == ["t1"]
+
+
+def test_an_agv_that_finds_its_packet_taken_is_free_again():
+    cnet = CnetController(LAYOUT, DIST, Channel(), {}, None)
+    t0 = transport("t0", "y")
+    cnet.decide(view([agv(0, "x")], [t0]), {})
+    assert cnet.assigned == {"agv0": "t0"}
+    out = cnet.decide(view([agv(0, "y")], [], step=6), {})  # gone when it got there
+    assert out == [Consider("agv0", None)] and cnet.assigned == {}

@@ -63,10 +63,34 @@ def test_loss_is_seeded_and_counted():
         Channel(loss=1.5)
 
 
-def test_record_counts_synchronous_protocols():
+def test_messages_read_now_on_a_perfect_channel_are_counted_and_arrive_at_once():
     ch = Channel()
-    ch.record("cnet-request", 1, 14)
-    assert ch.total_transmitted == 1 and ch.total_delivered == 14
+    assert ch.send_now("cnet-request", "t0", ["agv0", "agv1", "agv2"], (1,), True) is None
+    assert ch.send_each_now("cnet-reply", ["agv0", "agv1", "agv2"], "t0", None) is None
+    assert ch.transmitted == {"cnet-request": 1, "cnet-reply": 3}
+    assert ch.delivered == {"cnet-request": 3, "cnet-reply": 3}
+    assert ch.end_step({}) == {}  # nothing left in the channel
+
+
+def test_messages_read_now_wait_out_the_delay_in_the_inbox():
+    ch = Channel(delay=2)  # step t sends; read in step t + 2, as a broadcast sent then
+    got = ch.send_now("cnet-award", "t0", ["agv1"], ("t0", 1))
+    assert got.tolist() == [False] and ch.delivered["cnet-award"] == 0
+    got = ch.send_each_now("cnet-reply", ["agv0", "agv1"], "t0", lambda k: k * 10)
+    assert ch.end_step({}) == {}  # inbox of step t + 1
+    inbox = ch.end_step({})  # inbox of step t + 2
+    assert inbox["agv1"] == [Message("cnet-award", "t0", ("t0", 1), "agv1")]
+    assert [m.payload for m in inbox["t0"]] == [0, 10]
+    assert ch.delivered == {"cnet-award": 1, "cnet-reply": 2}
+
+
+def test_messages_read_now_are_lost_with_the_seeded_probability():
+    ch = Channel(np.random.default_rng(3), loss=0.3)
+    got = ch.send_now("req", "t0", [f"agv{i}" for i in range(1000)], None, True)
+    assert ch.transmitted["req"] == 1
+    assert ch.delivered["req"] == int(got.sum()) and ch.lost["req"] == 1000 - int(got.sum())
+    assert 230 < ch.lost["req"] < 370
+    assert ch.end_step({}) == {}  # lost, not late
 
 
 def brute_force(broadcasts, rec, listening=None):

@@ -1,22 +1,43 @@
-"""The Contract-Net reference controller (report 6.2.1).
+"""The Contract-Net reference controller (report 6.2.1), its messages through the channel.
 
-A new transport broadcasts a request (id, pick location) to all AGVs; each AGV not assigned
-to a transport bids its route distance to the pick location (from the station it is
-committed to, plus the metres still to drive there), the others decline; the transport
-awards the smallest bid (ties: the lower AGV index). Assignment is immediate and permanent:
-the AGV drives the shortest route to the pick location, picks up, drives the shortest route
-to the drop location and drops. A transport that every AGV declined waits; waiting
-transports retry, in order of priority (then age), whenever an AGV has become free, until
-one of them is declined again.
+A new transport broadcasts a request (id, round, pick location) to all AGVs; each AGV that
+is not assigned bids its route distance to the pick location (from the station it is
+committed to, plus the metres still to drive there), the others decline; once every AGV
+has replied, or a deadline has passed (report 3.2: "after the manager has received a
+proposal from all bidders or after a deadline has expired"), the transport awards the
+smallest bid it received (ties: the lower AGV index). The AGV that receives the award is
+assigned for good: it drives the shortest route to the pick location, picks up, drives the
+shortest route to the drop location and drops. A transport that no AGV bid for waits;
+waiting transports retry, in order of priority (then age), whenever an AGV has become free
+(the report's rule; that signal is not counted as a message) until one fails again.
 
-Messages: a request is one transmission delivered to every AGV, each AGV's bid or decline
-one unicast, the award one unicast; all are counted. The auction completes within the step
-it starts in, as in the report's simulator, where messages were delivered immediately.
+On a perfect channel (no loss, no delay) every round is read in the step it is sent, so an
+auction completes within the step it starts in, as in the report's simulator; its messages
+are one request (one transmission, received by every AGV), one reply per AGV and one award.
+On an imperfect one (``msg_loss``, ``msg_delay``; see :mod:`agvsumo.comms.channel`) the
+protocol copes as a deployed one would. These are our choices; the report's channel was
+perfect:
+
+* a transport waits for missing replies until the channel's round trip (2 x ``msg_delay``
+  steps, a deployed system's known latency) plus ``replyTimeout`` seconds have passed, then
+  awards among the replies it has; replies to an earlier round are ignored;
+* a transport that got no bid but not every AGV's reply (silence is no decline) asks again
+  after ``retryAfter`` seconds, besides whenever an AGV becomes free;
+* an AGV that receives an award while it is assigned already (it bid in two auctions at
+  once) refuses it, and the transport auctions again at once;
+* with ``msg_loss`` > 0 the AGV acknowledges each award it takes (``cnet-ack``); a
+  transport without the acknowledgement after the round trip plus ``ackTimeout`` seconds
+  auctions again; an AGV asked by the transport it already works for answers with the
+  acknowledgement instead of a bid. On a channel without loss no acknowledgement is sent,
+  as over a reliable link whose own acknowledgements are not the protocol's messages;
+* an AGV that reaches a pick location whose packet another AGV took (both were awarded
+  when messages went astray) is free again.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
 from typing import ClassVar
 
 import numpy as np
@@ -25,12 +46,44 @@ from agvsumo.comms import Channel, Message
 from agvsumo.controllers import Param
 from agvsumo.distances import Distances
 from agvsumo.layout import Layout
-from agvsumo.view import AgvView, Assign, Decision, Drop, PickUp, Reroute, TransportView, View
+from agvsumo.view import (
+    AgvView,
+    Assign,
+    Consider,
+    Decision,
+    Drop,
+    PickUp,
+    Reroute,
+    TransportView,
+    View,
+)
+
+
+@dataclass
+class _Call:
+    """One transport's current auction, as the transport keeps it."""
+
+    round: int
+    started: float
+    bids: dict[int, float | None] = field(default_factory=dict)  # AGV index -> bid (None: no)
+    awarded: str | None = None  # the AGV awarded, not yet acknowledged
+    awarded_at: float = math.nan
+    again: bool = False  # refused or unacknowledged: auction again
 
 
 class CnetController:
     NAME = "cnet"
-    PARAMS: ClassVar[dict[str, Param]] = {}
+    PARAMS: ClassVar[dict[str, Param]] = {
+        "replyTimeout": Param(
+            2.0, "cnet: seconds beyond the round trip a transport waits for missing bids", 0.0
+        ),
+        "retryAfter": Param(
+            10.0, "cnet: seconds before a transport that some AGVs did not answer asks again", 1.0
+        ),
+        "ackTimeout": Param(
+            5.0, "cnet: seconds beyond the round trip to wait for an award's acknowledgement", 0.0
+        ),
+    }
 
     def __init__(
         self,
@@ -43,41 +96,50 @@ class CnetController:
     ):
         self.distances = distances
         self.channel = channel
-        self.assigned: dict[str, str] = {}  # agv -> transport
+        self.params = {name: p.default for name, p in self.PARAMS.items()} | dict(params)
+        self.acks = channel.loss > 0.0
+        self.assigned: dict[str, str] = {}  # agv -> transport, as the AGV knows it
+        self.pick_of: dict[str, str] = {}  # transport -> its pick location, for the AGV
         self.carrying: dict[str, str] = {}  # agv -> transport, once picked
         self.known: set[str] = set()
         self.waiting: list[str] = []
+        self.calls: dict[str, _Call] = {}  # transport -> its auction not yet settled
+        self.retry_at: dict[str, float] = {}  # waiting transports some AGVs did not answer
+        self._rounds: dict[str, int] = {}
+        self._out: list[Decision] = []
+        self._bidders: _Bidders | None = None
+        self._awarded: list[str] = []  # AGVs that took an award this step
 
     def decide(self, view: View, inbox: dict[str, list[Message]]) -> list[Decision]:
-        decisions: list[Decision] = []
+        self._out, self._awarded = [], []
+        self._bidders = None
         ready = [view.agvs[i] for i in view.ready]
-        freed = self._free_finished(ready) or view.step <= 1  # step 1: the fleet enters
+        freed = self._free_finished(view, ready) or view.step <= 1  # step 1: the fleet enters
+        self._forget_picked(view)
+        if inbox:
+            self._read(view, inbox)
         new = [t for tid, t in view.transports.items() if tid not in self.known]
         self.known.update(t.id for t in new)
-        queue = [view.transports[t] for t in self.waiting if t in view.transports] if freed else []
+        queue = [
+            view.transports[t]
+            for t in self.waiting
+            if t in view.transports and (freed or self.retry_at.get(t, math.inf) <= view.time)
+        ]
         order = sorted(queue + new, key=lambda t: (-t.priority, t.created, int(t.id[1:])))
         new_ids = {t.id for t in new}
         failed = False
-        winners = []
-        bidders = _Bidders(self, view) if order else None
         for t in order:
             if failed and t.id not in new_ids:
                 continue  # no AGV is free: waiting transports retry when one becomes free
-            winner = bidders.auction(t)
-            if winner is None:
-                failed = True
-                if t.id not in self.waiting:
-                    self.waiting.append(t.id)
-                continue
             if t.id in self.waiting:
                 self.waiting.remove(t.id)
-            self.assigned[winner.id] = t.id
-            bidders.awarded(winner)
-            decisions.append(Assign(winner.id, t.id))
-            winners.append(winner)
-        unique = {a.id: a for a in ready + winners}  # a winner may stand ready as well
-        decisions.extend(self._drive(view, list(unique.values())))
-        return decisions
+            failed |= self._announce(view, t) == "failed"
+        if self.calls:
+            self._settle_due(view)
+        unique = {a.id: a for a in ready}
+        unique.update((a, view.agv(a)) for a in self._awarded)
+        self._out.extend(self._drive(view, list(unique.values())))
+        return self._out
 
     def bid(self, agv: AgvView, transport: TransportView) -> float | None:
         """The AGV's bid for a transport: its route distance, or None (decline)."""
@@ -85,27 +147,157 @@ class CnetController:
             return None
         return agv.committed_distance + self.distances(agv.committed, transport.pick)
 
-    def auction(self, view: View, transport: TransportView) -> AgvView | None:
-        """One request-bid-award round; returns the winner (None: all declined)."""
-        bids = [(b, a.index, a) for a in view.agvs if (b := self.bid(a, transport)) is not None]
-        return self._award(view, bids)
+    # ------------------------------------------------------------ the transport's side
 
-    def _award(self, view: View, bids) -> AgvView | None:
-        """The award of one auction over ``bids`` ((bid, index, agv), None: declined)."""
-        n = len(view.agvs)
-        self.channel.record("cnet-request", 1, n)
-        self.channel.record("cnet-reply", n, n)
-        if not bids:
-            return None
-        best = min(bids, key=lambda x: (x[0], x[1]))
-        if not math.isfinite(best[0]):
-            return None
-        self.channel.record("cnet-award", 1, 1)
-        return best[2]
+    def _announce(self, view: View, t: TransportView) -> str:
+        """Start a round of ``t``'s auction: request, the replies that come at once, and
+        the award if every reply is in. Returns "won", "failed" or "open"."""
+        rnd = self._rounds.get(t.id, 0) + 1
+        self._rounds[t.id] = rnd
+        call = self.calls[t.id] = _Call(rnd, view.time)
+        bidders = self._bidders_for(view)
+        ids = bidders.ids
+        heard = self.channel.send_now("cnet-request", t.id, ids, (t.id, rnd, t.pick), True)
+        if heard is None:  # the perfect channel: every reply is in at once
+            self.channel.send_each_now("cnet-reply", ids, t.id, None)
+            return self._award(view, t, call, bidders.best(t))
+        bids = bidders.bids(t)
+        own = [k for k in np.flatnonzero(heard).tolist() if self.assigned.get(ids[k]) == t.id]
+        rows = np.array([k for k in np.flatnonzero(heard).tolist() if k not in own], np.intp)
+        back = self.channel.send_each_now(
+            "cnet-reply", [ids[k] for k in rows], t.id,
+            lambda j: (t.id, rnd, _bid(bids[rows[j]])),
+        )  # fmt: skip
+        for k in rows[back].tolist():
+            call.bids[k] = _bid(bids[k])
+        for k in own:
+            self._reply_own(view, view.agvs[k], t.id, rnd)
+        return self._settle(view, t, call)
 
-    def _free_finished(self, ready: list[AgvView]) -> bool:
-        """Follow the AGVs that stand ready: a pick-up done, or a drop done (the AGV is
-        free again). True if an AGV became free."""
+    def _settle(self, view: View, t: TransportView, call: _Call) -> str:
+        """Award ``t`` if every AGV has replied or the deadline has passed."""
+        if call.awarded is not None:
+            return "open"
+        if len(call.bids) < len(view.agvs) and view.time < call.started + self._wait(
+            view, "replyTimeout"
+        ):
+            return "open"
+        offers = [(b, k) for k, b in call.bids.items() if b is not None and math.isfinite(b)]
+        return self._award(view, t, call, min(offers)[1] if offers else None)
+
+    def _award(self, view: View, t: TransportView, call: _Call, k: int | None) -> str:
+        if k is None:
+            del self.calls[t.id]
+            if t.id not in self.waiting:
+                self.waiting.append(t.id)
+            if len(call.bids) < len(view.agvs):  # silence is no decline: ask again later
+                self.retry_at[t.id] = view.time + self.params["retryAfter"]
+            else:
+                self.retry_at.pop(t.id, None)
+            return "failed"
+        agv = view.agvs[k]
+        call.awarded, call.awarded_at = agv.id, view.time
+        got = self.channel.send_now("cnet-award", t.id, (agv.id,), (t.id, call.round))
+        if got is None or got[0]:
+            self._take(view, agv, t.id, call.round)
+            if not self.acks and self.assigned.get(agv.id) == t.id:
+                self.calls.pop(t.id, None)  # no loss: a taken award needs no acknowledgement
+        return "won"
+
+    def _settle_due(self, view: View) -> None:
+        """Auctions whose replies are in or overdue, and awards refused or unacknowledged."""
+        for tid in sorted(self.calls, key=lambda t: int(t[1:])):
+            call, t = self.calls.get(tid), view.transports.get(tid)
+            if call is None or t is None:
+                continue
+            late = view.time >= call.awarded_at + self._wait(view, "ackTimeout")
+            if call.again or (call.awarded is not None and late and self.acks):
+                self._announce(view, t)
+            elif call.awarded is not None and late:
+                del self.calls[tid]  # no loss and no refusal: the award was taken
+            else:
+                self._settle(view, t, call)
+
+    def _wait(self, view: View, timeout: str) -> float:
+        return 2 * self.channel.delay * view.step_length + self.params[timeout] - 1e-9
+
+    def _forget_picked(self, view: View) -> None:
+        for tid in [t for t in self.calls if t not in view.transports]:
+            del self.calls[tid]
+
+    # ------------------------------------------------------------ messages that waited
+
+    def _read(self, view: View, inbox: dict[str, list[Message]]) -> None:
+        """Messages delivered late (a delayed channel): requests and awards to AGVs;
+        replies, acknowledgements and refusals to transports."""
+        for name in sorted(inbox, key=lambda n: (n[0], int(n.lstrip("agvt")))):
+            for msg in inbox[name]:
+                tid, rnd = msg.payload[0], msg.payload[1]
+                call = self.calls.get(tid)
+                if msg.kind == "cnet-request" and tid in view.transports:
+                    self._reply(view, view.agv(name), view.transports[tid], rnd)
+                elif msg.kind == "cnet-award" and tid in view.transports:
+                    self._take(view, view.agv(name), tid, rnd)
+                elif msg.kind == "cnet-ack":  # of any round: the AGV drives there
+                    self._acknowledged(tid, msg.sender)
+                elif call is None or call.round != rnd:
+                    continue  # an earlier round's
+                elif msg.kind == "cnet-reply":
+                    call.bids[view.agv(msg.sender).index] = msg.payload[2]
+                elif msg.kind == "cnet-refuse" and call.awarded == msg.sender:
+                    call.again = True
+
+    def _reply(self, view: View, agv: AgvView, t: TransportView, rnd: int) -> None:
+        if self.assigned.get(agv.id) == t.id:
+            self._reply_own(view, agv, t.id, rnd)
+            return
+        bid = self.bid(agv, t)
+        got = self.channel.send_now("cnet-reply", agv.id, (t.id,), (t.id, rnd, bid))
+        call = self.calls.get(t.id)
+        if (got is None or got[0]) and call is not None and call.round == rnd:
+            call.bids[agv.index] = bid
+
+    def _reply_own(self, view: View, agv: AgvView, tid: str, rnd: int) -> None:
+        """Asked by its own transport (its acknowledgement went astray): acknowledge."""
+        got = self.channel.send_now("cnet-ack", agv.id, (tid,), (tid, rnd))
+        if got is None or got[0]:
+            self._acknowledged(tid, agv.id)
+
+    def _acknowledged(self, tid: str, agv_id: str) -> None:
+        call = self.calls.get(tid)
+        if call is not None and call.awarded in (None, agv_id):
+            del self.calls[tid]
+
+    # ------------------------------------------------------------ the AGV's side
+
+    def _take(self, view: View, agv: AgvView, tid: str, rnd: int) -> None:
+        """An award arrives: take it if free, else refuse."""
+        call = self.calls.get(tid)
+        if agv.id in self.assigned or agv.load is not None:
+            if self.assigned.get(agv.id) == tid:
+                return
+            got = self.channel.send_now("cnet-refuse", agv.id, (tid,), (tid, rnd))
+            if (got is None or got[0]) and call is not None and call.awarded == agv.id:
+                call.again = True
+            return
+        self.assigned[agv.id] = tid
+        self.pick_of[tid] = view.transports[tid].pick
+        if self._bidders is not None:
+            self._bidders.awarded(agv)
+        self._awarded.append(agv.id)
+        self._out.append(Assign(agv.id, tid))
+        if self.acks:
+            self._reply_own(view, agv, tid, rnd)
+
+    def _bidders_for(self, view: View) -> _Bidders:
+        if self._bidders is None:
+            self._bidders = _Bidders(self, view)
+        return self._bidders
+
+    def _free_finished(self, view: View, ready: list[AgvView]) -> bool:
+        """Follow the AGVs that stand ready: a pick-up done, a drop done (the AGV is free
+        again), or a pick location reached whose packet another AGV took. True if an AGV
+        became free."""
         freed = False
         for agv in ready:
             tid = self.assigned.get(agv.id)
@@ -115,6 +307,10 @@ class CnetController:
                 self.carrying[agv.id] = tid
             elif self.carrying.get(agv.id) == tid and agv.load is None:
                 del self.assigned[agv.id], self.carrying[agv.id]
+                freed = True
+            elif tid not in view.transports and agv.station == self.pick_of.get(tid):
+                del self.assigned[agv.id]
+                self._out.append(Consider(agv.id, None))
                 freed = True
         return freed
 
@@ -126,9 +322,7 @@ class CnetController:
             if tid is None or agv.task is not None:
                 continue
             if agv.load is None:
-                if tid not in view.transports:
-                    continue  # being picked up this very step
-                target = view.transports[tid].pick
+                target = self.pick_of[tid]  # if another AGV took it, it finds out there
                 action = PickUp(agv.id, tid)
             else:
                 target = agv.load_drop
@@ -140,8 +334,13 @@ class CnetController:
         return out
 
 
+def _bid(value: float) -> float | None:
+    """A reply's content: the bid, or None for a decline (nan in the bid array)."""
+    return None if value != value else float(value)
+
+
 class _Bidders:
-    """The AGVs that bid in one step's auctions, their bids computed for all at once.
+    """The AGVs' replies in one step's auctions, computed for all at once.
 
     Within a step nothing an AGV bids with changes (the fleet acts on the decisions
     afterwards) except that a winner declines from then on; so :meth:`CnetController.bid`
@@ -152,30 +351,45 @@ class _Bidders:
 
     def __init__(self, cnet: CnetController, view: View):
         self.cnet, self.view = cnet, view
+        self.ids = [a.id for a in view.agvs]
         self.generic = type(cnet).bid is not CnetController.bid
         if self.generic:
             return
         d = cnet.distances
         free = [a for a in view.agvs if a.id not in cnet.assigned and a.load is None]
-        self.agvs = free
+        self.free = np.array([a.index for a in free], dtype=np.intp)
         self.rows = np.array([d.index[a.committed] for a in free], dtype=np.intp)
         self.left = np.array([a.committed_distance for a in free], dtype=float)
         self.open = np.ones(len(free), dtype=bool)
         self.slot = {a.id: k for k, a in enumerate(free)}
 
-    def auction(self, transport: TransportView) -> AgvView | None:
-        cnet, view = self.cnet, self.view
+    def bids(self, transport: TransportView) -> np.ndarray:
+        """Every AGV's bid in fleet order (nan: it declines)."""
+        out = np.full(len(self.ids), np.nan)
         if self.generic:
-            return cnet.auction(view, transport)
-        col = cnet.distances.index[transport.pick]
-        bids = self.left + cnet.distances.matrix[self.rows, col]
+            for a in self.view.agvs:
+                b = self.cnet.bid(a, transport)
+                out[a.index] = np.nan if b is None else b
+            return out
+        col = self.cnet.distances.index[transport.pick]
+        live = np.flatnonzero(self.open)
+        out[self.free[live]] = self.left[live] + self.cnet.distances.matrix[self.rows[live], col]
+        return out
+
+    def best(self, transport: TransportView) -> int | None:
+        """The index of the AGV with the smallest finite bid (the lower index on a tie)."""
+        if self.generic:
+            bids = self.bids(transport)
+            ok = np.flatnonzero(np.isfinite(bids))
+            return int(ok[np.argmin(bids[ok])]) if ok.size else None
         live = np.flatnonzero(self.open)
         if not live.size:
-            return cnet._award(view, [])
-        k = int(live[np.argmin(bids[live])])  # the first smallest: the lowest index
-        agv = self.agvs[k]
-        return cnet._award(view, [(float(bids[k]), agv.index, agv)])
+            return None
+        col = self.cnet.distances.index[transport.pick]
+        bids = self.left[live] + self.cnet.distances.matrix[self.rows[live], col]
+        k = int(np.argmin(bids))  # the first smallest: the lowest index
+        return int(self.free[live[k]]) if math.isfinite(bids[k]) else None
 
     def awarded(self, agv: AgvView) -> None:
-        if not self.generic:
+        if not self.generic and agv.id in self.slot:
             self.open[self.slot[agv.id]] = False

@@ -10,19 +10,22 @@ transmission and every delivery is counted, by message kind.
 
 Options (default off, seeded by the run's generator): a loss probability per delivery and
 a delay of whole steps before delivery. Range filtering is vectorised and spatially indexed
-(:func:`_within`: the receivers sorted by x, each broadcast tests only those within its range
+(:func:`~agvsumo.comms.reach.within`: the receivers sorted by x, each broadcast tests only
+those within its range
 in x), never a Python loop over all pairs.
 """
 
 from __future__ import annotations
 
 from collections import Counter, defaultdict
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from itertools import accumulate, repeat
 from typing import Any, NamedTuple
 
 import numpy as np
+
+from agvsumo.comms.reach import within
 
 
 class Message(NamedTuple):
@@ -143,10 +146,59 @@ class Channel:
         )
         self._transmitted[kind] += len(senders)
 
-    def record(self, kind: str, transmitted: int, delivered: int) -> None:
-        """Count messages of a protocol that runs to completion within one step (CNET)."""
-        self._transmitted[kind] += transmitted
-        self.delivered[kind] += delivered
+    @property
+    def perfect(self) -> bool:
+        """Nothing is lost or delayed: every message sent now is read now."""
+        return self.loss == 0.0 and self.delay == 0
+
+    def send_now(self, kind: str, sender: str, receivers: Sequence[str], payload: Any = None,
+                 broadcast: bool = False) -> np.ndarray | None:  # fmt: skip
+        """A message read in the step it is sent: the rounds of a protocol such as CNET's
+        auction, which the report's simulator completed within a step (6.2.1). A broadcast
+        (one transmission) or one unicast per receiver (each a transmission).
+
+        Returns None if every receiver got it now, else which of them did (a bool per
+        receiver): the others read it in their inbox ``delay`` steps later, or never (lost).
+        """
+        n = len(receivers)
+        self._transmitted[kind] += 1 if broadcast else n
+        if self.perfect:
+            self.delivered[kind] += n
+            return None
+        now, lost = self._fates(kind, n)
+        for k in np.flatnonzero(~now & ~lost).tolist():
+            self._later(receivers[k], Message(kind, sender, payload, receivers[k]))
+        return now
+
+    def send_each_now(self, kind: str, senders: Sequence[str], receiver: str,
+                      payload_of: Callable[[int], Any]) -> np.ndarray | None:  # fmt: skip
+        """A unicast from each sender to ``receiver``, read in the step it is sent, as
+        :meth:`send_now`; ``payload_of(k)``: the payload of the ``k``-th sender's message,
+        asked for only when the message must wait in the channel."""
+        n = len(senders)
+        self._transmitted[kind] += n
+        if self.perfect:
+            self.delivered[kind] += n
+            return None
+        now, lost = self._fates(kind, n)
+        for k in np.flatnonzero(~now & ~lost).tolist():
+            self._later(receiver, Message(kind, senders[k], payload_of(k), receiver))
+        return now
+
+    def _fates(self, kind: str, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """Of ``n`` deliveries sent now: which arrive now (counted as delivered) and which
+        never (counted as lost); the rest arrive after the delay."""
+        lost = self.rng.random(n) < self.loss if self.loss > 0.0 else np.zeros(n, bool)
+        self.lost[kind] += int(lost.sum())
+        if self.delay == 0:
+            self.delivered[kind] += n - int(lost.sum())
+            return ~lost, lost
+        return np.zeros(n, bool), lost
+
+    def _later(self, receiver: str, msg: Message) -> None:
+        """Into the inbox ``delay`` steps after this one's (end_step of step ``t + delay
+        - 1`` delivers it; this step is ``t``)."""
+        self._pending[self._step + self.delay - 1].setdefault(receiver, []).append(msg)
 
     @property
     def transmitted(self) -> Counter[str]:
@@ -250,7 +302,7 @@ class Channel:
                     raise ValueError(f"{e.args[0]!r} listens but is no {kind} receiver") from None
             else:
                 among = None
-            rows, cols = _within(x, y, r, rec, among)
+            rows, cols = within(x, y, r, rec, among)
             own = np.fromiter(map(col_of.get, senders, repeat(-1)), np.intp, len(senders))
             keep = cols != own[rows]  # the sender's own column, if it is a receiver
             if len(col_of) != len(rec.ids):  # a name twice among the receivers: compare names
@@ -312,46 +364,3 @@ class Channel:
             self.lost[msg.kind] += 1
             return
         self._pending[self._step + self.delay].setdefault(receiver, []).append(msg)
-
-
-def _within(
-    x: np.ndarray, y: np.ndarray, r: np.ndarray, rec: Receivers, among: np.ndarray | None = None
-) -> tuple[np.ndarray, np.ndarray]:
-    """Pairs (broadcast row, receiver column) with a squared distance within ``r ** 2``,
-    by column, then by row: the test ``dx * dx + dy * dy <= r * r`` of a full distance
-    matrix, made only for the receivers whose x lies within each broadcast's range (plus a
-    margin far above rounding), found in the receivers sorted by x; ``among``: the columns
-    that may hear (default all)."""
-    xy = rec.xy
-    order, xs = _sorted_x(rec, among)
-    pad = 1e-6 + 1e-9 * r  # never excludes a pair within range
-    lo = np.searchsorted(xs, x - r - pad, "left")  # an infinite range: every receiver
-    hi = np.searchsorted(xs, x + r + pad, "right")
-    counts = hi - lo
-    total = int(counts.sum())
-    if not total:
-        return np.zeros(0, np.intp), np.zeros(0, np.intp)
-    rows = np.repeat(np.arange(len(x)), counts)
-    starts = np.cumsum(counts) - counts
-    cols = order[np.arange(total) - np.repeat(starts - lo, counts)]
-    d2 = x[rows] - xy[cols, 0]
-    d2 *= d2
-    dy = y[rows] - xy[cols, 1]
-    dy *= dy
-    d2 += dy
-    hit = d2 <= (r * r)[rows]  # the same arithmetic as the full matrix, pair by pair
-    rows, cols = rows[hit], cols[hit]
-    # rows ascend: a stable sort by column alone orders by column, then row (a radix sort
-    # for fewer than 65,536 receivers)
-    key = cols.astype(np.uint16) if len(xy) < 65536 else cols
-    by_col = np.argsort(key, kind="stable")
-    return rows[by_col], cols[by_col]
-
-
-def _sorted_x(rec: Receivers, among: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
-    """The receivers' columns (those ``among``, default all) in order of x, and their x."""
-    if among is None:
-        order = np.argsort(rec.xy[:, 0], kind="stable")
-    else:
-        order = among[np.argsort(rec.xy[among, 0], kind="stable")]
-    return order, rec.xy[order, 0]

@@ -7,7 +7,9 @@ Each step the fleet builds a :class:`View`; the controller returns a list of dec
 * :class:`PickUp` / :class:`Drop` -- at a standing AGV's station, with an empty plan;
 * :class:`Stay` -- drop the uncommitted plan: stop at the next committed station;
 * :class:`Assign` / :class:`Consider` -- what the AGV works for, recorded for the measures
-  (a binding assignment, or the field method's current most important transport).
+  (a binding assignment, or the field method's current most important transport);
+  ``Consider(agv, None)`` also ends a binding assignment not yet picked up (CNET's AGV
+  that finds its packet taken by another, after messages went astray).
 
 An AGV is *committed* to the stations it holds reservations for (SUMO already drives it
 there): ``AgvView.committed`` is the last of them, or the station it stands on, and
@@ -55,6 +57,11 @@ class AgvView:
     @property
     def xy(self) -> tuple[float, float]:
         return self.x, self.y
+
+    @classmethod
+    def copy_of(cls, agv) -> AgvView:
+        """A frozen copy of an AGV view (of the fleet's live one: what it shows now)."""
+        return cls(**{name: getattr(agv, name) for name in cls.__dataclass_fields__})
 
 
 @dataclass(frozen=True)

@@ -1,7 +1,7 @@
 """CNET (report 6.2.1) on a tiny layout with hand-computed bids, without SUMO."""
 
-import numpy as np
 import pytest
+from channels import Dropping
 from views import DIAG, DIST, LAYOUT, agv, transport, view
 
 from agvsumo.comms import Channel
@@ -78,24 +78,6 @@ def test_assignment_is_permanent(cnet):
     assert Assign("agv1", "t1") in out and cnet.assigned["agv0"] == "t0"
 
 
-class Scripted(Channel):
-    """A lossy channel (so awards are acknowledged) that loses exactly the messages of
-    the kinds in ``drop``, each the number of times given."""
-
-    def __init__(self, **drop):
-        super().__init__(loss=1e-12)
-        self.drop = {k.replace("_", "-"): n for k, n in drop.items()}
-
-    def _fates(self, kind, n):
-        lost = np.zeros(n, bool)
-        if self.drop.get(kind, 0) > 0:
-            self.drop[kind] -= 1
-            lost[:] = True
-        self.lost[kind] += int(lost.sum())
-        self.delivered[kind] += n - int(lost.sum())
-        return ~lost, lost
-
-
 def run_steps(cnet, agvs, transports, steps):
     """Decide in each step of ``steps`` with the inbox the channel delivered; the
     decisions by step."""
@@ -121,7 +103,7 @@ def test_on_a_delayed_channel_each_round_takes_the_delay():
 
 
 def test_a_lost_award_is_auctioned_again_after_the_timeout():
-    cnet = CnetController(LAYOUT, DIST, Scripted(cnet_award=1), {}, None)
+    cnet = CnetController(LAYOUT, DIST, Dropping(cnet_award=1), {}, None)
     agvs, t0 = [agv(0, "x"), agv(1, "b")], transport("t0", "y")
     out = run_steps(cnet, agvs, [t0], range(5, 11))
     assert all(out[s] == [] for s in range(5, 10))
@@ -130,7 +112,7 @@ def test_a_lost_award_is_auctioned_again_after_the_timeout():
 
 
 def test_an_agv_whose_acknowledgement_was_lost_acknowledges_again_instead_of_bidding():
-    cnet = CnetController(LAYOUT, DIST, Scripted(cnet_ack=1), {}, None)
+    cnet = CnetController(LAYOUT, DIST, Dropping(cnet_ack=1), {}, None)
     agvs, t0 = [agv(0, "x"), agv(1, "b")], transport("t0", "y")
     out = run_steps(cnet, agvs, [t0], range(5, 12))
     assert out[5] == [Assign("agv0", "t0"), Reroute("agv0", ("y",))]
@@ -141,7 +123,7 @@ def test_an_agv_whose_acknowledgement_was_lost_acknowledges_again_instead_of_bid
 
 
 def test_silence_is_no_decline_the_transport_asks_again():
-    cnet = CnetController(LAYOUT, DIST, Scripted(cnet_request=1), {}, None)
+    cnet = CnetController(LAYOUT, DIST, Dropping(cnet_request=1), {}, None)
     agvs, t0 = [agv(0, "x")], transport("t0", "y")
     out = run_steps(cnet, agvs, [t0], range(5, 18))
     assert cnet.channel.transmitted["cnet-request"] == 2

@@ -7,6 +7,7 @@ decisions, without SUMO. Route distances used below (metres):
 
 import numpy as np
 import pytest
+from channels import Dropping
 from views import DIAG, DIST, LAYOUT, agv, transport, view
 
 from agvsumo.comms import Channel
@@ -186,3 +187,64 @@ def test_dyncnet_reannounce_takes_over_only_beyond_the_margin():
     out = d.decide(view([far, free], [t0], step=25), {})
     assert kinds(out, Consider) == [Consider("agv0", None), Consider("agv1", "t0")]
     assert d.channel.transmitted["dyncnet-release"] == 1
+
+
+# ------------------------------------------------------------------ on an imperfect channel
+
+
+def lossy(cls, channel, **params):
+    values = {name: p.default for name, p in cls.PARAMS.items()} | params
+    return cls(LAYOUT, DIST, channel, values, np.random.default_rng(0))
+
+
+def steps(ctrl, agvs, transports, numbers):
+    out, inbox = {}, {}
+    for step in numbers:
+        out[step] = ctrl.decide(view(agvs, transports, step=step), inbox)
+        inbox = ctrl.channel.end_step({})
+    return out
+
+
+def test_greedy_sends_a_lost_order_again_and_the_agv_acts_when_it_arrives():
+    g = lossy(GreedyController, Dropping(order=1), resendAfter=5.0)
+    out = steps(g, [agv(0, "a")], [transport("t0", "y")], range(5, 11))
+    assert g.job == {"agv0": "t0"}  # the server gave it at step 5 ...
+    assert all(out[s] == [] for s in range(5, 10))  # ... the AGV hears it at step 10
+    assert kinds(out[10], Assign) == [Assign("agv0", "t0")]
+    assert g.channel.transmitted["order"] == 2 and g.channel.transmitted["order-ack"] == 1
+
+
+def test_greedy_hears_of_a_transport_only_when_its_request_arrives():
+    g = lossy(GreedyController, Channel(delay=3))
+    out = steps(g, [agv(0, "a")], [transport("t0", "y")], range(5, 12))
+    # request read at step 8, the order at step 11
+    assert g.known == {"t0"} and all(out[s] == [] for s in range(5, 11))
+    assert kinds(out[11], Assign) == [Assign("agv0", "t0")]
+
+
+def test_the_server_sees_an_agv_where_its_last_report_that_arrived_put_it():
+    c = lossy(CentralController, Dropping(state=1))
+    start = agv(0, "a", edge=("f", "a"))
+    c.decide(view([start], []), {})
+    moved = agv(0, None, committed="b", left=10.0, edge=("a", "f"))
+    c.decide(view([moved], [], step=6), {})  # its report of the new segment is lost
+    seen = c._server_view(view([moved], [], step=7))
+    assert seen.agvs[0].committed == "a" and seen.agvs[0].edge == ("f", "a")
+    onward = agv(0, None, committed="x", left=3.0, edge=("f", "b"))
+    c.decide(view([onward], [], step=8), {})  # this one arrives: current again
+    assert c._server_view(view([onward], [], step=9)).agvs[0] is onward
+
+
+def test_dyncnet_repairs_a_lost_award_at_the_next_announcement():
+    d = lossy(DynCnetController, Dropping(dyncnet_award=1), announceEvery=10.0)
+    out = steps(d, [agv(0, "x")], [transport("t0", "y")], range(5, 16))
+    assert d.holder == {"t0": "agv0"}  # the transport believes agv0 has it
+    assert kinds(out[15], Consider) == [Consider("agv0", "t0")]  # told again at step 15
+    assert all(not kinds(out[s], Consider) for s in range(5, 15))
+
+
+def test_an_agv_that_finds_its_packet_taken_is_free_again():
+    g = make(GreedyController)
+    g.decide(view([agv(0, "a")], [transport("t0", "y")]), {})
+    out = g.decide(view([agv(0, "y")], [], step=6), {})  # another AGV has it
+    assert kinds(out, Consider) == [Consider("agv0", None)] and g.target == {}

@@ -75,7 +75,8 @@ def test_outputs(tmp_path):
 
 def test_settings_layering():
     run_p, ctrl_p = resolve_params("cnet", {"dwell": 5.0}, (("dwell", "7"), ("deletion", "1")))
-    assert run_p["dwell"] == 7.0 and run_p["deletion"] == 1.0 and ctrl_p == {}
+    assert run_p["dwell"] == 7.0 and run_p["deletion"] == 1.0
+    assert ctrl_p == {"replyTimeout": 2.0, "ackTimeout": 5.0, "retryAfter": 10.0}  # defaults
     with pytest.raises(AgvsumoError, match="unknown setting 'dwel'"):
         resolve_params("cnet", {}, (("dwel", "7"),))
     with pytest.raises(AgvsumoError, match="dwell='-1'"):

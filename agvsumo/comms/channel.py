@@ -25,6 +25,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from agvsumo.comms.airtime import Airtime
 from agvsumo.comms.reach import within
 
 
@@ -60,7 +61,8 @@ class _Batch(NamedTuple):
 class Channel:
     """Collects messages during a step and delivers them at its end."""
 
-    def __init__(self, rng: np.random.Generator | None = None, loss: float = 0.0, delay: int = 0):
+    def __init__(self, rng: np.random.Generator | None = None, loss: float = 0.0, delay: int = 0,
+                 airtime: Airtime | None = None):  # fmt: skip
         if not 0.0 <= loss <= 1.0:
             raise ValueError(f"loss probability {loss!r} must lie in [0, 1]")
         if delay < 0 or int(delay) != delay:
@@ -68,6 +70,10 @@ class Channel:
         self.rng = rng if rng is not None else np.random.default_rng(0)
         self.loss = loss
         self.delay = int(delay)
+        self.airtime = airtime
+        #: where an agent is (x, y), or None (the server, on the wired side): set by the
+        #: run when the airtime has radio cells
+        self.locate: Callable[[str], tuple[float, float] | None] = lambda name: None
         self._singles: list[tuple[Message, str, float, float, float]] = []  # not yet batched
         self._batches: list[_Batch] = []  # this step's broadcasts, in the order sent
         self._unicasts: list[Message] = []
@@ -148,8 +154,8 @@ class Channel:
 
     @property
     def perfect(self) -> bool:
-        """Nothing is lost or delayed: every message sent now is read now."""
-        return self.loss == 0.0 and self.delay == 0
+        """Nothing is lost, delayed or short of airtime: every message sent now is read now."""
+        return self.loss == 0.0 and self.delay == 0 and self.airtime is None
 
     def send_now(self, kind: str, sender: str, receivers: Sequence[str], payload: Any = None,
                  broadcast: bool = False) -> np.ndarray | None:  # fmt: skip
@@ -165,9 +171,13 @@ class Channel:
         if self.perfect:
             self.delivered[kind] += n
             return None
-        now, lost = self._fates(kind, n)
-        for k in np.flatnonzero(~now & ~lost).tolist():
-            self._later(receivers[k], Message(kind, sender, payload, receivers[k]))
+        if broadcast:
+            late = np.full(n, _late_code(self._on_air(kind, sender)), np.intp)
+        else:
+            late = np.array([_late_code(self._on_air(kind, sender, r)) for r in receivers], np.intp)
+        now, gone = self._fates(kind, late)
+        for k in np.flatnonzero(~now & ~gone).tolist():
+            self._later(receivers[k], Message(kind, sender, payload, receivers[k]), late[k])
         return now
 
     def send_each_now(self, kind: str, senders: Sequence[str], receiver: str,
@@ -180,25 +190,30 @@ class Channel:
         if self.perfect:
             self.delivered[kind] += n
             return None
-        now, lost = self._fates(kind, n)
-        for k in np.flatnonzero(~now & ~lost).tolist():
-            self._later(receiver, Message(kind, senders[k], payload_of(k), receiver))
+        late = np.array([_late_code(self._on_air(kind, s, receiver)) for s in senders], np.intp)
+        now, gone = self._fates(kind, late)
+        for k in np.flatnonzero(~now & ~gone).tolist():
+            self._later(receiver, Message(kind, senders[k], payload_of(k), receiver), late[k])
         return now
 
-    def _fates(self, kind: str, n: int) -> tuple[np.ndarray, np.ndarray]:
-        """Of ``n`` deliveries sent now: which arrive now (counted as delivered) and which
-        never (counted as lost); the rest arrive after the delay."""
+    def _fates(self, kind: str, late: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Of deliveries sent now, ``late``: the whole steps each waits for airtime (-1:
+        dropped): which arrive now (counted as delivered) and which never (lost, counted,
+        or dropped); the rest arrive after the delay and the wait."""
+        n = len(late)
+        dropped = late < 0
         lost = self.rng.random(n) < self.loss if self.loss > 0.0 else np.zeros(n, bool)
+        lost &= ~dropped
         self.lost[kind] += int(lost.sum())
-        if self.delay == 0:
-            self.delivered[kind] += n - int(lost.sum())
-            return ~lost, lost
-        return np.zeros(n, bool), lost
+        gone = lost | dropped
+        now = ~gone & (late == 0) if self.delay == 0 else np.zeros(n, bool)
+        self.delivered[kind] += int(now.sum())
+        return now, gone
 
-    def _later(self, receiver: str, msg: Message) -> None:
-        """Into the inbox ``delay`` steps after this one's (end_step of step ``t + delay
-        - 1`` delivers it; this step is ``t``)."""
-        self._pending[self._step + self.delay - 1].setdefault(receiver, []).append(msg)
+    def _later(self, receiver: str, msg: Message, extra: int = 0) -> None:
+        """Into the inbox ``delay + extra`` steps after this one's (end_step of step
+        ``t + delay + extra - 1`` delivers it; this step is ``t``)."""
+        self._pending[self._step + self.delay + extra - 1].setdefault(receiver, []).append(msg)
 
     @property
     def transmitted(self) -> Counter[str]:
@@ -235,7 +250,7 @@ class Channel:
         sent in.
         """
         out: dict[str, list[Message]] = {}
-        direct = self.loss == 0.0 and self.delay == 0
+        direct = self.perfect
         self._count_broadcasts()  # before they go
         if self._batches:
             if callable(receivers):
@@ -245,21 +260,24 @@ class Channel:
             if direct and len(set(names)) == len(names):
                 self._deliver(out, msgs, b, c, names)
             else:  # one by one, in the order the broadcasts were sent
+                late = self._broadcasts_on_air(msgs)
                 order = np.argsort(b, kind="stable")
                 for k, col in zip(b[order].tolist(), c[order].tolist(), strict=True):
                     msg, name = msgs[k], names[col]
                     if direct:
                         out.setdefault(name, []).append(msg)
                         self.delivered[msg.kind] += 1
-                    else:
-                        self._enqueue(name, msg)
+                    elif late[k] is not None:
+                        self._enqueue(name, msg, late[k])
         if direct:
             for msg in self._unicasts:
                 out.setdefault(msg.receiver, []).append(msg)
             self.delivered.update([msg.kind for msg in self._unicasts])
         else:
             for msg in self._unicasts:
-                self._enqueue(msg.receiver, msg)
+                extra = self._on_air(msg.kind, msg.sender, msg.receiver)
+                if extra is not None:
+                    self._enqueue(msg.receiver, msg, extra)
         self._batches.clear()
         self._listeners.clear()
         self._counted = 0
@@ -359,8 +377,37 @@ class Channel:
             elif n:
                 delivered[batch.kind] += n
 
-    def _enqueue(self, receiver: str, msg: Message) -> None:
+    def _enqueue(self, receiver: str, msg: Message, extra: int = 0) -> None:
         if self.loss > 0.0 and self.rng.random() < self.loss:
             self.lost[msg.kind] += 1
             return
-        self._pending[self._step + self.delay].setdefault(receiver, []).append(msg)
+        self._pending[self._step + self.delay + extra].setdefault(receiver, []).append(msg)
+
+    # ------------------------------------------------------------ airtime
+
+    def _on_air(self, kind: str, sender: str, receiver: str | None = None) -> int | None:
+        """Steps one transmission arrives late for want of airtime (None: dropped)."""
+        if self.airtime is None:
+            return 0
+        xy = None
+        if self.airtime.cell:
+            xy = self.locate(sender)
+            if xy is None and receiver is not None:
+                xy = self.locate(receiver)  # the access point in the receiver's cell sends
+        return self.airtime.admit(kind, self._step, xy)
+
+    def _broadcasts_on_air(self, msgs: list[Message]) -> list[int | None]:
+        """The lateness of each of this step's broadcasts (one transmission each)."""
+        if self.airtime is None:
+            return [0] * len(msgs)
+        xs = np.concatenate([batch.x for batch in self._batches]).tolist()
+        ys = np.concatenate([batch.y for batch in self._batches]).tolist()
+        return [
+            self.airtime.admit(m.kind, self._step, (x, y))
+            for m, x, y in zip(msgs, xs, ys, strict=True)
+        ]
+
+
+def _late_code(late: int | None) -> int:
+    """Steps late, or -1 for a message dropped for want of airtime."""
+    return -1 if late is None else late

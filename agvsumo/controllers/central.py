@@ -36,7 +36,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from agvsumo.controllers import Param
-from agvsumo.controllers.dispatch import Dispatcher
+from agvsumo.controllers.dispatch import SERVER_PARAMS, Dispatcher
 from agvsumo.view import TransportView, View
 
 UNREACHABLE = 1e12  # a finite stand-in for "no route", so the solver always has a matching
@@ -60,6 +60,7 @@ class CentralController(Dispatcher):
     NAME = "central"
     BINDING = False
     PARAMS: ClassVar[dict[str, Param]] = {
+        **SERVER_PARAMS,
         "priorWeight": Param(10.0, "central: metres of route one priority level is worth", 0.0),
         "ageWeight": Param(0.01, "central: metres of route one second of waiting is worth", 0.0),
         "switchBonus": Param(5.0, "central: metres a new assignment must gain to replace one", 0.0),
@@ -73,18 +74,20 @@ class CentralController(Dispatcher):
             for a in view.agvs
             if a.load is None and a.task is None and not self._picks_now(view, a)
         ]
-        held = {self.target[a.id] for a in view.agvs if a.id in self.target and a not in agvs}
+        held = {self.job[a.id] for a in view.agvs if a.id in self.job and a not in agvs}
         transports = [
             t for t in view.transports.values() if t.state == "waiting" and t.id not in held
         ]
         transports.sort(key=lambda t: (t.created, int(t.id.removeprefix("t"))))
         pairs = matching(self.costs(view, agvs, transports))
-        matched = {agvs[i].id: transports[j].id for i, j in pairs}
+        matched = {agvs[i].id: transports[j] for i, j in pairs}
         for agv in agvs:  # releases first: a transport may move from one AGV to another
-            if agv.id in self.target and matched.get(agv.id) != self.target[agv.id]:
+            if agv.id in self.job and (
+                agv.id not in matched or matched[agv.id].id != self.job[agv.id]
+            ):
                 self.release(agv.id)
-        for agv_id, tid in matched.items():
-            self.assign(agv_id, tid)
+        for agv_id, t in matched.items():
+            self.assign(agv_id, t)
 
     def costs(self, view: View, agvs, transports: list[TransportView]) -> np.ndarray:
         """The cost matrix (AGVs x transports) of the module doc."""
@@ -102,11 +105,11 @@ class CentralController(Dispatcher):
         cost += np.array([a.committed_distance for a in agvs])[:, None] - bonus[None, :]
         column = {t.id: j for j, t in enumerate(transports)}
         for i, agv in enumerate(agvs):
-            j = column.get(self.target.get(agv.id))
+            j = column.get(self.job.get(agv.id))
             if j is not None:
                 cost[i, j] -= p["switchBonus"]
         return cost
 
     def _picks_now(self, view: View, agv) -> bool:
-        tid = self.target.get(agv.id)
+        tid = self.job.get(agv.id)
         return tid is not None and agv.station == view.transports[tid].pick and not agv.plan

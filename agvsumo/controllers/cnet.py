@@ -69,6 +69,7 @@ class _Call:
     awarded: str | None = None  # the AGV awarded, not yet acknowledged
     awarded_at: float = math.nan
     again: bool = False  # refused or unacknowledged: auction again
+    everyone: bool = False  # every AGV replied at once (a perfect channel)
 
 
 class CnetController:
@@ -160,6 +161,7 @@ class CnetController:
         heard = self.channel.send_now("cnet-request", t.id, ids, (t.id, rnd, t.pick), True)
         if heard is None:  # the perfect channel: every reply is in at once
             self.channel.send_each_now("cnet-reply", ids, t.id, None)
+            call.everyone = True
             return self._award(view, t, call, bidders.best(t))
         bids = bidders.bids(t)
         own = [k for k in np.flatnonzero(heard).tolist() if self.assigned.get(ids[k]) == t.id]
@@ -190,7 +192,7 @@ class CnetController:
             del self.calls[t.id]
             if t.id not in self.waiting:
                 self.waiting.append(t.id)
-            if len(call.bids) < len(view.agvs):  # silence is no decline: ask again later
+            if not call.everyone and len(call.bids) < len(view.agvs):  # silence is no decline
                 self.retry_at[t.id] = view.time + self.params["retryAfter"]
             else:
                 self.retry_at.pop(t.id, None)

@@ -44,11 +44,11 @@ class GreedyController(Dispatcher):
             for agv in free:
                 best = min(waiting, key=lambda t: (self.distance(agv, t.pick), transport_order(t)))
                 if math.isfinite(self.distance(agv, best.pick)):
-                    self.assign(agv.id, best.id)
+                    self.assign(agv.id, best)
                     waiting.remove(best)
         else:
             for t in waiting:
                 best = min(free, key=lambda a: (self.distance(a, t.pick), a.index))
                 if math.isfinite(self.distance(best, t.pick)):
-                    self.assign(best.id, t.id)
+                    self.assign(best.id, t)
                     free.remove(best)

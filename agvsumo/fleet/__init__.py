@@ -193,6 +193,8 @@ class Fleet:
                 self.rec.event(now, "considered", agv.id, d.transport, None)
                 self.rec.event(now, "assigned", agv.id, d.transport, None)
             elif isinstance(d, Consider):
+                if d.transport is None and agv.load is None and agv.task is None:
+                    agv.assigned = None  # a binding assignment whose packet another AGV took
                 self.rec.event(now, "considered", agv.id, d.transport, None)
             else:
                 raise ControllerError(f"unknown decision {d!r}")

@@ -17,6 +17,8 @@ A spec is a TOML file::
     park_after = 10
 
     replay = true              # optional: every controller faces the same demand (below)
+    profile = "report"         # optional: settings of a profile (agvsumo.profiles) under
+                               # [grid] and [set]; a column of its own in the results
 
 With ``replay = true`` each run replays a demand CSV generated open-loop
 (:func:`agvsumo.transports.generate_demand`) from the scenario, the run's
@@ -35,7 +37,6 @@ the file; a run that fails becomes a row with its error and the batch goes on.
 
 from __future__ import annotations
 
-import csv
 import itertools
 import json
 import math
@@ -48,33 +49,21 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 from tqdm import tqdm
 
 from agvsumo.controllers import registry
 from agvsumo.errors import AgvsumoError, ScenarioError
 from agvsumo.layout import Layout
+from agvsumo.profiles import DEFAULT_PROFILE, PROFILES
+from agvsumo.results import ID_COLUMNS, MEASURE_COLUMNS, TAIL_COLUMNS, Appender, finished_keys
 from agvsumo.scenario import load_scenario
 from agvsumo.sim import RUN_PARAMS, RunConfig, resolve_run_params, run
 from agvsumo.taxi import TaxiConfig, run_taxi
 from agvsumo.transports import generate_demand, write_demand_rows
 
-#: The columns every results row has, in order, before the parameters and the measures.
-ID_COLUMNS = ["key", "scenario", "controller", "seed", "duration", "agvs"]
-#: Per-run tables, as JSON in one cell each, for the figures that need more than a mean.
-DETAIL_COLUMNS = ["wait_by_pick", "wait_by_priority", "waiting_over_time"]
-TAIL_COLUMNS = [*DETAIL_COLUMNS, "status", "error", "wall_s", "complete"]
 WAITING_BIN = 60.0  # s: transports waiting over time, averaged per minute
-MEASURE_COLUMNS = [
-    "wait_s", "waiting", "distance_ratio", "considered", "idle_pct", "busy_pct",
-    "distance_per_transport_m", "throughput_per_100s", "throughput_per_hour",
-    "messages_per_100s", "wait_steps", "throughput_per_100_steps", "messages_per_100_steps",
-    "transports_created", "transports_picked", "transports_done", "distance_m", "messages",
-    "deliveries", "deliveries_per_100_steps",
-    "deadlocks", "detours", "collisions", "shared_station_steps", "head_on_steps",
-    "teleports", "simulated_s",
-]  # fmt: skip
-_SPEC_KEYS = {"scenarios", "controllers", "seeds", "duration", "results", "grid", "set", "replay"}
+_SPEC_KEYS = {"scenarios", "controllers", "seeds", "duration", "results", "grid", "set", "replay",
+              "profile"}  # fmt: skip
 #: the taxi peer's names in a spec, and the settings that apply to it
 TAXI_PEERS = {"taxi": "greedy", "taxi-greedyClosest": "greedyClosest",
               "taxi-routeExtension": "routeExtension"}  # fmt: skip
@@ -94,6 +83,7 @@ class Run:
     base: str = "."  # the spec's folder: where ``scenario`` is found (not part of the key)
     replay: bool = False  # face the generated demand of (scenario, rate, duration, seed)
     demand_dir: str = ""  # where that demand is written (not part of the key)
+    profile: str = DEFAULT_PROFILE
 
     @property
     def key(self) -> str:
@@ -108,6 +98,8 @@ class Run:
         }
         if self.replay:
             body["replay"] = True
+        if self.profile != DEFAULT_PROFILE:  # so the keys of runs before profiles stand
+            body["profile"] = self.profile
         return json.dumps(body, sort_keys=True, separators=(",", ":"))  # fmt: skip
 
 
@@ -119,50 +111,28 @@ class Spec:
     parameters: list[str]  # the names of every setting a run may carry, for the columns
 
 
-def read_spec(path: str | Path) -> Spec:
-    """Read and check a spec; every error is one line naming the file and the value."""
+def read_spec(path: str | Path, profile: str | None = None) -> Spec:
+    """Read and check a spec; every error is one line naming the file and the value.
+    ``profile`` (``batch --profile``) replaces the spec's own."""
     path = Path(path)
     where = str(path)
-    if not path.is_file():
-        raise ScenarioError("no such spec file", where)
-    try:
-        spec = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as exc:
-        raise ScenarioError(f"not valid TOML: {exc}", where) from None
-    unknown = sorted(set(spec) - _SPEC_KEYS)
-    if unknown:
-        raise ScenarioError(f"unknown key {unknown[0]!r} (known: {', '.join(sorted(_SPEC_KEYS))})",
-                            where)  # fmt: skip
+    spec = _read_toml(path)
     base = path.parent
     scenarios = _list(spec, "scenarios", str, where)
     for s in scenarios:
         if not (base / s).is_file():
             raise ScenarioError(f"scenario {s!r} does not exist", where)
     classes = registry()
-    controllers = _list(spec, "controllers", str, where)
-    for c in controllers:
-        if c not in classes and c not in TAXI_PEERS:
-            known = ", ".join([*classes, *TAXI_PEERS])
-            raise ScenarioError(f"unknown controller {c!r} (known: {known})", where)
+    controllers = _controllers(spec, classes, where)
     replay = spec.get("replay", False)
     if not isinstance(replay, bool):
         raise ScenarioError(f"replay = {replay!r} must be true or false", where)
     if not replay and any(c in TAXI_PEERS for c in controllers):
         raise ScenarioError("the taxi peer needs replay = true (it replays the demand)", where)
-    seeds_raw = spec.get("seeds", 1)
-    if isinstance(seeds_raw, int) and not isinstance(seeds_raw, bool) and seeds_raw > 0:
-        seeds = list(range(seeds_raw))
-    else:
-        seeds = _list(spec, "seeds", int, where)
-    duration = spec.get("duration", 3600)
-    if (
-        not isinstance(duration, int | float)
-        or isinstance(duration, bool)
-        or not (math.isfinite(duration) and duration > 0)
-    ):
-        raise ScenarioError(f"duration {duration!r} must be a positive number of seconds", where)
-    grid = spec.get("grid", {})
-    fixed = spec.get("set", {})
+    profile = _profile(spec.get("profile", DEFAULT_PROFILE) if profile is None else profile,
+                       where)  # fmt: skip
+    seeds, duration = _seeds(spec, where), _duration(spec, where)
+    grid, fixed = spec.get("grid", {}), spec.get("set", {})
     if not isinstance(grid, dict) or not isinstance(fixed, dict):
         raise ScenarioError("[grid] and [set] must be tables", where)
     known_by = {
@@ -188,11 +158,59 @@ def read_spec(path: str | Path) -> Spec:
             agvs = values.pop("agvs", None)
             settings = tuple(sorted((k, repr(v) if isinstance(v, float) else str(v))
                                     for k, v in values.items()))  # fmt: skip
-            for seed in seeds:
-                runs.append(Run(scenario, controller, seed, float(duration), agvs, settings,
-                                str(base), replay, demand_dir))  # fmt: skip
+            runs += [Run(scenario, controller, seed, duration, agvs, settings, str(base),
+                         replay, demand_dir, profile) for seed in seeds]  # fmt: skip
     params = sorted({n for n in list(grid) + list(fixed) if n != "agvs"})
     return Spec(path, runs, results, params)
+
+
+def _read_toml(path: Path) -> dict:
+    where = str(path)
+    if not path.is_file():
+        raise ScenarioError("no such spec file", where)
+    try:
+        spec = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioError(f"not valid TOML: {exc}", where) from None
+    unknown = sorted(set(spec) - _SPEC_KEYS)
+    if unknown:
+        raise ScenarioError(f"unknown key {unknown[0]!r} (known: {', '.join(sorted(_SPEC_KEYS))})",
+                            where)  # fmt: skip
+    return spec
+
+
+def _controllers(spec: dict, classes: dict, where: str) -> list[str]:
+    controllers = _list(spec, "controllers", str, where)
+    for c in controllers:
+        if c not in classes and c not in TAXI_PEERS:
+            known = ", ".join([*classes, *TAXI_PEERS])
+            raise ScenarioError(f"unknown controller {c!r} (known: {known})", where)
+    return controllers
+
+
+def _profile(name, where: str) -> str:
+    if not isinstance(name, str) or name not in PROFILES:
+        known = ", ".join(PROFILES)
+        raise ScenarioError(f"unknown profile {name!r} (known: {known})", where)
+    return name
+
+
+def _seeds(spec: dict, where: str) -> list[int]:
+    seeds = spec.get("seeds", 1)
+    if isinstance(seeds, int) and not isinstance(seeds, bool) and seeds > 0:
+        return list(range(seeds))
+    return _list(spec, "seeds", int, where)
+
+
+def _duration(spec: dict, where: str) -> float:
+    duration = spec.get("duration", 3600)
+    if (
+        not isinstance(duration, int | float)
+        or isinstance(duration, bool)
+        or not (math.isfinite(duration) and duration > 0)
+    ):
+        raise ScenarioError(f"duration {duration!r} must be a positive number of seconds", where)
+    return float(duration)
 
 
 def _list(spec: dict, key: str, kind: type, where: str) -> list:
@@ -230,7 +248,8 @@ def one_run(r: Run) -> dict:
         demand = params = None
         if r.replay:  # the taxi peer always replays (read_spec)
             scenario = load_scenario(Path(r.base) / r.scenario)
-            params = resolve_run_params(scenario.settings.get("settings", {}), r.settings)
+            params = resolve_run_params(scenario.settings.get("settings", {}), r.settings,
+                                        r.profile)  # fmt: skip
             demand = replay_demand(r, scenario.layout, params["creation_rate"])
         if r.controller in TAXI_PEERS:
             result = _taxi_run(r, demand, params)
@@ -243,6 +262,7 @@ def one_run(r: Run) -> dict:
                     duration=r.duration,
                     seed=r.seed,
                     settings=r.settings,
+                    profile=r.profile,
                     demand=demand,
                 )
             )
@@ -293,8 +313,9 @@ def detail_columns(result) -> dict[str, str]:
 
 def _row_of(r: Run) -> dict:
     """The identity and parameter columns of a run's row."""
-    return {"key": r.key, "scenario": r.scenario, "controller": r.controller, "seed": r.seed,
-            "duration": r.duration, "agvs": r.agvs, **dict(r.settings)}  # fmt: skip
+    return {"key": r.key, "scenario": r.scenario, "controller": r.controller,
+            "profile": r.profile, "seed": r.seed, "duration": r.duration, "agvs": r.agvs,
+            **dict(r.settings)}  # fmt: skip
 
 
 def _failed_row(r: Run, error: str) -> dict:
@@ -303,64 +324,6 @@ def _failed_row(r: Run, error: str) -> dict:
 
 def columns(spec: Spec) -> list[str]:
     return ID_COLUMNS + spec.parameters + MEASURE_COLUMNS + TAIL_COLUMNS
-
-
-def finished_keys(results: Path) -> set[str]:
-    """Keys of the complete rows already in the results file."""
-    return set(read_results(results).key) if results.exists() else set()
-
-
-def read_results(results: str | Path) -> pd.DataFrame:
-    """The complete rows of a results file (a row cut off by a kill is left out)."""
-    path = Path(results)
-    if not path.is_file():
-        raise ScenarioError("no such results file", str(path))
-    frame = pd.read_csv(path, dtype={"key": str, "error": str}, keep_default_na=True,
-                        on_bad_lines="skip", engine="python")  # fmt: skip
-    if "complete" not in frame:
-        raise ScenarioError("not a results file (no 'complete' column)", str(path))
-    return frame[frame.complete == 1].drop_duplicates("key", keep="last").reset_index(drop=True)
-
-
-class _Appender:
-    """Appends one row at a time and flushes it to disk, so a kill loses no finished run."""
-
-    def __init__(self, path: Path, cols: list[str]):
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fresh = not path.exists() or path.stat().st_size == 0
-        if not fresh:
-            with path.open(newline="") as fh:
-                head = next(csv.reader(fh), [])
-            if head != cols:
-                raise ScenarioError("its columns differ from this spec's: use another --out",
-                                    str(path))  # fmt: skip
-            _end_with_newline(path)
-        self.fh = path.open("a", newline="")
-        self.writer = csv.DictWriter(self.fh, fieldnames=cols, extrasaction="ignore")
-        if fresh:
-            self.writer.writeheader()
-            self._flush()
-
-    def write(self, row: dict) -> None:
-        self.writer.writerow(row)
-        self._flush()
-
-    def _flush(self) -> None:
-        self.fh.flush()
-        os.fsync(self.fh.fileno())
-
-    def close(self) -> None:
-        self.fh.close()
-
-
-def _end_with_newline(path: Path) -> None:
-    """A row cut off by a kill must not swallow the next one."""
-    with path.open("rb+") as fh:
-        fh.seek(0, os.SEEK_END)
-        if fh.tell():
-            fh.seek(-1, os.SEEK_END)
-            if fh.read(1) != b"\n":
-                fh.write(b"\n")
 
 
 def run_batch(spec: Spec, out: Path | None = None, workers: int | None = None,
@@ -375,7 +338,7 @@ def run_batch(spec: Spec, out: Path | None = None, workers: int | None = None,
     cols = columns(spec)
     done = finished_keys(results)
     todo = [r for r in spec.runs if r.key not in done]
-    appender = _Appender(results, cols)
+    appender = Appender(results, cols)
     workers = workers or os.cpu_count() or 1
     bar = tqdm(total=len(spec.runs), initial=len(spec.runs) - len(todo), unit="run",
                disable=not progress, desc=spec.path.stem)  # fmt: skip
@@ -393,7 +356,7 @@ def run_batch(spec: Spec, out: Path | None = None, workers: int | None = None,
     return results
 
 
-def _run_pool(todo: list[Run], workers: int, appender: _Appender, bar, failed: int):
+def _run_pool(todo: list[Run], workers: int, appender: Appender, bar, failed: int):
     """Run ``todo`` in a pool of one-run processes; returns what a broken pool left."""
     queue = list(todo)
     with ProcessPoolExecutor(max_workers=workers, max_tasks_per_child=1) as pool:
@@ -420,7 +383,7 @@ def _run_pool(todo: list[Run], workers: int, appender: _Appender, bar, failed: i
     return [], failed
 
 
-def _run_dask(todo: list[Run], address: str, appender: _Appender, bar) -> None:
+def _run_dask(todo: list[Run], address: str, appender: Appender, bar) -> None:
     """Send the runs to a Dask distributed scheduler; rows are appended as they return."""
     try:
         from distributed import Client, as_completed

@@ -29,7 +29,12 @@ odometer   an AGV's odometer at the end of the run
 
 Measures (report 6.2.3; seconds and metres, with the report's per-step forms):
 
-* ``wait_s``: mean time from creation to the start of the pick-up, over picked transports;
+* ``wait_s``: mean time from creation to the start of the pick-up, over picked transports
+  (the report's "average transport wait time", 6.2.3);
+* ``wait_all_s``: the same over every transport created, a transport still waiting at the
+  end counting with its wait so far (end of the run minus creation): a censored mean that,
+  unlike ``wait_s``, does not leave out the longest waits of a run that cannot keep up;
+  ``transports_open_at_end``: the transports not picked up when the run ended;
 * ``waiting``: time-average number of transports not yet picked up;
 * ``distance_ratio``: per pick-up, metres driven since the trip started (start of run or last
   drop) over the shortest route from the trip's start station to the pick location; trips
@@ -40,11 +45,15 @@ Measures (report 6.2.3; seconds and metres, with the report's per-step forms):
   dwell): the report's "time steps idle"; ``busy_pct``: share of AGV time with a transport
   assigned or on board;
 * ``distance_per_transport_m``: all metres driven by all AGVs over the transports dropped;
-* ``throughput_per_100s`` and ``_per_hour``; ``messages_per_100s`` (transmissions: a
-  broadcast counts once) and ``deliveries_per_100_steps`` (every message received by an
-  agent that listens);
-* ``wait_steps``, ``throughput_per_100_steps``, ``messages_per_100_steps``: the same in
-  steps of the run's step length.
+* ``throughput_per_100s`` and ``_per_hour``;
+* messages, counted two ways: ``transmissions`` (a broadcast counts once, however many
+  agents hear it) and ``receptions`` (a message counts once per agent that receives it);
+  each in total, ``_per_100s`` and ``_per_100_steps``. The report counts a field message
+  per agent in range (4.3.1: it "is sent to all agents that lie in a circle around the
+  sender"; figure 6.16: messages grow "as more AGVs are in range"), so its 1,036 messages
+  per 100 steps (6.2.3) compare with ``receptions_per_100_steps``;
+* ``wait_steps``, ``wait_all_steps``, ``throughput_per_100_steps``: the same in steps of the
+  run's step length.
 """
 
 from __future__ import annotations
@@ -69,16 +78,17 @@ class Recorder:
     def event(self, time, kind, agv=None, transport=None, station=None, value=math.nan):
         self.events.append((time, kind, agv, transport, station, value))
 
-    def sample(self, time: float, waiting: int, transmitted: int, delivered: int) -> None:
+    def sample(self, time: float, waiting: int, transmissions: int, receptions: int) -> None:
+        """One step: transports waiting, and the messages so far (cumulative counts)."""
         self.waiting.append((time, waiting))
-        self.messages.append((time, transmitted, delivered))
+        self.messages.append((time, transmissions, receptions))
 
     def events_frame(self) -> pd.DataFrame:
         return pd.DataFrame(self.events, columns=EVENT_COLUMNS)
 
     def samples_frame(self) -> pd.DataFrame:
         w = pd.DataFrame(self.waiting, columns=["time", "waiting"])
-        m = pd.DataFrame(self.messages, columns=["time", "transmitted", "delivered"])
+        m = pd.DataFrame(self.messages, columns=["time", "transmissions", "receptions"])
         return w.merge(m, on="time", how="outer")
 
 
@@ -105,39 +115,48 @@ def measures(
     agv_time = info.duration * info.agvs
     odo = ev[ev.kind == "odometer"].value.sum()
     n_done = len(dropped)
-    transmitted = float(samples.transmitted.iloc[-1]) if len(samples) else 0.0
-    delivered = float(samples.delivered.iloc[-1]) if len(samples) else 0.0
-    steps = info.duration / info.step_length if info.step_length else math.nan
     out = {
         "transports_created": float(len(created)),
         "transports_picked": float(len(pickups)),
         "transports_done": float(n_done),
+        "transports_open_at_end": float(len(created) - len(pickups)),
         "wait_s": _mean(waits),
+        "wait_all_s": _mean(_waits_all(created, pickups, info.duration)),
         "waiting": _step_average(samples, "waiting"),
         "distance_ratio": _mean(_distance_ratios(ev, distances)),
         "considered": _mean(_considered(ev)),
-        "idle_pct": 100.0 * info.state_seconds.get("idle", 0.0) / agv_time
-        if agv_time
-        else math.nan,
-        "busy_pct": 100.0 * info.busy_seconds / agv_time if agv_time else math.nan,
+        "idle_pct": _pct(info.state_seconds.get("idle", 0.0), agv_time),
+        "busy_pct": _pct(info.busy_seconds, agv_time),
         "distance_m": float(odo),
         "distance_per_transport_m": float(odo) / n_done if n_done else math.nan,
-        "throughput_per_100s": 100.0 * n_done / info.duration if info.duration else math.nan,
+        "throughput_per_100s": _pct(n_done, info.duration),
         "throughput_per_hour": 3600.0 * n_done / info.duration if info.duration else math.nan,
-        "messages": transmitted,
-        "messages_per_100s": 100.0 * transmitted / info.duration if info.duration else math.nan,
-        "deliveries": delivered,
         "deadlocks": float((ev.kind == "deadlock").sum()),
         "detours": float((ev.kind == "detour").sum()),
     }
+    steps = info.duration / info.step_length if info.step_length else math.nan
     out["wait_steps"] = out["wait_s"] / info.step_length
-    out["throughput_per_100_steps"] = 100.0 * n_done / steps if steps else math.nan
-    out["messages_per_100_steps"] = 100.0 * transmitted / steps if steps else math.nan
-    out["deliveries_per_100_steps"] = 100.0 * delivered / steps if steps else math.nan
+    out["wait_all_steps"] = out["wait_all_s"] / info.step_length
+    out["throughput_per_100_steps"] = _pct(n_done, steps)
+    for name in ("transmissions", "receptions"):
+        total = float(samples[name].iloc[-1]) if len(samples) else 0.0
+        out[name] = total
+        out[f"{name}_per_100s"] = _pct(total, info.duration)
+        out[f"{name}_per_100_steps"] = _pct(total, steps)
     return out
 
 
+def _waits_all(created: pd.DataFrame, pickups: pd.DataFrame, end: float) -> np.ndarray:
+    """Every created transport's wait: to its pick-up, or to ``end`` if it was never
+    picked up (censored at the end of the run)."""
+    picked_at = pickups.set_index("transport").time
+    start = created.time.to_numpy(dtype=float)
+    until = created.transport.map(picked_at).to_numpy(dtype=float)
+    return np.where(np.isnan(until), end, until) - start
+
+
 def _pct(part: float, whole: float) -> float:
+    """Per 100 of ``whole`` (a share in percent, or a count per 100 s or 100 steps)."""
     return 100.0 * part / whole if whole else math.nan
 
 

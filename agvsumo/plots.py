@@ -1,6 +1,6 @@
 """Figures from batch results (matplotlib, PNG), after the report's chapter 6.
 
-Each function takes the complete rows of a results file (:func:`agvsumo.batch.read_results`)
+Each function takes the complete rows of a results file (:func:`agvsumo.results.read_results`)
 and writes one PNG; :func:`plot_all` writes every figure the results can support.
 """
 
@@ -21,13 +21,15 @@ from agvsumo.summary import ci95, config_columns
 
 LABELS = {
     "wait_s": "average transport wait (s)",
+    "wait_all_s": "average wait, all transports (s)",
     "waiting": "average transports waiting",
     "distance_ratio": "average distance ratio",
     "considered": "average transports considered",
     "idle_pct": "AGV time idle (%)",
     "distance_per_transport_m": "distance per transport (m)",
     "throughput_per_hour": "throughput (per hour)",
-    "messages_per_100_steps": "messages (per 100 steps)",
+    "transmissions_per_100_steps": "messages transmitted (per 100 steps)",
+    "receptions_per_100_steps": "messages received (per 100 steps)",
 }
 
 
@@ -173,7 +175,7 @@ def plot_all(frame: pd.DataFrame, out: Path) -> list[Path]:
     varying = [c for c in config_columns(frame)
                if c not in ("scenario", "controller") and frame[c].nunique() > 1]  # fmt: skip
     for parameter in varying:
-        for measure in ("wait_s", "distance_per_transport_m", "throughput_per_hour"):
+        for measure in ("wait_s", "wait_all_s", "distance_per_transport_m", "throughput_per_hour"):
             written.append(
                 measure_vs_parameter(
                     frame, parameter, measure, out / f"{measure}-vs-{parameter}.png"

@@ -6,7 +6,8 @@ import sys
 
 #: (key, label, unit, format) in the order of the report's figure 6.3
 ROWS = [
-    ("wait_s", "average transport wait", "s", "{:.1f}"),
+    ("wait_s", "average transport wait, picked transports", "s", "{:.1f}"),
+    ("wait_all_s", "average transport wait, all created (open: so far)", "s", "{:.1f}"),
     ("waiting", "average transports waiting", "", "{:.2f}"),
     ("distance_ratio", "average distance ratio", "", "{:.3f}"),
     ("considered", "average transports considered", "", "{:.2f}"),
@@ -15,13 +16,21 @@ ROWS = [
     ("distance_per_transport_m", "average distance per transport", "m", "{:.1f}"),
     ("throughput_per_100s", "throughput", "per 100 s", "{:.3f}"),
     ("throughput_per_hour", "throughput", "per hour", "{:.1f}"),
-    ("messages_per_100s", "messages", "per 100 s", "{:.1f}"),
-    ("wait_steps", "average transport wait", "steps", "{:.1f}"),
+    ("transmissions_per_100s", "messages transmitted", "per 100 s", "{:.1f}"),
+    ("receptions_per_100s", "messages received", "per 100 s", "{:.1f}"),
+    ("wait_steps", "average transport wait, picked transports", "steps", "{:.1f}"),
+    ("wait_all_steps", "average transport wait, all created (open: so far)", "steps", "{:.1f}"),
     ("throughput_per_100_steps", "throughput", "per 100 steps", "{:.3f}"),
-    ("messages_per_100_steps", "messages", "per 100 steps", "{:.1f}"),
-    ("deliveries_per_100_steps", "messages received", "per 100 steps", "{:.1f}"),
+    ("transmissions_per_100_steps", "messages transmitted", "per 100 steps", "{:.1f}"),
+    (
+        "receptions_per_100_steps",
+        "messages received (the report's count)",
+        "per 100 steps",
+        "{:.1f}",
+    ),
     ("transports_created", "transports created", "", "{:.0f}"),
     ("transports_done", "transports done", "", "{:.0f}"),
+    ("transports_open_at_end", "transports waiting at the end", "", "{:.0f}"),
     ("distance_m", "distance driven, all AGVs", "m", "{:.0f}"),
     ("deadlocks", "deadlocks", "", "{:.0f}"),
     ("detours", "deadlock detours", "", "{:.0f}"),
@@ -46,7 +55,8 @@ def format_measures(measures: dict[str, float]) -> list[str]:
 def print_summary(result, file=sys.stdout) -> None:
     c = result.config
     print(
-        f"{c.scenario} | controller {c.controller} | {int(result.measures['agvs'])} AGVs | "
+        f"{c.scenario} | controller {c.controller} | profile {c.profile} | "
+        f"{int(result.measures['agvs'])} AGVs | "
         f"{result.measures['simulated_s']:.0f} s simulated | seed {c.seed} | "
         f"status {result.status} | {result.wall_s:.1f} s wall",
         file=file,

@@ -6,8 +6,8 @@ the decisions into safe SUMO commands -> messages sent in the step are delivered
 step is recorded.
 
 Settings come, later ones winning, from the defaults below (:data:`RUN_PARAMS` and the
-controller's ``PARAMS``), the ``[settings]`` table of the scenario's ``.agvsumo.toml``, and
-``--set name=value``.
+controller's ``PARAMS``), the profile (:mod:`agvsumo.profiles`, ``--profile``), the
+``[settings]`` table of the scenario's ``.agvsumo.toml``, and ``--set name=value``.
 """
 
 from __future__ import annotations
@@ -30,6 +30,7 @@ from agvsumo.errors import AgvsumoError
 from agvsumo.files import write_atomically
 from agvsumo.fleet import Fleet, FleetSettings
 from agvsumo.metrics import Recorder, RunInfo, measures, wait_by_pick, wait_by_priority
+from agvsumo.profiles import DEFAULT_PROFILE, profile_settings
 from agvsumo.scenario import AGV_VTYPE, load_scenario, routes_xml
 from agvsumo.sumo import Sumo, SumoError
 from agvsumo.topology import Topology
@@ -64,6 +65,7 @@ class RunConfig:
     duration: float = 3600.0  # simulated seconds
     seed: int = 0
     settings: tuple[tuple[str, str], ...] = ()  # --set name=value, in order
+    profile: str = DEFAULT_PROFILE  # a named set of settings under the scenario's and --set
     demand: Path | None = None  # replay CSV instead of random creation
     gui: bool = False
     progress: bool = False
@@ -93,24 +95,39 @@ class RunResult:
 
 
 def resolve_params(
-    controller: str, scenario_settings: dict, overrides: tuple[tuple[str, str], ...]
+    controller: str,
+    scenario_settings: dict,
+    overrides: tuple[tuple[str, str], ...],
+    profile: str = DEFAULT_PROFILE,
 ) -> tuple[dict, dict]:
-    """Run and controller parameters after defaults, scenario settings and ``--set``."""
+    """Run and controller parameters after defaults, the profile, scenario settings and
+    ``--set``."""
     classes = registry()
     if controller not in classes:
         raise AgvsumoError(f"unknown controller {controller!r} (known: {', '.join(classes)})")
     cparams = classes[controller].PARAMS
     known = {**RUN_PARAMS, **cparams}
-    values = _parse_settings(known, [*scenario_settings.items(), *overrides])
+    values = _parse_settings(known, _sources(profile, scenario_settings, overrides, known))
     run = {k: values[k] for k in RUN_PARAMS}
     return run, {k: values[k] for k in cparams}
 
 
-def resolve_run_params(scenario_settings: dict, overrides: tuple[tuple[str, str], ...]) -> dict:
+def resolve_run_params(
+    scenario_settings: dict,
+    overrides: tuple[tuple[str, str], ...],
+    profile: str = DEFAULT_PROFILE,
+) -> dict:
     """The run parameters alone, for a run without one of our controllers (the taxi peer):
     the controllers' settings among them are left out, not refused."""
-    sources = [(k, v) for k, v in [*scenario_settings.items(), *overrides] if k in RUN_PARAMS]
-    return _parse_settings(RUN_PARAMS, sources)
+    sources = _sources(profile, scenario_settings, overrides, RUN_PARAMS)
+    return _parse_settings(RUN_PARAMS, [(k, v) for k, v in sources if k in RUN_PARAMS])
+
+
+def _sources(profile: str, scenario_settings: dict, overrides, known: dict) -> list:
+    """The settings in the order they apply. A profile may name settings of a controller
+    other than this run's (they are skipped); the scenario's and ``--set`` are checked."""
+    chosen = [(k, v) for k, v in profile_settings(profile) if k in known]
+    return [*chosen, *scenario_settings.items(), *overrides]
 
 
 def _parse_settings(known: dict[str, Param], sources: list[tuple[str, object]]) -> dict:
@@ -132,7 +149,7 @@ def run(config: RunConfig) -> RunResult:
         raise AgvsumoError(f"duration {config.duration!r} must be a positive number of seconds")
     scenario = load_scenario(config.scenario)
     run_p, ctrl_p = resolve_params(
-        config.controller, scenario.settings.get("settings", {}), config.settings
+        config.controller, scenario.settings.get("settings", {}), config.settings, config.profile
     )
     layout = scenario.layout
     n_agvs = config.agvs if config.agvs is not None else scenario.agvs

@@ -13,12 +13,15 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from agvsumo.batch import DETAIL_COLUMNS, ID_COLUMNS, MEASURE_COLUMNS, TAIL_COLUMNS
 from agvsumo.errors import AgvsumoError
+from agvsumo.results import DETAIL_COLUMNS, ID_COLUMNS, MEASURE_COLUMNS, TAIL_COLUMNS
 
+#: The measures of a summary unless told otherwise (the report's figure 6.3, each message
+#: count under its own name: the report's 1,036 per 100 steps are receptions, 4.3.1)
 DEFAULT_MEASURES = [
-    "wait_s", "waiting", "distance_ratio", "considered", "idle_pct",
-    "distance_per_transport_m", "throughput_per_hour", "messages_per_100_steps",
+    "wait_s", "wait_all_s", "waiting", "distance_ratio", "considered", "idle_pct",
+    "distance_per_transport_m", "throughput_per_hour", "transmissions_per_100_steps",
+    "receptions_per_100_steps",
 ]  # fmt: skip
 
 
@@ -95,3 +98,18 @@ def _match(row: pd.Series, bases: pd.DataFrame, columns: list[str]):
     found = [b for _, b in bases.iterrows()
              if all(pd.isna(b[c]) or _same(row[c], b[c]) for c in columns)]  # fmt: skip
     return found[0] if len(found) == 1 else None
+
+
+def paired_difference(frame: pd.DataFrame, a: str, b: str, measure: str,
+                      column: str = "controller") -> tuple[float, float, float]:  # fmt: skip
+    """Mean of ``measure`` for ``column`` = ``a`` minus that for ``b``, seed by seed over
+    the seeds both ran cleanly (a paired comparison: the same seed, the same replayed
+    demand), and the ends of its 95% interval (NaN with fewer than two pairs)."""
+    ok = frame[frame.status == "ok"]
+    pa = ok[ok[column] == a].set_index("seed")[measure]
+    pb = ok[ok[column] == b].set_index("seed")[measure]
+    d = (pa - pb).dropna()
+    if len(d) < 2:
+        return float(d.mean()) if len(d) else math.nan, math.nan, math.nan
+    half = stats.t.ppf(0.975, len(d) - 1) * d.std(ddof=1) / np.sqrt(len(d))
+    return float(d.mean()), float(d.mean() - half), float(d.mean() + half)

@@ -25,9 +25,11 @@ How the physics differ (why the taxi peer is a reference, not a like-for-like ri
 
 Measures that apply, from what SUMO reports (its stop output for pick-ups, its trip
 information for deliveries, the taxis' odometers):
-``wait_s`` (creation to the start of the pick-up stop), ``waiting`` (time-average number
-of transports not yet picked up), ``idle_pct`` (share of taxi time empty with no
-customer), ``distance_per_transport_m``, the throughput, the counts and ``collisions``.
+``wait_s`` (creation to the start of the pick-up stop), ``wait_all_s`` (the same over
+every transport created, one not picked up counting until the end), ``waiting``
+(time-average number of transports not yet picked up), ``idle_pct`` (share of taxi time
+empty with no customer), ``distance_per_transport_m``, the throughput, the counts and
+``collisions``.
 There are no messages (the dispatcher is a function call inside SUMO) and no
 ``considered`` or ``distance_ratio``; they are left empty. A run in which taxis with work
 have not moved for ``stall_timeout`` seconds ends with status ``deadlock``.
@@ -201,7 +203,11 @@ def taxi_measures(
     created = {f"t{k}": r.time for k, r in enumerate(rows)}
     waits = [pickups[c] - t for c, t in created.items() if c in pickups]
     wait = sum(waits) / len(waits) if waits else math.nan
-    not_picked = sum(min(pickups.get(c, span), span) - t for c, t in created.items() if t < span)
+    # every transport created in the run waits until its pick-up, or until the end
+    so_far = [min(pickups.get(c, span), span) - t for c, t in created.items() if t < span]
+    not_picked = sum(so_far)
+    wait_all = not_picked / len(so_far) if so_far else math.nan
+    still_open = sum(1 for c, t in created.items() if t < span and c not in pickups)
     done = sum(1 for c, t in drops.items() if t <= span + 1e-9)
     nan = math.nan
     per_100 = 100.0 / span if span else nan
@@ -214,7 +220,8 @@ def taxi_measures(
         "distance_per_transport_m": w.distance / done if done else nan,
         "throughput_per_100s": done * per_100,
         "throughput_per_hour": done * 3600.0 / span if span else nan,
-        "messages_per_100s": nan,
+        "wait_all_s": wait_all,
+        "transports_open_at_end": float(still_open),
         "transports_created": float(sum(1 for t in created.values() if t < span)),
         "transports_picked": float(len(waits)),
         "transports_done": float(done),
@@ -225,5 +232,6 @@ def taxi_measures(
         "simulated_s": span,
         "deadlocks": float(w.status == "deadlock"),
         "wait_steps": wait / w.step_length,
+        "wait_all_steps": wait_all / w.step_length,
         "throughput_per_100_steps": done * per_100 * w.step_length,
     }

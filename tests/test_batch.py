@@ -10,9 +10,10 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from agvsumo.batch import read_results, read_spec, run_batch
+from agvsumo.batch import read_spec, run_batch
 from agvsumo.errors import ScenarioError
-from agvsumo.summary import against_baseline, ci95, summarize
+from agvsumo.results import read_results
+from agvsumo.summary import against_baseline, ci95, paired_difference, summarize
 
 ROOT = Path(__file__).resolve().parent.parent
 WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"
@@ -64,6 +65,10 @@ dwell = 5
         ('controllers = ["cnet"]\nseeds = "many"\n', "seeds must be a non-empty list"),
         ('controllers = ["cnet"]\ncolour = 1\n', "unknown key 'colour'"),
         ('controllers = ["cnet"\n', "not valid TOML"),
+        (
+            'controllers = ["cnet"]\nprofile = "nope"\n',
+            "unknown profile 'nope' (known: default, report)",
+        ),
     ],
 )
 def test_spec_errors_are_one_line(tmp_path, body, needle):
@@ -75,6 +80,20 @@ def test_spec_errors_are_one_line(tmp_path, body, needle):
         [sys.executable, "-m", "agvsumo", "batch", str(path), "-q"], capture_output=True, text=True
     )
     assert proc.returncode == 1 and proc.stderr.count("\n") == 1 and needle in proc.stderr
+
+
+def test_a_profile_is_part_of_a_runs_identity(tmp_path):
+    body = 'controllers = ["cnet", "taxi"]\nreplay = true\nseeds = [0]\n'
+    plain = read_spec(write_spec(tmp_path, body))
+    report = read_spec(write_spec(tmp_path, body + 'profile = "report"\n', "r.toml"))
+    assert [r.profile for r in plain.runs] == ["default"] * 2
+    assert [r.profile for r in report.runs] == ["report"] * 2
+    # the keys of runs under the default profile are those of runs before profiles existed
+    assert all('"profile"' not in r.key for r in plain.runs)
+    assert not {r.key for r in plain.runs} & {r.key for r in report.runs}
+    # batch --profile replaces the spec's own
+    again = read_spec(tmp_path / "r.toml", profile="default")
+    assert [r.key for r in again.runs] == [r.key for r in plain.runs]
 
 
 def test_missing_scenario_is_one_line(tmp_path):
@@ -92,6 +111,7 @@ def test_a_failed_run_is_a_row_and_the_batch_goes_on(tmp_path):
 controllers = ["cnet"]
 seeds = [0]
 duration = 60
+profile = "report"
 [grid]
 agvs = [500, 3]
 """,
@@ -102,6 +122,7 @@ agvs = [500, 3]
     assert rows.loc[500, "status"] == "failed"
     assert "500 AGVs are more than" in rows.loc[500, "error"]
     assert rows.loc[3, "status"] == "ok" and rows.loc[3, "simulated_s"] == 60
+    assert list(rows.profile) == ["report", "report"]
 
 
 def table_of(path: Path) -> pd.DataFrame:
@@ -156,6 +177,7 @@ def test_summary_statistics_on_a_known_table():
         }
     )
     table = summarize(frame, ["wait_s"]).set_index("controller")
+    assert "profile" not in table  # a table from before profiles: nothing to keep apart
     assert table.loc["x", "wait_s"] == 12.0 and table.loc["x", "runs"] == 3
     # t(0.975, 2) = 4.3027; sd 2; n 3
     assert table.loc["x", "wait_s_ci95"] == pytest.approx(4.302653 * 2 / 3**0.5, rel=1e-6)
@@ -166,6 +188,48 @@ def test_summary_statistics_on_a_known_table():
     diff = diff.set_index("controller")
     assert diff.loc["x", "wait_s_vs_base_pct"] == 0.0
     assert diff.loc["y", "wait_s_vs_base_pct"] == pytest.approx(100 * (20 - 12) / 12)
+
+
+def test_paired_difference_by_seed():
+    frame = pd.DataFrame({"controller": ["a"] * 3 + ["b"] * 3, "seed": [0, 1, 2] * 2,
+                          "w": [5.0, 7.0, 9.0, 4.0, 5.0, 6.0], "status": "ok"})  # fmt: skip
+    mean, lo, hi = paired_difference(frame, "a", "b", "w")
+    # differences 1, 2, 3: mean 2, sd 1, t(0.975, 2) = 4.3027
+    assert mean == 2.0 and hi - mean == pytest.approx(4.302653 / 3**0.5, rel=1e-6)
+    assert lo == pytest.approx(2 * mean - hi)
+    frame.loc[5, "status"] = "deadlock"  # seed 2 of b: no pair
+    assert paired_difference(frame, "a", "b", "w")[0] == 1.5
+
+
+def test_summaries_keep_profiles_apart():
+    frame = pd.DataFrame({"key": list("abcd"), "scenario": "s", "controller": "x",
+                          "profile": ["default", "default", "report", "report"],
+                          "seed": [0, 1, 0, 1], "duration": 100.0, "agvs": 4,
+                          "wait_s": [10.0, 20.0, 30.0, 50.0], "status": "ok", "error": "",
+                          "wall_s": 1.0, "complete": 1})  # fmt: skip
+    table = summarize(frame, ["wait_s"]).set_index("profile")
+    assert table.loc["default", "wait_s"] == 15.0 and table.loc["report", "wait_s"] == 40.0
+    diff = against_baseline(table.reset_index(), {"profile": "default"}, ["wait_s"])
+    assert list(diff.wait_s_vs_base_pct) == [0.0, pytest.approx(100 * 25 / 15)]
+
+
+def test_results_written_before_the_renames_are_read_under_the_new_names(tmp_path):
+    """Issue 13 renamed the message counts and added ``profile``: an old file still reads,
+    but a batch does not append new rows to it (its columns differ)."""
+    old = tmp_path / "old.csv"
+    head = ["key", "scenario", "controller", "seed", "duration", "agvs", "wait_s", "messages",
+            "messages_per_100_steps", "deliveries", "deliveries_per_100_steps", "status",
+            "error", "wall_s", "complete"]  # fmt: skip
+    old.write_text(",".join(head) + "\nk0,s,cnet,0,60.0,3,5.5,7.0,11.0,13.0,21.0,ok,,1.0,1\n")
+    frame = read_results(old)
+    new = ["transmissions", "transmissions_per_100_steps", "receptions",
+           "receptions_per_100_steps"]  # fmt: skip
+    assert frame.loc[0, new].tolist() == [7.0, 11.0, 13.0, 21.0]
+    assert frame.loc[0, "profile"] == "default" and "messages" not in frame
+    assert list(frame.columns[:4]) == ["key", "scenario", "controller", "profile"]
+    spec = read_spec(write_spec(tmp_path, 'controllers = ["cnet"]\nduration = 30\n'))
+    with pytest.raises(ScenarioError, match="before the message counts were renamed"):
+        run_batch(spec, out=old, progress=False)
 
 
 def test_summarize_command(tmp_path):

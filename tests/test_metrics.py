@@ -25,6 +25,7 @@ EVENTS = pd.DataFrame(
         (16.0, "considered", "agv1", "t0", None, N),
         (18.0, "considered", "agv1", "t1", None, N),
         (20.0, "created", None, "t1", "m", 8.0),
+        (30.0, "created", None, "t2", "y", 5.0),  # never picked up
         (50.0, "pickup", "agv0", "t0", "y", 60.0),
         (60.0, "picked", "agv0", "t0", "y", N),
         (79.0, "considered", "agv1", None, None, N),
@@ -40,7 +41,12 @@ EVENTS = pd.DataFrame(
 times = list(range(1, 101))
 waiting = [0 if t < 10 else 1 if t < 20 else 2 if t < 50 else 1 if t < 80 else 0 for t in times]
 SAMPLES = pd.DataFrame(
-    {"time": times, "waiting": waiting, "transmitted": [5 * t for t in times], "delivered": times}
+    {
+        "time": times,
+        "waiting": waiting,
+        "transmissions": [5 * t for t in times],
+        "receptions": times,
+    }
 )
 INFO = RunInfo(
     100.0,
@@ -72,15 +78,38 @@ def test_considered(m):
     assert m["considered"] == pytest.approx(1.5)
 
 
-def test_idle_busy_distance_throughput_messages(m):
+@pytest.mark.parametrize("end", [100.0, 90.0])  # a run to its end, one cut short at 90 s
+def test_wait_over_all_transports_counts_the_open_ones_so_far(end):
+    """t0 waits 10 -> 50 and t1 20 -> 80 (picked); t2, created at 30, is still waiting when
+    the run ends, and counts with its wait so far. ``wait_s`` leaves it out."""
+    info = RunInfo(end, 0.5, 2, INFO.state_seconds, INFO.busy_seconds)
+    out = measures(EVENTS, SAMPLES, info, DIST)
+    assert out["wait_all_s"] == pytest.approx((40 + 60 + (end - 30)) / 3)
+    assert out["wait_all_steps"] == pytest.approx(out["wait_all_s"] / 0.5)
+    assert out["wait_s"] == pytest.approx((40 + 60) / 2)
+    assert out["transports_open_at_end"] == 1
+
+
+def test_idle_busy_distance_throughput(m):
     assert m["idle_pct"] == pytest.approx(25.0)
     assert m["busy_pct"] == pytest.approx(60.0)
     assert m["distance_m"] == 150 and m["distance_per_transport_m"] == 150
     assert m["throughput_per_100s"] == pytest.approx(1.0)
     assert m["throughput_per_hour"] == pytest.approx(36.0)
-    assert m["messages_per_100s"] == pytest.approx(500.0)
-    assert m["transports_created"] == 2 and m["transports_picked"] == 2
+    assert m["transports_created"] == 3 and m["transports_picked"] == 2
     assert m["transports_done"] == 1
+
+
+def test_messages_transmitted_and_received_are_kept_apart(m):
+    """The samples count 5 transmissions and 1 reception per second (cumulative): e.g. a
+    broadcast nobody hears is a transmission and no reception."""
+    assert m["transmissions"] == 500 and m["receptions"] == 100
+    assert m["transmissions_per_100s"] == pytest.approx(500.0)
+    assert m["transmissions_per_100_steps"] == pytest.approx(500.0)
+    assert m["receptions_per_100s"] == pytest.approx(100.0)
+    assert m["receptions_per_100_steps"] == pytest.approx(100.0)
+    half = measures(EVENTS, SAMPLES, RunInfo(100.0, 0.5, 2, INFO.state_seconds, 120.0), DIST)
+    assert half["receptions_per_100_steps"] == pytest.approx(50.0)  # 200 steps of 0.5 s
 
 
 def test_wait_tables():
@@ -95,4 +124,6 @@ def test_empty_run_gives_nan_not_errors():
     empty = EVENTS[EVENTS.kind == "trip"]
     out = measures(empty, SAMPLES.iloc[:0], INFO, DIST)
     assert math.isnan(out["wait_s"]) and out["transports_done"] == 0
+    assert math.isnan(out["wait_all_s"]) and out["transports_open_at_end"] == 0
+    assert out["transmissions"] == 0 and out["receptions"] == 0
     assert math.isnan(out["distance_per_transport_m"])

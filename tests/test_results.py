@@ -5,7 +5,8 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from agvsumo.batch import MEASURE_COLUMNS, one_run, read_results, read_spec
+from agvsumo.batch import one_run, read_spec
+from agvsumo.results import MEASURE_COLUMNS, read_results
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -23,5 +24,5 @@ def test_a_committed_peer_row_reproduces(controller, rate, seed):
     row = one_run(run)
     assert row["status"] == committed.status == "ok"
     for m in MEASURE_COLUMNS:
-        if m in row and not pd.isna(committed[m]):
+        if m in row and m in committed and not pd.isna(committed[m]):
             assert row[m] == pytest.approx(committed[m], rel=1e-12, abs=1e-9), m

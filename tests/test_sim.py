@@ -9,7 +9,7 @@ import pytest
 from helpers import cli
 
 from agvsumo.errors import AgvsumoError
-from agvsumo.sim import RunConfig, resolve_params, run, write_outputs
+from agvsumo.sim import RunConfig, resolve_params, resolve_run_params, run, write_outputs
 
 ROOT = Path(__file__).resolve().parent.parent
 WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"
@@ -43,7 +43,10 @@ def test_field_method_survives_lost_and_late_messages():
         )
     )
     assert noisy.status == "ok" and noisy.measures["transports_done"] > 5
-    assert noisy.measures["messages"] > 0 and not same(base.measures, noisy.measures)
+    assert noisy.measures["transmissions"] > 0 and not same(base.measures, noisy.measures)
+    # 30% of the messages are lost: fewer receptions per transmission than without loss
+    per = lambda r: r.measures["receptions"] / r.measures["transmissions"]  # noqa: E731
+    assert per(noisy) < per(base)
 
 
 def test_replayed_demand_is_the_same_demand(tmp_path):
@@ -70,7 +73,20 @@ def test_outputs(tmp_path):
     } <= files
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["status"] == "ok" and summary["measures"]["agvs"] == 14
+    assert summary["config"]["profile"] == "default"
     assert not list(tmp_path.glob("*.tmp"))
+    samples = pd.read_csv(tmp_path / "samples.csv")
+    assert list(samples.columns) == ["time", "waiting", "transmissions", "receptions"]
+    m = result.measures
+    assert samples.transmissions.iloc[-1] == m["transmissions"] > 0
+    assert samples.receptions.iloc[-1] == m["receptions"] >= m["transmissions"]  # CNET: all hear
+    # Every step a transport waits is one count in the samples of transports waiting (1 s
+    # steps; the last sample counts the open ones once more): the two wait measures agree
+    # with the waiting count exactly, a check on wait_all_s from a record it is not made of.
+    assert m["transports_open_at_end"] == samples.waiting.iloc[-1] > 0
+    assert samples.waiting.sum() == pytest.approx(
+        m["wait_all_s"] * m["transports_created"] + m["transports_open_at_end"], abs=1e-9
+    )
 
 
 def test_settings_layering():
@@ -82,6 +98,35 @@ def test_settings_layering():
         resolve_params("cnet", {}, (("dwell", "-1"),))
     with pytest.raises(AgvsumoError, match="unknown controller 'nope'"):
         resolve_params("nope", {}, ())
+
+
+def test_a_profile_sits_between_the_defaults_and_the_scenario():
+    assert resolve_params("cnet", {}, ())[0]["park_after"] == 10.0
+    run_p, _ = resolve_params("field", {}, (), "report")
+    assert run_p["park_after"] == 1e9 and run_p["dwell"] == 10.0
+    assert resolve_params("cnet", {"park_after": 20.0}, (), "report")[0]["park_after"] == 20.0
+    assert resolve_params("cnet", {"park_after": 20.0}, (("park_after", "30"),),
+                          "report")[0]["park_after"] == 30.0  # fmt: skip
+    assert resolve_run_params({}, (), "report")["park_after"] == 1e9
+    with pytest.raises(AgvsumoError, match=r"unknown profile 'reprot' \(known: default, report\)"):
+        resolve_params("cnet", {}, (), "reprot")
+
+
+def test_under_the_report_profile_idle_agvs_stay_where_they_finished():
+    """No parking: an idle AGV drives off only to make way for one waiting for it (to a
+    park station if one suits, recorded as ``park`` too); CNET's distance ratio comes close
+    to the report's 1 (6.2.3), nearer than by default, where idle AGVs park."""
+    default = run(RunConfig(WAREHOUSE, duration=1800, seed=3))
+    report = run(RunConfig(WAREHOUSE, duration=1800, seed=3, profile="report"))
+
+    def trips(r, kind):
+        ev = r.events[r.events.kind == kind]
+        return set(zip(ev.time, ev.agv, strict=True))
+
+    assert trips(default, "park") - trips(default, "make_way")  # parked after 10 s idle
+    assert trips(report, "make_way") and trips(report, "park") <= trips(report, "make_way")
+    assert 1.0 <= report.measures["distance_ratio"] < default.measures["distance_ratio"]
+    assert report.params["park_after"] == 1e9 and report.status == "ok"
 
 
 @pytest.mark.parametrize(
@@ -96,6 +141,7 @@ def test_settings_layering():
         (["--agvs", "0"], "'0'"),
         (["--agvs", "500"], "500 AGVs are more than the traffic rules keep deadlock-free"),
         (["--demand", "missing.csv"], "missing.csv: no such demand file"),
+        (["--profile", "nope"], "unknown profile 'nope' (known: default, report)"),
     ],
 )
 def test_bad_run_input_is_one_line(args, needle):
@@ -118,14 +164,16 @@ def test_the_main_job_runs_two_hours_cleanly(tmp_path):
     )
     assert proc.returncode == 0, proc.stderr
     for label in (
-        "average transport wait (s)",
+        "average transport wait, picked transports (s)",
+        "average transport wait, all created (open: so far) (s)",
         "average transports waiting",
         "average distance ratio",
         "average transports considered",
         "AGV time idle",
         "average distance per transport",
         "throughput (per 100 s)",
-        "messages (per 100 s)",
+        "messages transmitted (per 100 s)",
+        "messages received (per 100 s)",
         "teleports",
     ):
         assert label in proc.stdout

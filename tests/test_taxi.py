@@ -45,7 +45,9 @@ def test_taxi_measures_by_hand():
     assert m["idle_pct"] == pytest.approx(25.0)
     assert m["distance_per_transport_m"] == 300.0 and m["transports_done"] == 1
     assert m["throughput_per_hour"] == pytest.approx(36.0)
-    assert math.isnan(m["messages_per_100s"]) and math.isnan(m["considered"])
+    assert m["wait_all_s"] == pytest.approx((30 + 5 + 10) / 3)  # t2 still waiting at 100 s
+    assert m["transports_open_at_end"] == 1
+    assert "transmissions" not in m and math.isnan(m["considered"])  # no messages at all
 
 
 def test_sumo_taxis_carry_every_container(tmp_path):

@@ -8,6 +8,7 @@ from agvsumo.errors import AgvsumoError
 from agvsumo.fleet.agv import Agv
 from agvsumo.fleet.reservations import Reservations
 from agvsumo.layout import parse_layout
+from agvsumo.profiles import PROFILES
 from agvsumo.topology import Topology
 from agvsumo.view import Append, Reroute
 
@@ -149,8 +150,10 @@ def inside(run, stations):
     return [vid for vid, (u, v) in ends.items() if u in stations or v in stations]
 
 
-def test_a_dead_end_region_is_held_whole_and_entered_from_before_its_mouth():
-    run = FakeRun(SPUR2, ["d", "r3"])
+@pytest.mark.parametrize("park_after", [10.0, float(PROFILES["report"]["park_after"])])
+def test_a_dead_end_region_is_held_whole_and_entered_from_before_its_mouth(park_after):
+    """Also under the report profile, where idle AGVs never park: they still make way."""
+    run = FakeRun(SPUR2, ["d", "r3"], park_after=park_after)
     run.step([Reroute("agv1", ("r0", "r1", "p"))])
     for _ in range(60):
         run.step()

@@ -1,6 +1,7 @@
 """Field method against CNET on the warehouse (report 6.2.3, figure 6.3), with 95% intervals.
 
-``python tools/compare_controllers.py [--seeds 5] [--duration 7200] [--out docs/field-vs-cnet.md]``
+``python tools/compare_controllers.py [--seeds 5] [--duration 7200] [--profile report]
+[--set NAME=VALUE] [--out FILE.md]``
 
 Runs both controllers with the defaults over the seeds (one process per run, in parallel),
 then writes a Markdown table: per measure the mean and 95% confidence interval (Student t
@@ -20,6 +21,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from agvsumo.errors import AgvsumoError
+from agvsumo.profiles import profile_settings
 from agvsumo.sim import RunConfig, run
 from agvsumo.summary import ci95
 
@@ -29,6 +32,7 @@ WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"
 #: (measure, label, the report's figure for CNET vs field, as CNET's % difference)
 MEASURES = [
     ("wait_s", "average transport wait (s)", "+138%"),
+    ("wait_all_s", "average wait, all transports, open ones so far (s)", ""),
     ("waiting", "average transports waiting", "+79%"),
     ("distance_ratio", "average distance ratio", "field 1.15, CNET 1"),
     ("considered", "average transports considered", "field 1.9, CNET 1"),
@@ -36,7 +40,9 @@ MEASURES = [
     ("busy_pct", "AGV time busy (%)", ""),
     ("distance_per_transport_m", "average distance per transport (m)", "+34%"),
     ("throughput_per_hour", "throughput (per hour)", "-27%"),
-    ("messages_per_100_steps", "messages (per 100 steps)", "field 1,036"),
+    ("transmissions_per_100_steps", "messages transmitted (per 100 steps)", ""),
+    # the report counts a field message once per agent in range (4.3.1, figure 6.16)
+    ("receptions_per_100_steps", "messages received (per 100 steps)", "field 1,036"),
     ("deadlocks", "deadlocks", ""),
     ("collisions", "collisions", ""),
     ("shared_station_steps", "steps with a shared station", ""),
@@ -45,11 +51,10 @@ MEASURES = [
 ]
 
 
-def one(job: tuple[str, int, float, tuple]) -> tuple[str, int, dict, str]:
-    controller, seed, duration, settings = job
-    result = run(
-        RunConfig(WAREHOUSE, controller=controller, duration=duration, seed=seed, settings=settings)
-    )
+def one(job: tuple[str, int, float, tuple, str]) -> tuple[str, int, dict, str]:
+    controller, seed, duration, settings, profile = job
+    result = run(RunConfig(WAREHOUSE, controller=controller, duration=duration, seed=seed,
+                           settings=settings, profile=profile))  # fmt: skip
     return controller, seed, result.measures, result.status
 
 
@@ -58,11 +63,12 @@ def interval(values: np.ndarray) -> tuple[float, float]:
     return float(values.mean()), ci95(pd.Series(values))
 
 
-def table(results: list, seeds: int, duration: float, wall: float, settings=()) -> str:
+def table(results: list, seeds: int, duration: float, wall: float, settings=(),
+          profile: str = "default") -> str:  # fmt: skip
     by = {c: [m for cc, _, m, _ in results if cc == c] for c in ("field", "cnet")}
     statuses = sorted({s for *_, s in results})
     lines = [
-        f"Warehouse, 14 AGVs, defaults, {seeds} seeds x {duration:.0f} s simulated per "
+        f"Warehouse, 14 AGVs, profile {profile}, {seeds} seeds x {duration:.0f} s simulated per "
         f"controller ({wall:.0f} s wall on 2 cores); status of the runs: {', '.join(statuses)}"
         + (f"; settings {', '.join(f'{k}={v}' for k, v in settings)}." if settings else "."),
         "",
@@ -83,6 +89,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seeds", type=int, default=5)
     parser.add_argument("--duration", type=float, default=7200.0)
     parser.add_argument("--out", type=Path, default=None, help="write the table here too")
+    parser.add_argument("--profile", default="default", help="settings profile (default, report)")
     parser.add_argument(
         "--set",
         action="append",
@@ -92,11 +99,17 @@ def main(argv: list[str] | None = None) -> int:
     )
     args = parser.parse_args(argv)
     settings = tuple(tuple(s.split("=", 1)) for s in args.set)
-    jobs = list(product(["field", "cnet"], range(args.seeds), [args.duration], [settings]))
+    try:
+        profile_settings(args.profile)  # an unknown name: one line, before any run starts
+    except AgvsumoError as exc:
+        parser.error(str(exc))
+    jobs = list(product(["field", "cnet"], range(args.seeds), [args.duration], [settings],
+                        [args.profile]))  # fmt: skip
     t0 = time.perf_counter()
     with ProcessPoolExecutor() as pool:
         results = list(pool.map(one, jobs))
-    text = table(results, args.seeds, args.duration, time.perf_counter() - t0, settings)
+    text = table(results, args.seeds, args.duration, time.perf_counter() - t0, settings,
+                 args.profile)  # fmt: skip
     print(text)
     if args.out is not None:
         args.out.write_text(text)

@@ -1,0 +1,203 @@
+"""What each sub-command of the command line does (:mod:`agvsumo.cli` parses the options).
+
+Each ``cmd_*`` takes the parsed options and returns the exit status; an error a user can
+cause is an :class:`~agvsumo.errors.AgvsumoError`, which :func:`agvsumo.cli.main` prints
+as one line.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from agvsumo.errors import AgvsumoError
+
+
+def _load(args: argparse.Namespace):
+    """The layout file of convert, show and import, in any format (agvsumo, openTCS, LIF);
+    the import's notices go to stderr, one line each."""
+    from agvsumo.importers import load_any
+
+    result = load_any(args.layout, args.map, args.layout_id, args.vehicle_type)
+    for notice in result.notices:
+        print(f"agvsumo: warning: {notice}", file=sys.stderr)
+    return result
+
+
+def _write_import(result, path: Path) -> Path:
+    from agvsumo.importers import write_import
+
+    if path.resolve() == Path(result.layout.source).resolve():
+        raise AgvsumoError(f"{path}: writing the imported layout would replace its source")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    return write_import(result, path)
+
+
+def cmd_convert(args: argparse.Namespace) -> int:
+    from agvsumo.convert import convert_layout
+    from agvsumo.layout import read_layout
+
+    result = _load(args)
+    layout = result.layout
+    if result.imported:  # the scenario names an agvsumo layout: write it beside the network
+        path = _write_import(result, (args.net_dir or args.out) / f"{layout.name}.xml")
+        layout = read_layout(path)
+        print(f"wrote {path} ({result.format})")
+    agvs = args.agvs if args.agvs is not None else result.agvs
+    net, cfg = convert_layout(layout, args.out, args.net_dir, agvs)
+    print(
+        f"wrote {net} and {cfg} ({len(layout.stations)} stations, "
+        f"{sum(1 for _ in layout.directions())} edges)"
+    )
+    return 0
+
+
+def cmd_import(args: argparse.Namespace) -> int:
+    from agvsumo.layout import STATION_TYPES
+
+    result = _load(args)
+    path = _write_import(result, args.out)
+    lay = result.layout
+    kinds = ", ".join(f"{len(lay.with_type(t))} {t}" for t in STATION_TYPES)
+    bidi = sum(s.bidirectional for s in lay.segments)
+    fleet = (
+        f"; its {result.agvs} vehicles: convert with --agvs {result.agvs}" if result.agvs else ""
+    )
+    print(
+        f"wrote {path} from {result.format}: {len(lay.stations)} stations ({kinds}), "
+        f"{len(lay.segments)} segments ({bidi} bidirectional){fleet}"
+    )
+    return 0
+
+
+def cmd_show(args: argparse.Namespace) -> int:
+    from agvsumo.draw import draw_layout
+
+    layout = _load(args).layout
+    out = draw_layout(layout, args.out, labels=not args.no_labels)
+    print(f"wrote {out}")
+    return 0
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from agvsumo.profiles import DEFAULT_PROFILE
+    from agvsumo.report import print_summary
+    from agvsumo.sim import RunConfig, run, write_outputs
+
+    config = RunConfig(
+        scenario=args.scenario,
+        controller=args.controller,
+        agvs=args.agvs,
+        duration=args.duration,
+        seed=args.seed,
+        settings=tuple(args.set),
+        profile=args.profile or DEFAULT_PROFILE,
+        demand=args.demand,
+        gui=args.gui,
+        progress=not args.quiet,
+        trace=args.trace,
+    )
+    result = run(config)
+    print_summary(result)
+    if args.out is not None:
+        written = write_outputs(result, args.out)
+        print(f"wrote {len(written)} files to {args.out}")
+    return 0 if result.status == "ok" else 3
+
+
+def cmd_batch(args: argparse.Namespace) -> int:
+    from agvsumo.batch import read_spec, run_batch
+    from agvsumo.results import read_results
+
+    spec = read_spec(args.spec, args.profile)
+    out = run_batch(spec, args.out, args.workers, progress=not args.quiet, cluster=args.cluster)
+    frame = read_results(out)
+    mine = frame[frame.key.isin({r.key for r in spec.runs})]
+    failed = int((mine.status == "failed").sum())
+    print(f"{len(mine)} of {len(spec.runs)} runs in {out} ({failed} failed)")
+    return 0
+
+
+def cmd_summarize(args: argparse.Namespace) -> int:
+    from agvsumo.results import read_results
+    from agvsumo.summary import DEFAULT_MEASURES, against_baseline, summarize
+
+    frame = read_results(args.results)
+    measures = args.measures or [m for m in DEFAULT_MEASURES if m in frame]
+    table = summarize(frame, measures)
+    if args.baseline:
+        table = against_baseline(table, dict(args.baseline), measures)
+    with pd_options():
+        print(table.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    if args.out is not None:
+        table.to_csv(args.out, index=False)
+        print(f"wrote {args.out}")
+    return 0
+
+
+def cmd_plot(args: argparse.Namespace) -> int:
+    from agvsumo.plots import plot_all
+    from agvsumo.results import read_results
+
+    written = plot_all(read_results(args.results), args.out)
+    for path in written:
+        print(f"wrote {path}")
+    if not written:
+        print("nothing to plot: the results vary no parameter and hold one controller")
+    return 0
+
+
+def cmd_demand(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from agvsumo.scenario import load_scenario
+    from agvsumo.transports import generate_demand, write_demand_rows
+
+    scenario = load_scenario(args.scenario)
+    rows = generate_demand(
+        scenario.layout, args.rate, args.duration, np.random.default_rng(args.seed)
+    )
+    write_demand_rows(rows, args.out)
+    print(f"wrote {args.out} ({len(rows)} transports over {args.duration:g} s)")
+    return 0
+
+
+def cmd_peer_taxi(args: argparse.Namespace) -> int:
+    import json
+
+    from agvsumo.files import write_atomically
+    from agvsumo.report import format_measures
+    from agvsumo.taxi import TaxiConfig, run_taxi
+
+    config = TaxiConfig(
+        scenario=args.scenario,
+        demand=args.demand,
+        agvs=args.agvs,
+        duration=args.duration,
+        algorithm=args.algorithm,
+        seed=args.seed,
+    )
+    result = run_taxi(config)
+    m = result.measures
+    print(
+        f"{config.scenario} | SUMO taxi ({config.algorithm}) | {int(m['agvs'])} taxis | "
+        f"{m['simulated_s']:.0f} s simulated | seed {config.seed} | status {result.status} | "
+        f"{result.wall_s:.1f} s wall"
+    )
+    for line in format_measures(m):
+        print(line)
+    if args.out is not None:
+        args.out.mkdir(parents=True, exist_ok=True)
+        summary = {"status": result.status, "algorithm": config.algorithm, "measures": m}
+        path = write_atomically(
+            args.out / "summary.json", lambda p: p.write_text(json.dumps(summary, indent=2))
+        )
+        print(f"wrote {path}")
+    return 0 if result.status == "ok" else 3
+
+
+def pd_options():
+    import pandas as pd
+
+    return pd.option_context("display.width", 200, "display.max_columns", 200)

@@ -183,22 +183,7 @@ def run(config: RunConfig) -> RunResult:
     with tempfile.TemporaryDirectory(prefix="agvsumo-run-") as tmp:
         routes = Path(tmp) / "fleet.rou.xml"
         routes.write_bytes(routes_xml(layout, starts))
-        sumo = Sumo(
-            scenario.sumocfg,
-            [
-                "--route-files",
-                str(routes),
-                "--seed",
-                str(config.seed),
-                "--end",
-                str(config.duration + 60),
-                "--no-warnings",
-                "--no-step-log",
-                "--time-to-teleport",
-                "-1",
-            ],
-            gui=config.gui,
-        )
+        sumo = _start_sumo(config, scenario.sumocfg, routes)
         try:
             dt = sumo.api.simulation.getDeltaT()
             fleet = Fleet(layout, distances, sumo, starts, book, rec, fleet_settings, topology)
@@ -211,9 +196,34 @@ def run(config: RunConfig) -> RunResult:
         finally:
             sumo.close()
     events, samples = rec.events_frame(), rec.samples_frame()
+    return RunResult(
+        config,
+        status,
+        {**run_p, **ctrl_p},
+        _measures(events, samples, fleet, dt, distances),
+        events,
+        samples,
+        list(book.all.values()),
+        wallclock.perf_counter() - wall0,
+    )
+
+
+def _start_sumo(config: RunConfig, sumocfg: Path, routes: Path) -> Sumo:
+    """SUMO on the scenario with our fleet's routes; it never teleports a vehicle (the fleet
+    counts a teleport as a deadlock instead)."""
+    args = ["--route-files", str(routes), "--seed", str(config.seed),
+            "--end", str(config.duration + 60), "--no-warnings", "--no-step-log",
+            "--time-to-teleport", "-1"]  # fmt: skip
+    return Sumo(sumocfg, args, gui=config.gui)
+
+
+def _measures(events: pd.DataFrame, samples: pd.DataFrame, fleet: Fleet, dt: float,
+              distances: Distances) -> dict[str, float]:  # fmt: skip
+    """The report's measures of the records, and the fleet's own counts."""
+    n_agvs = len(fleet.agvs)
     info = RunInfo(fleet.time, dt, n_agvs, dict(fleet.state_seconds), fleet.busy_seconds)
-    result_measures = measures(events, samples, info, distances)
-    result_measures.update(
+    out = measures(events, samples, info, distances)
+    out.update(
         collisions=float(fleet.collisions),
         shared_station_steps=float(fleet.shared_station_steps),
         head_on_steps=float(fleet.head_on_steps),
@@ -221,16 +231,7 @@ def run(config: RunConfig) -> RunResult:
         agvs=float(n_agvs),
         simulated_s=fleet.time,
     )
-    return RunResult(
-        config,
-        status,
-        {**run_p, **ctrl_p},
-        result_measures,
-        events,
-        samples,
-        list(book.all.values()),
-        wallclock.perf_counter() - wall0,
-    )
+    return out
 
 
 def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt) -> str:

@@ -6,8 +6,8 @@ the decisions into safe SUMO commands -> messages sent in the step are delivered
 step is recorded.
 
 Settings come, later ones winning, from the defaults below (:data:`RUN_PARAMS` and the
-controller's ``PARAMS``), the ``[settings]`` table of the scenario's ``.agvsumo.toml``, and
-``--set name=value``.
+controller's ``PARAMS``), the profile (:mod:`agvsumo.profiles`, ``--profile``), the
+``[settings]`` table of the scenario's ``.agvsumo.toml``, and ``--set name=value``.
 """
 
 from __future__ import annotations
@@ -30,6 +30,7 @@ from agvsumo.errors import AgvsumoError
 from agvsumo.files import write_atomically
 from agvsumo.fleet import Fleet, FleetSettings
 from agvsumo.metrics import Recorder, RunInfo, measures, wait_by_pick, wait_by_priority
+from agvsumo.profiles import DEFAULT_PROFILE, profile_settings
 from agvsumo.scenario import AGV_VTYPE, load_scenario, routes_xml
 from agvsumo.sumo import Sumo, SumoError
 from agvsumo.topology import Topology
@@ -64,6 +65,7 @@ class RunConfig:
     duration: float = 3600.0  # simulated seconds
     seed: int = 0
     settings: tuple[tuple[str, str], ...] = ()  # --set name=value, in order
+    profile: str = DEFAULT_PROFILE  # a named set of settings under the scenario's and --set
     demand: Path | None = None  # replay CSV instead of random creation
     gui: bool = False
     progress: bool = False
@@ -93,24 +95,39 @@ class RunResult:
 
 
 def resolve_params(
-    controller: str, scenario_settings: dict, overrides: tuple[tuple[str, str], ...]
+    controller: str,
+    scenario_settings: dict,
+    overrides: tuple[tuple[str, str], ...],
+    profile: str = DEFAULT_PROFILE,
 ) -> tuple[dict, dict]:
-    """Run and controller parameters after defaults, scenario settings and ``--set``."""
+    """Run and controller parameters after defaults, the profile, scenario settings and
+    ``--set``."""
     classes = registry()
     if controller not in classes:
         raise AgvsumoError(f"unknown controller {controller!r} (known: {', '.join(classes)})")
     cparams = classes[controller].PARAMS
     known = {**RUN_PARAMS, **cparams}
-    values = _parse_settings(known, [*scenario_settings.items(), *overrides])
+    values = _parse_settings(known, _sources(profile, scenario_settings, overrides, known))
     run = {k: values[k] for k in RUN_PARAMS}
     return run, {k: values[k] for k in cparams}
 
 
-def resolve_run_params(scenario_settings: dict, overrides: tuple[tuple[str, str], ...]) -> dict:
+def resolve_run_params(
+    scenario_settings: dict,
+    overrides: tuple[tuple[str, str], ...],
+    profile: str = DEFAULT_PROFILE,
+) -> dict:
     """The run parameters alone, for a run without one of our controllers (the taxi peer):
     the controllers' settings among them are left out, not refused."""
-    sources = [(k, v) for k, v in [*scenario_settings.items(), *overrides] if k in RUN_PARAMS]
-    return _parse_settings(RUN_PARAMS, sources)
+    sources = _sources(profile, scenario_settings, overrides, RUN_PARAMS)
+    return _parse_settings(RUN_PARAMS, [(k, v) for k, v in sources if k in RUN_PARAMS])
+
+
+def _sources(profile: str, scenario_settings: dict, overrides, known: dict) -> list:
+    """The settings in the order they apply. A profile may name settings of a controller
+    other than this run's (they are skipped); the scenario's and ``--set`` are checked."""
+    chosen = [(k, v) for k, v in profile_settings(profile) if k in known]
+    return [*chosen, *scenario_settings.items(), *overrides]
 
 
 def _parse_settings(known: dict[str, Param], sources: list[tuple[str, object]]) -> dict:
@@ -132,7 +149,7 @@ def run(config: RunConfig) -> RunResult:
         raise AgvsumoError(f"duration {config.duration!r} must be a positive number of seconds")
     scenario = load_scenario(config.scenario)
     run_p, ctrl_p = resolve_params(
-        config.controller, scenario.settings.get("settings", {}), config.settings
+        config.controller, scenario.settings.get("settings", {}), config.settings, config.profile
     )
     layout = scenario.layout
     n_agvs = config.agvs if config.agvs is not None else scenario.agvs
@@ -166,22 +183,7 @@ def run(config: RunConfig) -> RunResult:
     with tempfile.TemporaryDirectory(prefix="agvsumo-run-") as tmp:
         routes = Path(tmp) / "fleet.rou.xml"
         routes.write_bytes(routes_xml(layout, starts))
-        sumo = Sumo(
-            scenario.sumocfg,
-            [
-                "--route-files",
-                str(routes),
-                "--seed",
-                str(config.seed),
-                "--end",
-                str(config.duration + 60),
-                "--no-warnings",
-                "--no-step-log",
-                "--time-to-teleport",
-                "-1",
-            ],
-            gui=config.gui,
-        )
+        sumo = _start_sumo(config, scenario.sumocfg, routes)
         try:
             dt = sumo.api.simulation.getDeltaT()
             fleet = Fleet(layout, distances, sumo, starts, book, rec, fleet_settings, topology)
@@ -194,9 +196,34 @@ def run(config: RunConfig) -> RunResult:
         finally:
             sumo.close()
     events, samples = rec.events_frame(), rec.samples_frame()
+    return RunResult(
+        config,
+        status,
+        {**run_p, **ctrl_p},
+        _measures(events, samples, fleet, dt, distances),
+        events,
+        samples,
+        list(book.all.values()),
+        wallclock.perf_counter() - wall0,
+    )
+
+
+def _start_sumo(config: RunConfig, sumocfg: Path, routes: Path) -> Sumo:
+    """SUMO on the scenario with our fleet's routes; it never teleports a vehicle (the fleet
+    counts a teleport as a deadlock instead)."""
+    args = ["--route-files", str(routes), "--seed", str(config.seed),
+            "--end", str(config.duration + 60), "--no-warnings", "--no-step-log",
+            "--time-to-teleport", "-1"]  # fmt: skip
+    return Sumo(sumocfg, args, gui=config.gui)
+
+
+def _measures(events: pd.DataFrame, samples: pd.DataFrame, fleet: Fleet, dt: float,
+              distances: Distances) -> dict[str, float]:  # fmt: skip
+    """The report's measures of the records, and the fleet's own counts."""
+    n_agvs = len(fleet.agvs)
     info = RunInfo(fleet.time, dt, n_agvs, dict(fleet.state_seconds), fleet.busy_seconds)
-    result_measures = measures(events, samples, info, distances)
-    result_measures.update(
+    out = measures(events, samples, info, distances)
+    out.update(
         collisions=float(fleet.collisions),
         shared_station_steps=float(fleet.shared_station_steps),
         head_on_steps=float(fleet.head_on_steps),
@@ -204,16 +231,7 @@ def run(config: RunConfig) -> RunResult:
         agvs=float(n_agvs),
         simulated_s=fleet.time,
     )
-    return RunResult(
-        config,
-        status,
-        {**run_p, **ctrl_p},
-        result_measures,
-        events,
-        samples,
-        list(book.all.values()),
-        wallclock.perf_counter() - wall0,
-    )
+    return out
 
 
 def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt) -> str:

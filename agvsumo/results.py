@@ -37,6 +37,7 @@ MEASURE_COLUMNS = [
     "transports_created", "transports_picked", "transports_done", "transports_open_at_end",
     "distance_m", "deadlocks", "detours", "collisions", "shared_station_steps",
     "head_on_steps", "teleports", "simulated_s",
+    "lost_messages", "dropped_messages", "channel_load_pct", "airtime_wait_s",
 ]  # fmt: skip
 #: The message counts' names before issue 13, and their names now (same values).
 OLD_NAMES = {

@@ -23,7 +23,7 @@ import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
-from agvsumo.comms import Channel, Receivers
+from agvsumo.comms import Airtime, Channel, Receivers, channel_measures
 from agvsumo.controllers import Param, registry
 from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
@@ -54,6 +54,13 @@ RUN_PARAMS: dict[str, Param] = {
     ),
     "msg_loss": Param(0.0, "probability that a message is lost", 0.0),
     "msg_delay": Param(0, "steps by which every message is delayed", 0),
+    "msg_bandwidth": Param(
+        0.0, "channel capacity in bytes per second, per radio cell (0: unlimited)", 0.0
+    ),
+    "msg_cell": Param(
+        0.0, "side in m of the square radio cells (0: one medium for the whole floor)", 0.0
+    ),
+    "msg_queue": Param(2.0, "seconds a message may wait for airtime before it is dropped", 0.0),
 }
 
 
@@ -167,12 +174,8 @@ def run(config: RunConfig) -> RunResult:
         else RandomDemand(layout, run_p["creation_rate"], demand_rng)
     )
     rec = Recorder()
-    channel = Channel(comm_rng, run_p["msg_loss"], run_p["msg_delay"])
     if config.trace is not None and config.trace not in {f"agv{i}" for i in range(n_agvs)}:
         raise AgvsumoError(f"--trace {config.trace!r}: no such AGV (agv0 .. agv{n_agvs - 1})")
-    controller = registry()[config.controller](
-        layout, distances, channel, ctrl_p, ctrl_rng, trace=config.trace
-    )
     fleet_settings = FleetSettings(
         dwell=run_p["dwell"],
         reserve_ahead=run_p["reserve_ahead"],
@@ -186,7 +189,12 @@ def run(config: RunConfig) -> RunResult:
         sumo = _start_sumo(config, scenario.sumocfg, routes)
         try:
             dt = sumo.api.simulation.getDeltaT()
+            channel = _channel(run_p, comm_rng, dt)
+            controller = registry()[config.controller](
+                layout, distances, channel, ctrl_p, ctrl_rng, trace=config.trace
+            )
             fleet = Fleet(layout, distances, sumo, starts, book, rec, fleet_settings, topology)
+            channel.locate = _Locator(fleet, book, layout)
             try:
                 status = _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt)
                 for agv_id, odo in fleet.odometers().items():
@@ -200,12 +208,39 @@ def run(config: RunConfig) -> RunResult:
         config,
         status,
         {**run_p, **ctrl_p},
-        _measures(events, samples, fleet, dt, distances),
+        _measures(events, samples, fleet, dt, distances) | channel_measures(channel, fleet.time),
         events,
         samples,
         list(book.all.values()),
         wallclock.perf_counter() - wall0,
     )
+
+
+def _channel(run_p: dict, rng: np.random.Generator, dt: float) -> Channel:
+    """The run's message channel: loss, delay and (if set) a capacity."""
+    airtime = None
+    if run_p["msg_bandwidth"] > 0:
+        airtime = Airtime(run_p["msg_bandwidth"], dt, run_p["msg_cell"], run_p["msg_queue"])
+    return Channel(rng, run_p["msg_loss"], run_p["msg_delay"], airtime)
+
+
+class _Locator:
+    """Where an agent sends from: an AGV where it is, a transport at its pick location,
+    the server nowhere (wired)."""
+
+    def __init__(self, fleet, book, layout):
+        self.fleet, self.book, self.stations = fleet, book, layout.stations
+        self.index = {agv.id: agv.index for agv in fleet.agvs}
+
+    def __call__(self, name: str) -> tuple[float, float] | None:
+        if name in self.index:
+            x, y = self.fleet.positions()[self.index[name]].tolist()
+            return x, y
+        t = self.book.all.get(name)
+        if t is None:
+            return None
+        s = self.stations[t.pick]
+        return s.x, s.y
 
 
 def _start_sumo(config: RunConfig, sumocfg: Path, routes: Path) -> Sumo:

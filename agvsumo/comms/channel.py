@@ -8,11 +8,14 @@ unless :meth:`Channel.listen_only` named who listens this step (the field method
 not while they carry, report 4.3.5). Who hears a message is settled when it is sent. Every
 transmission and every delivery is counted, by message kind.
 
-Options (default off, seeded by the run's generator): a loss probability per delivery and
-a delay of whole steps before delivery. Range filtering is vectorised and spatially indexed
-(:func:`~agvsumo.comms.reach.within`: the receivers sorted by x, each broadcast tests only
-those within its range
-in x), never a Python loop over all pairs.
+Protocols whose rounds complete within a step (CNET's auction, a server's orders) send with
+:meth:`Channel.send_now`: read at once on a perfect channel.
+
+Options (default off, seeded by the run's generator): a loss probability per delivery, a
+delay of whole steps, and a capacity (:class:`~agvsumo.comms.airtime.Airtime`) for which
+messages wait and beyond which they are dropped; docs/channel.md. Range filtering is
+vectorised and spatially indexed (:mod:`agvsumo.comms.reach`), never a Python loop over
+all pairs.
 """
 
 from __future__ import annotations
@@ -20,13 +23,13 @@ from __future__ import annotations
 from collections import Counter, defaultdict
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from itertools import accumulate, repeat
+from itertools import accumulate
 from typing import Any, NamedTuple
 
 import numpy as np
 
 from agvsumo.comms.airtime import Airtime
-from agvsumo.comms.reach import within
+from agvsumo.comms.reach import reach
 
 
 class Message(NamedTuple):
@@ -291,53 +294,8 @@ class Channel:
         return out
 
     def _reach(self, receivers: Mapping[str, Receivers]) -> tuple[np.ndarray, np.ndarray, list]:
-        """Who hears which broadcast: pairs (broadcast index, receiver column) into the
-        receivers of all kinds one after the other (their ``names``), the sender left out;
-        by column, then by broadcast."""
-        by_kind: dict[str, list[tuple[int, _Batch]]] = {}  # kind -> (first index, batch)
-        first = 0
-        for batch in self._batches:
-            by_kind.setdefault(batch.to, []).append((first, batch))
-            first += len(batch.msgs)
-        bs, cs, names = [], [], []
-        for kind, batches in by_kind.items():
-            rec = receivers.get(kind)
-            if rec is None or not rec.ids:
-                continue
-            if len(batches) == 1:
-                _, batch = batches[0]
-                x, y, r, senders = batch.x, batch.y, batch.radius, batch.senders
-            else:
-                x, y, r = (np.concatenate([getattr(bt, f) for _, bt in batches])
-                           for f in ("x", "y", "radius"))  # fmt: skip
-                senders = [s for _, bt in batches for s in bt.senders]
-            col_of = self._columns(rec.ids)
-            listening = self._listeners.get(kind)
-            if listening is not None:
-                try:
-                    among = np.array([col_of[name] for name in listening], np.intp)
-                except KeyError as e:
-                    raise ValueError(f"{e.args[0]!r} listens but is no {kind} receiver") from None
-            else:
-                among = None
-            rows, cols = within(x, y, r, rec, among)
-            own = np.fromiter(map(col_of.get, senders, repeat(-1)), np.intp, len(senders))
-            keep = cols != own[rows]  # the sender's own column, if it is a receiver
-            if len(col_of) != len(rec.ids):  # a name twice among the receivers: compare names
-                ids = np.array(rec.ids, dtype=object)
-                keep = np.array(senders, dtype=object)[rows] != ids[cols]
-            rows, cols = rows[keep], cols[keep]
-            if len(by_kind) > 1:  # rows to indices among all broadcasts, columns among all
-                offsets = np.concatenate([k + np.arange(len(bt.msgs)) for k, bt in batches])
-                rows, cols = offsets[rows], cols + len(names)
-            bs.append(rows)
-            cs.append(cols)
-            names.extend(rec.ids)
-        if len(bs) == 1:  # one kind of receiver (the field method's every step)
-            return bs[0], cs[0], names
-        if not bs:
-            return np.zeros(0, np.intp), np.zeros(0, np.intp), names
-        return np.concatenate(bs), np.concatenate(cs), names
+        """Who hears which of this step's broadcasts (:func:`~agvsumo.comms.reach.reach`)."""
+        return reach(self._batches, receivers, self._columns, self._listeners)
 
     def _columns(self, ids: tuple[str, ...]) -> dict[str, int]:
         """Each receiver's column; kept while the same ids come (the fleet's every step)."""

@@ -3,12 +3,66 @@ those within its range in x, never a Python loop over all pairs."""
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from collections.abc import Callable, Mapping
+from itertools import repeat
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 if TYPE_CHECKING:
     from agvsumo.comms.channel import Receivers
+
+
+def reach(batches: list, receivers: Mapping[str, Receivers], columns: Callable[[tuple], dict],
+          listeners: dict[str, list[str]]) -> tuple[np.ndarray, np.ndarray, list]:  # fmt: skip
+    """Who hears which broadcast of ``batches``: pairs (broadcast index, receiver column)
+    into the receivers of all kinds one after the other (their ``names``), the sender left
+    out; by column, then by broadcast. ``columns(ids)``: each receiver's column;
+    ``listeners``: of the kinds named, who listens."""
+    by_kind: dict[str, list[tuple[int, Any]]] = {}  # kind -> (first index, batch)
+    first = 0
+    for batch in batches:
+        by_kind.setdefault(batch.to, []).append((first, batch))
+        first += len(batch.msgs)
+    bs, cs, names = [], [], []
+    for kind, group in by_kind.items():
+        rec = receivers.get(kind)
+        if rec is None or not rec.ids:
+            continue
+        if len(group) == 1:
+            _, batch = group[0]
+            x, y, r, senders = batch.x, batch.y, batch.radius, batch.senders
+        else:
+            x, y, r = (np.concatenate([getattr(bt, f) for _, bt in group])
+                       for f in ("x", "y", "radius"))  # fmt: skip
+            senders = [s for _, bt in group for s in bt.senders]
+        col_of = columns(rec.ids)
+        listening = listeners.get(kind)
+        if listening is not None:
+            try:
+                among = np.array([col_of[name] for name in listening], np.intp)
+            except KeyError as e:
+                raise ValueError(f"{e.args[0]!r} listens but is no {kind} receiver") from None
+        else:
+            among = None
+        rows, cols = within(x, y, r, rec, among)
+        own = np.fromiter(map(col_of.get, senders, repeat(-1)), np.intp, len(senders))
+        keep = cols != own[rows]  # the sender's own column, if it is a receiver
+        if len(col_of) != len(rec.ids):  # a name twice among the receivers: compare names
+            ids = np.array(rec.ids, dtype=object)
+            keep = np.array(senders, dtype=object)[rows] != ids[cols]
+        rows, cols = rows[keep], cols[keep]
+        if len(by_kind) > 1:  # rows to indices among all broadcasts, columns among all
+            offsets = np.concatenate([k + np.arange(len(bt.msgs)) for k, bt in group])
+            rows, cols = offsets[rows], cols + len(names)
+        bs.append(rows)
+        cs.append(cols)
+        names.extend(rec.ids)
+    if len(bs) == 1:  # one kind of receiver (the field method's every step)
+        return bs[0], cs[0], names
+    if not bs:
+        return np.zeros(0, np.intp), np.zeros(0, np.intp), names
+    return np.concatenate(bs), np.concatenate(cs), names
 
 
 def within(

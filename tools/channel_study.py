@@ -1,0 +1,182 @@
+"""The channel study (issue 13): every controller against message loss and against the
+channel's capacity, as a section of ``docs/results.md``.
+
+``python tools/channel_study.py [--workers N]`` runs ``specs/channel-loss.toml`` and
+``specs/channel-bandwidth.toml`` (finished runs are reused) and prints the section;
+``tools/report_results.py`` puts it into ``docs/results.md``. Each finding is computed from
+the rows: the loss at which each method's mean wait has grown by half, and the smallest
+capacity at which it still works (mean wait within 1.5x and throughput within 10% of the
+unlimited channel's).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from agvsumo.batch import read_spec, run_batch  # noqa: E402
+from agvsumo.results import read_results  # noqa: E402
+from agvsumo.summary import summarize  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+SPECS = ROOT / "specs"
+FIGS = ROOT / "docs" / "results"
+#: A WLAN cell's broadcasts go at its basic rate, 6 Mbit/s in 802.11g/n at 2.4 GHz.
+WLAN_BPS = 750_000
+#: The radio modems of older AGV systems: 19.2 kbit/s.
+MODEM_BPS = 2_400
+SHOWN = ["wait_s", "wait_all_s", "throughput_per_hour", "transmissions_per_100s",
+         "receptions_per_100s", "lost_messages", "dropped_messages", "channel_load_pct"]  # fmt: skip
+WORKS = (1.5, 0.9)  # wait at most 1.5x, throughput at least 0.9x the perfect channel's
+
+
+def _table(s: pd.DataFrame, key: str, measures: list[str]) -> str:
+    lines = ["| controller | " + key + " | " + " | ".join(measures) + " |",
+             "|" + "---|" * (len(measures) + 2)]  # fmt: skip
+    for _, row in s.iterrows():
+        cells = [
+            "n/a" if pd.isna(row[m]) else f"{row[m]:.4g} ± {row[m + '_ci95']:.2g}"
+            for m in measures
+        ]
+        value = "unlimited" if key == "msg_bandwidth" and row[key] == 0 else f"{row[key]:g}"
+        lines.append(f"| {row['controller']} | {value} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def _breaks(s: pd.DataFrame, key: str, ordered: list[float]) -> dict[str, float | None]:
+    """Per controller: the first value of ``key`` along ``ordered`` (from the perfect
+    channel outwards) at which it no longer works (see WORKS), None if it always does."""
+    out = {}
+    for name, rows in s.groupby("controller", sort=False):
+        rows = rows.set_index(key)
+        base = rows.loc[ordered[0]]
+        out[name] = None
+        for value in ordered[1:]:
+            r = rows.loc[value]
+            slow = r.wait_all_s > WORKS[0] * base.wait_all_s
+            fewer = r.throughput_per_hour < WORKS[1] * base.throughput_per_hour
+            if slow or fewer or r.status_ok < 1.0:
+                out[name] = value
+                break
+    return out
+
+
+def _summary(frame: pd.DataFrame, key: str) -> pd.DataFrame:
+    s = summarize(frame, SHOWN)
+    ok = frame.assign(ok=(frame.status == "ok").astype(float))
+    s["status_ok"] = s.apply(
+        lambda r: ok[(ok.controller == r.controller) & (ok[key] == r[key])].ok.mean(), axis=1
+    )
+    return s.sort_values(["controller", key]).reset_index(drop=True)
+
+
+def _plot(s: pd.DataFrame, key: str, path: Path, xlabel: str, log: bool) -> None:
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    for name, rows in s.groupby("controller", sort=False):
+        x = rows[key].replace(0, WLAN_BPS * 2) if log else rows[key]
+        for ax, m in zip(axes, ["wait_all_s", "throughput_per_hour"], strict=True):
+            ax.errorbar(x, rows[m], yerr=rows[m + "_ci95"], marker="o", capsize=3, label=name)
+    for ax, m in zip(axes, ["mean wait, all transports (s)", "throughput (per hour)"],
+                     strict=True):  # fmt: skip
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(m)
+        if log:
+            ax.set_xscale("log")
+            ax.axvline(MODEM_BPS, color="grey", ls=":", lw=1)
+            ax.axvline(WLAN_BPS, color="grey", ls="--", lw=1)
+            ax.text(MODEM_BPS, ax.get_ylim()[1], " 19.2 kbit/s modem", va="top", fontsize=7)
+            ax.text(WLAN_BPS, ax.get_ylim()[1], " WLAN 6 Mbit/s", va="top", fontsize=7)
+            ax.text(WLAN_BPS * 2, ax.get_ylim()[0], "unlimited", ha="center", va="bottom",
+                    fontsize=7)  # fmt: skip
+    axes[0].legend(fontsize=8)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _need(s: pd.DataFrame) -> str:
+    """Each method's airtime on the perfect channel, against the capacities."""
+    rows = s[s.msg_bandwidth == 0]
+    parts = []
+    for _, r in rows.iterrows():
+        parts.append(f"{r.controller} {r.transmissions_per_100s / 100:.3g} messages/s")
+    return ", ".join(parts)
+
+
+def section(workers: int | None = None) -> str:
+    """Run both studies (reusing finished runs) and return the markdown section."""
+    frames = {}
+    for stem in ("channel-loss", "channel-bandwidth"):
+        spec = read_spec(SPECS / f"{stem}.toml")
+        run_batch(spec, workers=workers)
+        frames[stem] = read_results(spec.results)
+    loss = _summary(frames["channel-loss"], "msg_loss")
+    bw = _summary(frames["channel-bandwidth"], "msg_bandwidth")
+    _plot(loss, "msg_loss", FIGS / "channel-loss.png", "message loss probability", False)
+    _plot(bw, "msg_bandwidth", FIGS / "channel-bandwidth.png", "capacity (bytes/s)", True)
+    loss_breaks = _breaks(loss, "msg_loss", sorted(loss.msg_loss.unique()))
+    capacities = sorted(bw.msg_bandwidth.unique(), key=lambda b: math.inf if b == 0 else -b)
+    bw_breaks = _breaks(bw, "msg_bandwidth", capacities)
+    runs = len(frames["channel-loss"]) + len(frames["channel-bandwidth"])
+    lines = [
+        "## The channel: loss and bandwidth for every controller",
+        "",
+        f"`specs/channel-loss.toml`, `specs/channel-bandwidth.toml`: {runs} runs, the "
+        "warehouse, 14 AGVs, the default load on replayed demand, 5 seeds x 2 h. Every "
+        "controller's messages go through the same channel ([channel.md](channel.md)). "
+        "`wait_all_s` counts every transport created, those still waiting at the end with "
+        "their wait so far. A method *works* at a setting while its mean wait stays within "
+        f"{WORKS[0]}x and its throughput within {100 - 100 * WORKS[1]:.0f}% of the perfect "
+        "channel's, and no run deadlocks.",
+        "",
+        "### Loss",
+        "",
+        _table(loss, "msg_loss", ["wait_all_s", "throughput_per_hour", "transmissions_per_100s",
+                                  "lost_messages"]),  # fmt: skip
+        "",
+        "![channel-loss](results/channel-loss.png)",
+        "",
+    ]
+    for name, value in loss_breaks.items():
+        lines.append(f"* {name}: " + (f"stops working at {value:g} loss." if value is not None
+                                     else "works at every loss up to 50%."))  # fmt: skip
+    lines += [
+        "",
+        "### Bandwidth",
+        "",
+        "Capacity for the whole floor, in bytes per second; on a perfect channel the methods "
+        f"send {_need(bw)}. A typical industrial WLAN cell carries broadcasts at its 6 Mbit/s "
+        f"basic rate ({WLAN_BPS:,} B/s, the dashed line); the 19.2 kbit/s radio modems of older "
+        f"AGV systems carry {MODEM_BPS:,} B/s (dotted).",
+        "",
+        _table(bw, "msg_bandwidth", ["wait_all_s", "throughput_per_hour", "channel_load_pct",
+                                     "dropped_messages"]),  # fmt: skip
+        "",
+        "![channel-bandwidth](results/channel-bandwidth.png)",
+        "",
+    ]
+    for name, value in bw_breaks.items():
+        lines.append(f"* {name}: " + (f"stops working at {value:g} B/s." if value is not None
+                                     else f"works down to {capacities[-1]:g} B/s."))  # fmt: skip
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--workers", type=int, default=None)
+    args = ap.parse_args(argv)
+    print(section(args.workers))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

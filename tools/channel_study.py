@@ -16,15 +16,12 @@ import math
 import sys
 from pathlib import Path
 
-import matplotlib
+import matplotlib.pyplot as plt
+import pandas as pd
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import pandas as pd  # noqa: E402
-
-from agvsumo.batch import read_spec, run_batch  # noqa: E402
-from agvsumo.results import read_results  # noqa: E402
-from agvsumo.summary import summarize  # noqa: E402
+from agvsumo.batch import read_spec, run_batch
+from agvsumo.results import read_results
+from agvsumo.summary import summarize
 
 ROOT = Path(__file__).resolve().parent.parent
 SPECS = ROOT / "specs"
@@ -34,7 +31,8 @@ WLAN_BPS = 750_000
 #: The radio modems of older AGV systems: 19.2 kbit/s.
 MODEM_BPS = 2_400
 SHOWN = ["wait_s", "wait_all_s", "throughput_per_hour", "transmissions_per_100s",
-         "receptions_per_100s", "lost_messages", "dropped_messages", "channel_load_pct"]  # fmt: skip
+         "receptions_per_100s", "lost_messages", "dropped_messages",
+         "channel_load_pct"]  # fmt: skip
 WORKS = (1.5, 0.9)  # wait at most 1.5x, throughput at least 0.9x the perfect channel's
 
 
@@ -43,8 +41,7 @@ def _table(s: pd.DataFrame, key: str, measures: list[str]) -> str:
              "|" + "---|" * (len(measures) + 2)]  # fmt: skip
     for _, row in s.iterrows():
         cells = [
-            "n/a" if pd.isna(row[m]) else f"{row[m]:.4g} ± {row[m + '_ci95']:.2g}"
-            for m in measures
+            "n/a" if pd.isna(row[m]) else f"{row[m]:.4g} ± {row[m + '_ci95']:.2g}" for m in measures
         ]
         value = "unlimited" if key == "msg_bandwidth" and row[key] == 0 else f"{row[key]:g}"
         lines.append(f"| {row['controller']} | {value} | " + " | ".join(cells) + " |")
@@ -140,8 +137,11 @@ def section(workers: int | None = None) -> str:
         "",
         "### Loss",
         "",
-        _table(loss, "msg_loss", ["wait_all_s", "throughput_per_hour", "transmissions_per_100s",
-                                  "lost_messages"]),  # fmt: skip
+        _table(
+            loss,
+            "msg_loss",
+            ["wait_all_s", "throughput_per_hour", "transmissions_per_100s", "lost_messages"],
+        ),
         "",
         "![channel-loss](results/channel-loss.png)",
         "",
@@ -158,8 +158,11 @@ def section(workers: int | None = None) -> str:
         f"basic rate ({WLAN_BPS:,} B/s, the dashed line); the 19.2 kbit/s radio modems of older "
         f"AGV systems carry {MODEM_BPS:,} B/s (dotted).",
         "",
-        _table(bw, "msg_bandwidth", ["wait_all_s", "throughput_per_hour", "channel_load_pct",
-                                     "dropped_messages"]),  # fmt: skip
+        _table(
+            bw,
+            "msg_bandwidth",
+            ["wait_all_s", "throughput_per_hour", "channel_load_pct", "dropped_messages"],
+        ),
         "",
         "![channel-bandwidth](results/channel-bandwidth.png)",
         "",

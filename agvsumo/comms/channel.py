@@ -156,6 +156,11 @@ class Channel:
         self._transmitted[kind] += len(senders)
 
     @property
+    def lossy(self) -> bool:
+        """A message may never arrive: lost (``loss``) or dropped for want of airtime."""
+        return self.loss > 0.0 or self.airtime is not None
+
+    @property
     def perfect(self) -> bool:
         """Nothing is lost, delayed or short of airtime: every message sent now is read now."""
         return self.loss == 0.0 and self.delay == 0 and self.airtime is None

@@ -25,10 +25,11 @@ perfect:
   after ``retryAfter`` seconds, besides whenever an AGV becomes free;
 * an AGV that receives an award while it is assigned already (it bid in two auctions at
   once) refuses it, and the transport auctions again at once;
-* with ``msg_loss`` > 0 the AGV acknowledges each award it takes (``cnet-ack``); a
+* on a lossy channel (``msg_loss`` > 0, or a capacity that may drop messages) the AGV
+  acknowledges each award it takes (``cnet-ack``); a
   transport without the acknowledgement after the round trip plus ``ackTimeout`` seconds
   auctions again; an AGV asked by the transport it already works for answers with the
-  acknowledgement instead of a bid. On a channel without loss no acknowledgement is sent,
+  acknowledgement instead of a bid. On a channel that loses nothing no acknowledgement is sent,
   as over a reliable link whose own acknowledgements are not the protocol's messages;
 * an AGV that reaches a pick location whose packet another AGV took (both were awarded
   when messages went astray) is free again.
@@ -98,7 +99,7 @@ class CnetController:
         self.distances = distances
         self.channel = channel
         self.params = {name: p.default for name, p in self.PARAMS.items()} | dict(params)
-        self.acks = channel.loss > 0.0
+        self.acks = channel.lossy
         self.assigned: dict[str, str] = {}  # agv -> transport, as the AGV knows it
         self.pick_of: dict[str, str] = {}  # transport -> its pick location, for the AGV
         self.carrying: dict[str, str] = {}  # agv -> transport, once picked

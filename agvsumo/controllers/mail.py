@@ -6,14 +6,15 @@ channel it arrives at once and its handler runs at once (the protocol completes 
 step, as today's servers answer in well under a second); with ``msg_delay`` it arrives in
 the receiver's inbox that many steps later; with ``msg_loss`` it may never arrive.
 
-On a lossy channel a message sent with a ``key`` is *reliable*: its receiver acknowledges
-it (kind ``<kind>-ack``) and the sender sends it again every ``resend`` seconds until the
-acknowledgement of its latest copy arrives. A newer message with the same key (a cancel
-after an order to the same AGV) replaces the one waiting to be acknowledged, so a stale
-order is never sent again. Copies that arrive twice are read once (by sequence number).
-On a channel without loss nothing is acknowledged (a reliable link's own acknowledgements
-are not the protocol's messages), so the message counts of a perfect channel are the
-protocol's alone.
+On a lossy channel (``msg_loss`` > 0, or a capacity that may drop messages:
+:attr:`~agvsumo.comms.Channel.lossy`) a message sent with a ``key`` is *reliable*: its
+receiver acknowledges it (kind ``<kind>-ack``) and the sender sends it again every
+``resend`` seconds until the acknowledgement of its latest copy arrives. A newer message
+with the same key (a cancel after an order to the same AGV) replaces the one waiting to be
+acknowledged, so a stale order is never sent again. Copies that arrive twice are read once
+(by sequence number). On a channel that loses nothing, nothing is acknowledged (a reliable
+link's own acknowledgements are not the protocol's messages), so the message counts of a
+perfect channel are the protocol's alone.
 """
 
 from __future__ import annotations
@@ -42,7 +43,7 @@ class Mail:
         self.channel = channel
         self.handle = handle
         self.resend = resend
-        self.acks = channel.loss > 0.0
+        self.acks = channel.lossy
         self._seq = 0
         self._waiting: dict[Hashable, _Waiting] = {}  # key -> the copy not yet acknowledged
         self._read: set[int] = set()  # sequence numbers read (lossy channel only)

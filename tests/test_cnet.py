@@ -4,7 +4,7 @@ import pytest
 from channels import Dropping
 from views import DIAG, DIST, LAYOUT, agv, transport, view
 
-from agvsumo.comms import Channel
+from agvsumo.comms import Airtime, Channel
 from agvsumo.controllers.cnet import CnetController
 from agvsumo.view import Assign, Consider, Drop, PickUp, Reroute
 
@@ -151,3 +151,12 @@ def test_an_agv_that_finds_its_packet_taken_is_free_again():
     assert cnet.assigned == {"agv0": "t0"}
     out = cnet.decide(view([agv(0, "y")], [], step=6), {})  # gone when it got there
     assert out == [Consider("agv0", None)] and cnet.assigned == {}
+
+
+def test_awards_are_acknowledged_whenever_a_message_can_go_missing():
+    def acks(channel):
+        return CnetController(LAYOUT, DIST, channel, {}, None).acks
+
+    assert not acks(Channel()) and not acks(Channel(delay=3))
+    assert acks(Channel(loss=0.1))
+    assert acks(Channel(airtime=Airtime(1000.0, 1.0)))  # a full channel drops messages

@@ -22,3 +22,15 @@ class Dropping(Channel):
         now = ~lost & (late == 0) if self.delay == 0 else np.zeros(len(late), bool)
         self.delivered[kind] += int(now.sum())
         return now, lost
+
+
+def decide_steps(ctrl, agvs, transports, steps):
+    """Decide in each step of ``steps`` with the inbox the channel delivered at the end of
+    the step before; the decisions by step."""
+    from views import view
+
+    out, inbox = {}, {}
+    for step in steps:
+        out[step] = ctrl.decide(view(agvs, transports, step=step), inbox)
+        inbox = ctrl.channel.end_step({})
+    return out

@@ -1,7 +1,7 @@
 """CNET (report 6.2.1) on a tiny layout with hand-computed bids, without SUMO."""
 
 import pytest
-from channels import Dropping
+from channels import Dropping, decide_steps
 from views import DIAG, DIST, LAYOUT, agv, transport, view
 
 from agvsumo.comms import Airtime, Channel
@@ -78,20 +78,10 @@ def test_assignment_is_permanent(cnet):
     assert Assign("agv1", "t1") in out and cnet.assigned["agv0"] == "t0"
 
 
-def run_steps(cnet, agvs, transports, steps):
-    """Decide in each step of ``steps`` with the inbox the channel delivered; the
-    decisions by step."""
-    out, inbox = {}, {}
-    for step in steps:
-        out[step] = cnet.decide(view(agvs, transports, step=step), inbox)
-        inbox = cnet.channel.end_step({})
-    return out
-
-
 def test_on_a_delayed_channel_each_round_takes_the_delay():
     cnet = CnetController(LAYOUT, DIST, Channel(delay=1), {}, None)
     agvs, t0 = [agv(0, "x")], transport("t0", "y")
-    out = run_steps(cnet, agvs, [t0], range(5, 14))
+    out = decide_steps(cnet, agvs, [t0], range(5, 14))
     # request read in step 6, the bid in 7, the award in 8
     assert out[5] == out[6] == out[7] == []
     assert out[8] == [Assign("agv0", "t0"), Reroute("agv0", ("y",))]
@@ -105,7 +95,7 @@ def test_on_a_delayed_channel_each_round_takes_the_delay():
 def test_a_lost_award_is_auctioned_again_after_the_timeout():
     cnet = CnetController(LAYOUT, DIST, Dropping(cnet_award=1), {}, None)
     agvs, t0 = [agv(0, "x"), agv(1, "b")], transport("t0", "y")
-    out = run_steps(cnet, agvs, [t0], range(5, 11))
+    out = decide_steps(cnet, agvs, [t0], range(5, 11))
     assert all(out[s] == [] for s in range(5, 10))
     assert out[10] == [Assign("agv0", "t0"), Reroute("agv0", ("y",))]
     assert cnet.channel.transmitted["cnet-ack"] == 1 and not cnet.calls
@@ -114,7 +104,7 @@ def test_a_lost_award_is_auctioned_again_after_the_timeout():
 def test_an_agv_whose_acknowledgement_was_lost_acknowledges_again_instead_of_bidding():
     cnet = CnetController(LAYOUT, DIST, Dropping(cnet_ack=1), {}, None)
     agvs, t0 = [agv(0, "x"), agv(1, "b")], transport("t0", "y")
-    out = run_steps(cnet, agvs, [t0], range(5, 12))
+    out = decide_steps(cnet, agvs, [t0], range(5, 12))
     assert out[5] == [Assign("agv0", "t0"), Reroute("agv0", ("y",))]
     # step 10: the transport asks again; agv0 acknowledges, agv1's bid is not taken
     assert all(not any(isinstance(d, Assign) for d in out[s]) for s in range(6, 12))
@@ -125,7 +115,7 @@ def test_an_agv_whose_acknowledgement_was_lost_acknowledges_again_instead_of_bid
 def test_silence_is_no_decline_the_transport_asks_again():
     cnet = CnetController(LAYOUT, DIST, Dropping(cnet_request=1), {}, None)
     agvs, t0 = [agv(0, "x")], transport("t0", "y")
-    out = run_steps(cnet, agvs, [t0], range(5, 18))
+    out = decide_steps(cnet, agvs, [t0], range(5, 18))
     assert cnet.channel.transmitted["cnet-request"] == 2
     # no reply by the deadline (step 7): waiting, asked again 10 s later
     assert all(out[s] == [] for s in range(5, 17))
@@ -136,7 +126,7 @@ def test_an_agv_awarded_twice_refuses_the_second_which_is_auctioned_again():
     cnet = CnetController(LAYOUT, DIST, Channel(delay=1), {}, None)
     agvs = [agv(0, "x")]
     t0, t1 = transport("t0", "y"), transport("t1", "m", created=1.0)
-    out = run_steps(cnet, agvs, [t0, t1], range(5, 12))
+    out = decide_steps(cnet, agvs, [t0, t1], range(5, 12))
     assigns = [d for s in out for d in out[s] if isinstance(d, Assign)]
     assert assigns == [Assign("agv0", "t0")]
     assert cnet.channel.transmitted["cnet-refuse"] == 1

@@ -7,7 +7,7 @@ decisions, without SUMO. Route distances used below (metres):
 
 import numpy as np
 import pytest
-from channels import Dropping
+from channels import Dropping, decide_steps
 from views import DIAG, DIST, LAYOUT, agv, transport, view
 
 from agvsumo.comms import Channel
@@ -197,17 +197,9 @@ def lossy(cls, channel, **params):
     return cls(LAYOUT, DIST, channel, values, np.random.default_rng(0))
 
 
-def steps(ctrl, agvs, transports, numbers):
-    out, inbox = {}, {}
-    for step in numbers:
-        out[step] = ctrl.decide(view(agvs, transports, step=step), inbox)
-        inbox = ctrl.channel.end_step({})
-    return out
-
-
 def test_greedy_sends_a_lost_order_again_and_the_agv_acts_when_it_arrives():
     g = lossy(GreedyController, Dropping(order=1), resendAfter=5.0)
-    out = steps(g, [agv(0, "a")], [transport("t0", "y")], range(5, 11))
+    out = decide_steps(g, [agv(0, "a")], [transport("t0", "y")], range(5, 11))
     assert g.job == {"agv0": "t0"}  # the server gave it at step 5 ...
     assert all(out[s] == [] for s in range(5, 10))  # ... the AGV hears it at step 10
     assert kinds(out[10], Assign) == [Assign("agv0", "t0")]
@@ -216,7 +208,7 @@ def test_greedy_sends_a_lost_order_again_and_the_agv_acts_when_it_arrives():
 
 def test_greedy_hears_of_a_transport_only_when_its_request_arrives():
     g = lossy(GreedyController, Channel(delay=3))
-    out = steps(g, [agv(0, "a")], [transport("t0", "y")], range(5, 12))
+    out = decide_steps(g, [agv(0, "a")], [transport("t0", "y")], range(5, 12))
     # request read at step 8, the order at step 11
     assert g.known == {"t0"} and all(out[s] == [] for s in range(5, 11))
     assert kinds(out[11], Assign) == [Assign("agv0", "t0")]
@@ -237,7 +229,7 @@ def test_the_server_sees_an_agv_where_its_last_report_that_arrived_put_it():
 
 def test_dyncnet_repairs_a_lost_award_at_the_next_announcement():
     d = lossy(DynCnetController, Dropping(dyncnet_award=1), announceEvery=10.0)
-    out = steps(d, [agv(0, "x")], [transport("t0", "y")], range(5, 16))
+    out = decide_steps(d, [agv(0, "x")], [transport("t0", "y")], range(5, 16))
     assert d.holder == {"t0": "agv0"}  # the transport believes agv0 has it
     assert kinds(out[15], Consider) == [Consider("agv0", "t0")]  # told again at step 15
     assert all(not kinds(out[s], Consider) for s in range(5, 15))

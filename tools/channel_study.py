@@ -100,13 +100,28 @@ def _plot(s: pd.DataFrame, key: str, path: Path, xlabel: str, log: bool) -> None
     plt.close(fig)
 
 
+def _part(title: str, text: str, s: pd.DataFrame, key: str, measures: list[str],
+          breaks: dict[str, float | None], unit: str) -> list[str]:  # fmt: skip
+    """A subsection: its table, its figure and where each method stops working."""
+    stem = "channel-loss" if key == "msg_loss" else "channel-bandwidth"
+    last = s[key].replace(0, math.inf).min() if key == "msg_bandwidth" else s[key].max()
+    out = [f"### {title}", "", *([text, ""] if text else []), _table(s, key, measures), "",
+           f"![{stem}](results/{stem}.png)", ""]  # fmt: skip
+    for name, value in breaks.items():
+        if value is None:
+            out.append(f"* {name}: works at every setting, to {last:g} {unit}.")
+        else:
+            out.append(f"* {name}: stops working at {value:g} {unit}.")
+    return out
+
+
 def _need(s: pd.DataFrame) -> str:
-    """Each method's airtime on the perfect channel, against the capacities."""
-    rows = s[s.msg_bandwidth == 0]
-    parts = []
-    for _, r in rows.iterrows():
-        parts.append(f"{r.controller} {r.transmissions_per_100s / 100:.3g} messages/s")
-    return ", ".join(parts)
+    """Each method's airtime need, measured at the largest finite capacity (bytes/s: the
+    share of it in use times the capacity)."""
+    top = s[s.msg_bandwidth > 0].msg_bandwidth.max()
+    rows = s[s.msg_bandwidth == top]
+    parts = [f"{r.controller} {r.channel_load_pct / 100 * top:,.0f}" for _, r in rows.iterrows()]
+    return ", ".join(parts) + f" bytes/s (measured at {top:,.0f} B/s)"
 
 
 def section(workers: int | None = None) -> str:
@@ -135,41 +150,17 @@ def section(workers: int | None = None) -> str:
         f"{WORKS[0]}x and its throughput within {100 - 100 * WORKS[1]:.0f}% of the perfect "
         "channel's, and no run deadlocks.",
         "",
-        "### Loss",
-        "",
-        _table(
-            loss,
-            "msg_loss",
-            ["wait_all_s", "throughput_per_hour", "transmissions_per_100s", "lost_messages"],
-        ),
-        "",
-        "![channel-loss](results/channel-loss.png)",
-        "",
     ]
-    for name, value in loss_breaks.items():
-        lines.append(f"* {name}: " + (f"stops working at {value:g} loss." if value is not None
-                                     else "works at every loss up to 50%."))  # fmt: skip
-    lines += [
-        "",
-        "### Bandwidth",
-        "",
+    lines += _part("Loss", "", loss, "msg_loss", ["wait_all_s", "throughput_per_hour",
+                   "transmissions_per_100s", "lost_messages"], loss_breaks, "loss")  # fmt: skip
+    need = (
         "Capacity for the whole floor, in bytes per second; on a perfect channel the methods "
-        f"send {_need(bw)}. A typical industrial WLAN cell carries broadcasts at its 6 Mbit/s "
+        f"need {_need(bw)}. A typical industrial WLAN cell carries broadcasts at its 6 Mbit/s "
         f"basic rate ({WLAN_BPS:,} B/s, the dashed line); the 19.2 kbit/s radio modems of older "
-        f"AGV systems carry {MODEM_BPS:,} B/s (dotted).",
-        "",
-        _table(
-            bw,
-            "msg_bandwidth",
-            ["wait_all_s", "throughput_per_hour", "channel_load_pct", "dropped_messages"],
-        ),
-        "",
-        "![channel-bandwidth](results/channel-bandwidth.png)",
-        "",
-    ]
-    for name, value in bw_breaks.items():
-        lines.append(f"* {name}: " + (f"stops working at {value:g} B/s." if value is not None
-                                     else f"works down to {capacities[-1]:g} B/s."))  # fmt: skip
+        f"AGV systems carry {MODEM_BPS:,} B/s (dotted)."
+    )
+    lines += _part("Bandwidth", need, bw, "msg_bandwidth", ["wait_all_s", "throughput_per_hour",
+                   "channel_load_pct", "dropped_messages"], bw_breaks, "B/s")  # fmt: skip
     return "\n".join(lines) + "\n"
 
 

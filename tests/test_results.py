@@ -1,14 +1,29 @@
 """The committed study results come from this code: re-running a row gives it bit for bit."""
 
+import math
 from pathlib import Path
 
-import pandas as pd
 import pytest
 
 from agvsumo.batch import one_run, read_spec
-from agvsumo.results import MEASURE_COLUMNS, read_results
+from agvsumo.results import DETAIL_COLUMNS, MEASURE_COLUMNS, read_results
 
 ROOT = Path(__file__).resolve().parent.parent
+
+
+def reproduces(spec_name: str, pick) -> None:
+    spec = read_spec(ROOT / "specs" / spec_name)
+    (run,) = [r for r in spec.runs if pick(r)]
+    committed = read_results(spec.results).set_index("key").loc[run.key]
+    row = one_run(run)
+    assert row["status"] == committed.status == "ok"
+    assert row["profile"] == committed.profile == run.profile
+    for m in MEASURE_COLUMNS:
+        a, b = row.get(m, math.nan), committed[m]  # every measure is in the committed file
+        assert (math.isnan(a) and math.isnan(b)) or a == b, m
+    for c in DETAIL_COLUMNS:
+        if c in row:
+            assert row[c] == committed[c], c
 
 
 @pytest.mark.parametrize(
@@ -17,12 +32,9 @@ ROOT = Path(__file__).resolve().parent.parent
      ("taxi", "0.00035", 3)],
 )  # fmt: skip
 def test_a_committed_peer_row_reproduces(controller, rate, seed):
-    spec = read_spec(ROOT / "specs" / "peers.toml")
-    (run,) = [r for r in spec.runs if r.controller == controller and r.seed == seed
-              and dict(r.settings)["creation_rate"] == rate]  # fmt: skip
-    committed = read_results(spec.results).set_index("key").loc[run.key]
-    row = one_run(run)
-    assert row["status"] == committed.status == "ok"
-    for m in MEASURE_COLUMNS:
-        if m in row and m in committed and not pd.isna(committed[m]):
-            assert row[m] == pytest.approx(committed[m], rel=1e-12, abs=1e-9), m
+    reproduces("peers.toml", lambda r: r.controller == controller and r.seed == seed
+               and dict(r.settings)["creation_rate"] == rate)  # fmt: skip
+
+
+def test_a_committed_report_profile_row_reproduces():
+    reproduces("report-6.2.3-report-profile.toml", lambda r: r.controller == "cnet" and r.seed == 2)

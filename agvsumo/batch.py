@@ -55,13 +55,19 @@ from agvsumo.controllers import registry
 from agvsumo.errors import AgvsumoError, ScenarioError
 from agvsumo.layout import Layout
 from agvsumo.profiles import DEFAULT_PROFILE, PROFILES
-from agvsumo.results import ID_COLUMNS, MEASURE_COLUMNS, TAIL_COLUMNS, Appender, finished_keys
+from agvsumo.results import (
+    ID_COLUMNS,
+    MEASURE_COLUMNS,
+    TAIL_COLUMNS,
+    Appender,
+    detail_columns,
+    finished_keys,
+)
 from agvsumo.scenario import load_scenario
 from agvsumo.sim import RUN_PARAMS, RunConfig, resolve_run_params, run
 from agvsumo.taxi import TaxiConfig, run_taxi
 from agvsumo.transports import generate_demand, write_demand_rows
 
-WAITING_BIN = 60.0  # s: transports waiting over time, averaged per minute
 _SPEC_KEYS = {"scenarios", "controllers", "seeds", "duration", "results", "grid", "set", "replay",
               "profile"}  # fmt: skip
 #: the taxi peer's names in a spec, and the settings that apply to it
@@ -294,21 +300,6 @@ def _taxi_run(r: Run, demand: Path, params: dict):
     return run_taxi(TaxiConfig(Path(r.base) / r.scenario, demand, r.agvs, r.duration,
                                TAXI_PEERS[r.controller], r.seed, params["dwell"],
                                params["stall_timeout"]))  # fmt: skip
-
-
-def detail_columns(result) -> dict[str, str]:
-    """The per-run tables behind figures 6.4, 6.5 and 6.10, as JSON."""
-    tables = result.tables()
-    by_pick = tables["wait_by_pick"].set_index("pick").wait_s.round(3).to_dict()
-    by_prio = tables["wait_by_priority"].set_index("priority").wait_s.round(3)
-    samples = tables["samples"]
-    bins = (samples.time // WAITING_BIN) * WAITING_BIN
-    over_time = samples.groupby(bins).waiting.mean().round(3)
-    return {
-        "wait_by_pick": json.dumps(by_pick),
-        "wait_by_priority": json.dumps({str(k): v for k, v in by_prio.items()}),
-        "waiting_over_time": json.dumps({f"{k:g}": v for k, v in over_time.items()}),
-    }
 
 
 def _row_of(r: Run) -> dict:

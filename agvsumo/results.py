@@ -16,6 +16,7 @@ cannot append to such a file (its columns differ): run it into a new one.
 from __future__ import annotations
 
 import csv
+import json
 import os
 from pathlib import Path
 
@@ -28,6 +29,7 @@ ID_COLUMNS = ["key", "scenario", "controller", "profile", "seed", "duration", "a
 #: Per-run tables, as JSON in one cell each, for the figures that need more than a mean.
 DETAIL_COLUMNS = ["wait_by_pick", "wait_by_priority", "waiting_over_time"]
 TAIL_COLUMNS = [*DETAIL_COLUMNS, "status", "error", "wall_s", "complete"]
+WAITING_BIN = 60.0  # s: transports waiting over time, averaged per minute
 MEASURE_COLUMNS = [
     "wait_s", "wait_all_s", "waiting", "distance_ratio", "considered", "idle_pct", "busy_pct",
     "distance_per_transport_m", "throughput_per_100s", "throughput_per_hour",
@@ -46,6 +48,21 @@ OLD_NAMES = {
     "deliveries": "receptions",
     "deliveries_per_100_steps": "receptions_per_100_steps",
 }
+
+
+def detail_columns(result) -> dict[str, str]:
+    """The per-run tables behind figures 6.4, 6.5 and 6.10, as JSON."""
+    tables = result.tables()
+    by_pick = tables["wait_by_pick"].set_index("pick").wait_s.round(3).to_dict()
+    by_prio = tables["wait_by_priority"].set_index("priority").wait_s.round(3)
+    samples = tables["samples"]
+    bins = (samples.time // WAITING_BIN) * WAITING_BIN
+    over_time = samples.groupby(bins).waiting.mean().round(3)
+    return {
+        "wait_by_pick": json.dumps(by_pick),
+        "wait_by_priority": json.dumps({str(k): v for k, v in by_prio.items()}),
+        "waiting_over_time": json.dumps({f"{k:g}": v for k, v in over_time.items()}),
+    }
 
 
 def read_results(results: str | Path) -> pd.DataFrame:

@@ -162,7 +162,10 @@ def percent_vs_default(frame: pd.DataFrame, parameter: str, default: float,
 
 
 def plot_all(frame: pd.DataFrame, out: Path) -> list[Path]:
-    """Every figure these results support: per varying parameter, per controller pair."""
+    """Every figure these results support: per varying parameter, per controller pair;
+    with several profiles, each profile's figures in a folder of its own."""
+    if "profile" in frame and frame.profile.nunique() > 1:
+        return [p for name, group in frame.groupby("profile") for p in plot_all(group, out / name)]
     written = []
     controllers = set(frame.controller)
     keys = [c for c in config_columns(frame) if c != "controller"]
@@ -175,7 +178,8 @@ def plot_all(frame: pd.DataFrame, out: Path) -> list[Path]:
     varying = [c for c in config_columns(frame)
                if c not in ("scenario", "controller") and frame[c].nunique() > 1]  # fmt: skip
     for parameter in varying:
-        for measure in ("wait_s", "wait_all_s", "distance_per_transport_m", "throughput_per_hour"):
+        shown = ("wait_s", "wait_all_s", "distance_per_transport_m", "throughput_per_hour")
+        for measure in [m for m in shown if m in frame]:  # results before issue 13 lack some
             written.append(
                 measure_vs_parameter(
                     frame, parameter, measure, out / f"{measure}-vs-{parameter}.png"

@@ -232,6 +232,20 @@ def test_results_written_before_the_renames_are_read_under_the_new_names(tmp_pat
         run_batch(spec, out=old, progress=False)
 
 
+def test_plots_of_two_profiles_go_to_a_folder_each(tmp_path):
+    from agvsumo.plots import plot_all
+
+    rows = [{"key": f"{p}{a}{s}", "scenario": "s", "controller": "cnet", "profile": p,
+             "seed": s, "duration": 60.0, "agvs": a, "wait_s": 10.0 * a + s,
+             "wait_all_s": 11.0 * a, "distance_per_transport_m": 5.0,
+             "throughput_per_hour": 1.0, "status": "ok", "complete": 1}
+            for p in ("default", "report") for a in (5, 10) for s in (0, 1)]  # fmt: skip
+    written = plot_all(pd.DataFrame(rows), tmp_path)
+    names = {(p.parent.name, p.name) for p in written}
+    assert ("report", "wait_all_s-vs-agvs.png") in names and len(names) == 8
+    assert {parent for parent, _ in names} == {"default", "report"}
+
+
 def test_summarize_command(tmp_path):
     spec = read_spec(write_spec(tmp_path, 'controllers = ["cnet", "field"]\nseeds = 2\n'
                                           'duration = 60\n'))  # fmt: skip

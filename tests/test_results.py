@@ -18,8 +18,13 @@ def reproduces(spec_name: str, pick) -> None:
     row = one_run(run)
     assert row["status"] == committed.status == "ok"
     assert row["profile"] == committed.profile == run.profile
-    for m in MEASURE_COLUMNS:
-        a, b = row.get(m, math.nan), committed[m]  # every measure is in the committed file
+    # the measures of issue 13 are in every committed file; a measure added later is
+    # compared once the studies have been re-run with it
+    assert {"wait_all_s", "transports_open_at_end", "receptions_per_100_steps"} <= set(
+        committed.index
+    )
+    for m in [m for m in MEASURE_COLUMNS if m in committed.index]:
+        a, b = row.get(m, math.nan), committed[m]
         assert (math.isnan(a) and math.isnan(b)) or a == b, m
     for c in DETAIL_COLUMNS:
         if c in row:

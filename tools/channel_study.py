@@ -124,13 +124,12 @@ def _need(s: pd.DataFrame) -> str:
     return ", ".join(parts) + f" bytes/s (measured at {top:,.0f} B/s)"
 
 
-def section(workers: int | None = None) -> str:
+def section(workers: int | None = None, cluster: str | None = None) -> str:
     """Run both studies (reusing finished runs) and return the markdown section."""
     frames = {}
     for stem in ("channel-loss", "channel-bandwidth"):
         spec = read_spec(SPECS / f"{stem}.toml")
-        run_batch(spec, workers=workers)
-        frames[stem] = read_results(spec.results)
+        frames[stem] = read_results(run_batch(spec, workers=workers, cluster=cluster))
     loss = _summary(frames["channel-loss"], "msg_loss")
     bw = _summary(frames["channel-bandwidth"], "msg_bandwidth")
     _plot(loss, "msg_loss", FIGS / "channel-loss.png", "message loss probability", False)

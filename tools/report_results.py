@@ -20,6 +20,7 @@ from functools import partial
 from pathlib import Path
 
 import pandas as pd
+from channel_study import section as channel_section  # beside this file
 from report_studies import (  # beside this file
     FIGS,
     Finding,
@@ -122,6 +123,8 @@ def main(argv: list[str] | None = None) -> int:
             f"## {title}\n\n{beside(mine, theirs)}\n\n### Defaults\n\n{what}\n\n"
             f"{mine.body()}\n\n### Report profile\n\n{what_r}\n\n{theirs.body()}"
         )
+    channel = channel_section(args.workers, args.cluster)  # counted in its own text
+    parts.append(channel.replace("## The channel", "## The channel (issue 13)", 1))
     wall = time.perf_counter() - t0
     head = HEAD.format(runs=runs, hours=sim / 3600, minutes=wall / 60, machine=platform.machine())
     (DOCS / "results.md").write_text(head + tally_text(tally) + "\n\n".join(parts) + "\n")

@@ -78,7 +78,9 @@ def _summary(frame: pd.DataFrame, key: str) -> pd.DataFrame:
 def _plot(s: pd.DataFrame, key: str, path: Path, xlabel: str, log: bool) -> None:
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     for name, rows in s.groupby("controller", sort=False):
-        x = rows[key].replace(0, WLAN_BPS * 2) if log else rows[key]
+        if log:  # unlimited (0) drawn to the right of every capacity
+            rows = rows.assign(_x=rows[key].replace(0, WLAN_BPS * 2)).sort_values("_x")
+        x = rows["_x"] if log else rows[key]
         for ax, m in zip(axes, ["wait_all_s", "throughput_per_hour"], strict=True):
             ax.errorbar(x, rows[m], yerr=rows[m + "_ci95"], marker="o", capsize=3, label=name)
     for ax, m in zip(axes, ["mean wait, all transports (s)", "throughput (per hour)"],
@@ -101,27 +103,44 @@ def _plot(s: pd.DataFrame, key: str, path: Path, xlabel: str, log: bool) -> None
 
 
 def _part(title: str, text: str, s: pd.DataFrame, key: str, measures: list[str],
-          breaks: dict[str, float | None], unit: str) -> list[str]:  # fmt: skip
+          breaks: dict[str, float | None], unit: str, extra: tuple = ()) -> list[str]:  # fmt: skip
     """A subsection: its table, its figure and where each method stops working."""
     stem = "channel-loss" if key == "msg_loss" else "channel-bandwidth"
     last = s[key].replace(0, math.inf).min() if key == "msg_bandwidth" else s[key].max()
     out = [f"### {title}", "", *([text, ""] if text else []), _table(s, key, measures), "",
            f"![{stem}](results/{stem}.png)", ""]  # fmt: skip
+    out += list(extra)
     for name, value in breaks.items():
         if value is None:
             out.append(f"* {name}: works at every setting, to {last:g} {unit}.")
         else:
             out.append(f"* {name}: stops working at {value:g} {unit}.")
-    return out
+    return [*out, ""]
 
 
-def _need(s: pd.DataFrame) -> str:
-    """Each method's airtime need, measured at the largest finite capacity (bytes/s: the
+def _needs(s: pd.DataFrame) -> tuple[float, dict[str, float]]:
+    """Each method's airtime need in bytes/s, measured at the largest finite capacity (the
     share of it in use times the capacity)."""
     top = s[s.msg_bandwidth > 0].msg_bandwidth.max()
     rows = s[s.msg_bandwidth == top]
-    parts = [f"{r.controller} {r.channel_load_pct / 100 * top:,.0f}" for _, r in rows.iterrows()]
+    return top, {r.controller: r.channel_load_pct / 100 * top for _, r in rows.iterrows()}
+
+
+def _need(s: pd.DataFrame) -> str:
+    top, need = _needs(s)
+    parts = [f"{name} {value:,.0f}" for name, value in need.items()]
     return ", ".join(parts) + f" bytes/s (measured at {top:,.0f} B/s)"
+
+
+def _fits(s: pd.DataFrame) -> tuple[str, ...]:
+    """The largest need against a WLAN cell and a radio modem."""
+    _, need = _needs(s)
+    name = max(need, key=need.get)
+    return (
+        f"* The largest need, {name}'s {need[name]:,.0f} B/s, is "
+        f"{100 * need[name] / WLAN_BPS:.2g}% of a WLAN cell's broadcast capacity and "
+        f"{100 * need[name] / MODEM_BPS:.0f}% of a 19.2 kbit/s modem's.",
+    )
 
 
 def section(workers: int | None = None, cluster: str | None = None) -> str:
@@ -159,7 +178,8 @@ def section(workers: int | None = None, cluster: str | None = None) -> str:
         f"AGV systems carry {MODEM_BPS:,} B/s (dotted)."
     )
     lines += _part("Bandwidth", need, bw, "msg_bandwidth", ["wait_all_s", "throughput_per_hour",
-                   "channel_load_pct", "dropped_messages"], bw_breaks, "B/s")  # fmt: skip
+                   "channel_load_pct", "dropped_messages"], bw_breaks, "B/s",
+                   _fits(bw))  # fmt: skip
     return "\n".join(lines) + "\n"
 
 

@@ -33,6 +33,16 @@ def _positive_int(text: str) -> int:
     return value
 
 
+def _positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not value > 0 or value == float("inf"):
+        raise argparse.ArgumentTypeError(f"{text!r} must be a positive number")
+    return value
+
+
 def _setting(text: str) -> tuple[str, str]:
     name, sep, value = text.partition("=")
     if not sep or not name.strip() or not value.strip():
@@ -261,11 +271,43 @@ def _demand_commands(sub) -> None:
     p.set_defaults(func=commands.cmd_peer_taxi)
 
 
+def _generate_command(sub) -> None:
+    """generate grid|warehouse|random: a layout file from one of agvsumo's generators."""
+    p = sub.add_parser("generate", help="write a generated layout: grid, warehouse or random")
+    kinds = p.add_subparsers(dest="kind", required=True, parser_class=_Parser)
+    g = kinds.add_parser("grid", help="a Manhattan grid of one-way aisles (the benchmark's)")
+    g.add_argument("--rows", type=_positive_int, default=40, help="rows of stations, an even "
+                   "number; they run east and west in turn (default 40)")  # fmt: skip
+    g.add_argument("--cols", type=_positive_int, default=46, help="columns of stations; "
+                   "cols - 1 an odd multiple of --cross-every (default 46)")  # fmt: skip
+    g.add_argument("--cross-every", type=_positive_int, default=3, help="a one-way cross "
+                   "aisle every N columns, south and north in turn (default 3)")  # fmt: skip
+    g.add_argument("--park-every", type=_positive_int, default=4, help="a park siding every "
+                   "N segments of the eastbound rows (default 4)")  # fmt: skip
+    g.add_argument("--pick-every", type=_positive_int, default=10, help="a pick location "
+                   "every N grid stations, a drop location N/2 after each "
+                   "(default 10)")  # fmt: skip
+    g.add_argument("--spurs", action="store_true", help="the pick and drop locations on "
+                   "single-station dead-end spurs off the grid")  # fmt: skip
+    w = kinds.add_parser("warehouse", help="the shipped warehouse (report 6.1), or its shape")
+    w.add_argument("--aisles", type=_positive_int, default=5, help="main aisles (default 5)")
+    w.add_argument("--sidings", type=_positive_int, default=10,
+                   help="pick/drop sidings per aisle, at least 9 (default 10)")  # fmt: skip
+    r = kinds.add_parser("random", help="a random valid layout (the traffic tests' kind)")
+    r.add_argument("--seed", type=int, default=0, help="its seed (default 0)")
+    for k, spacing in ((g, 8.0), (w, 8.0)):
+        k.add_argument("--spacing", type=_positive_float, default=spacing,
+                       help=f"metres between stations (default {spacing:g})")  # fmt: skip
+    for k in (g, w, r):
+        k.add_argument("-o", "--out", type=Path, required=True, help="layout XML file to write")
+        k.set_defaults(func=commands.cmd_generate)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="agvsumo", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    for add in (_layout_commands, _run_command, _batch_command, _result_commands,
-                _demand_commands):  # fmt: skip
+    for add in (_layout_commands, _generate_command, _run_command, _batch_command,
+                _result_commands, _demand_commands):  # fmt: skip
         add(sub)
     return parser
 

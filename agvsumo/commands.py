@@ -53,6 +53,29 @@ def cmd_convert(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_generate(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from agvsumo import generate
+    from agvsumo.layout import write_layout
+
+    try:
+        if args.kind == "grid":
+            layout = generate.grid_layout(args.rows, args.cols, args.spacing, args.cross_every,
+                                          args.park_every, args.pick_every, args.spurs)  # fmt: skip
+        elif args.kind == "warehouse":
+            layout = generate.warehouse_layout(args.aisles, args.sidings, args.spacing)
+        else:
+            choose = generate.rng_chooser(np.random.default_rng(args.seed))
+            layout = generate.random_layout(choose, f"random{args.seed}")
+    except ValueError as exc:
+        raise AgvsumoError(f"generate {args.kind}: {exc}") from None
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    write_layout(layout, args.out)
+    print(f"wrote {args.out} ({len(layout.stations)} stations, {len(layout.segments)} segments)")
+    return 0
+
+
 def cmd_import(args: argparse.Namespace) -> int:
     from agvsumo.layout import STATION_TYPES
 

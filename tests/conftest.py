@@ -2,4 +2,4 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tools"))  # the layout generators
+sys.path.insert(0, str(ROOT / "tools"))  # the openTCS plant model writer (plant_model.py)

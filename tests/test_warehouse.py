@@ -7,10 +7,11 @@ from pathlib import Path
 
 import networkx as nx
 import pytest
-from layouts import crossings, grid_layout, warehouse_layout, write_warehouse
 from sumo_drive import drive
 
+from agvsumo.cli import main
 from agvsumo.convert import check_network, netconvert_binary
+from agvsumo.generate import crossings, grid_layout, warehouse_layout
 from agvsumo.layout import read_layout
 from agvsumo.scenario import load_scenario
 
@@ -59,8 +60,13 @@ def test_mostly_one_way_loops(wh):
     assert nx.is_strongly_connected(wh.graph)
 
 
-def test_committed_files_match_the_generator(tmp_path):
-    written = write_warehouse(tmp_path)
+def test_committed_files_match_the_generate_and_convert_commands(tmp_path):
+    layout = tmp_path / "networks" / "warehouse.xml"
+    assert main(["generate", "warehouse", "-o", str(layout)]) == 0
+    assert main(["convert", str(layout), "-o", str(tmp_path / "scenarios"),
+                 "--net-dir", str(tmp_path / "networks")]) == 0  # fmt: skip
+    written = [p for p in tmp_path.rglob("*") if p.is_file()]
+    assert len(written) == 5  # layout, network, scenario, routes, settings
     for path in written:
         committed = ROOT / path.relative_to(tmp_path)
         assert committed.read_bytes() == path.read_bytes(), f"{committed} is out of date"

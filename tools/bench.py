@@ -30,11 +30,8 @@ from pathlib import Path
 import libsumo
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-from layouts import grid_layout
-
 from agvsumo.convert import convert_layout
+from agvsumo.generate import grid_layout
 from agvsumo.layout import edge_id, read_layout, write_layout
 from agvsumo.scenario import AGV_VTYPE, load_scenario
 from agvsumo.sim import RunConfig, run

@@ -13,11 +13,8 @@ import tempfile
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-from layouts import grid_layout, warehouse_layout
-
 from agvsumo.convert import build_net, check_network
+from agvsumo.generate import grid_layout, warehouse_layout
 
 
 def timed(fn, *args):

@@ -1,9 +1,5 @@
-"""Layout generators: the benchmark grid, the traffic test layouts and random layouts.
+"""Layouts for the traffic rules' tests: loops with a corridor, and random layouts.
 
-* :func:`grid_layout` -- a Manhattan grid of one-way aisles (the speed benchmark's);
-* :func:`spur_grid` -- the same grid with every pick and drop location on a single-station,
-  bidirectional dead-end spur off an aisle (an AGV standing in front of a spur blocks the
-  spur's only exit);
 * :func:`loops_and_corridor` -- two one-way loops joined by a bidirectional corridor, every
   pick and drop location on a two-station dead-end spur;
 * :func:`random_layout` -- a random valid layout (one or two one-way rings, some
@@ -34,64 +30,6 @@ SPUR_STEP = 6.0  # m between the stations of a spur
 def rng_chooser(rng: np.random.Generator) -> Chooser:
     """A :data:`Chooser` drawing from a seeded numpy generator."""
     return lambda lo, hi: int(rng.integers(lo, hi + 1))
-
-
-def grid_layout(
-    rows: int = 40, cols: int = 46, step: float = 8.0, every: int = 3, park_every: int = 4
-) -> Layout:
-    """A Manhattan grid for benchmarks (2,060 stations and 2,864 segments at the defaults).
-
-    Rows are one-way, alternating east and west (the bottom one eastbound, the top one
-    westbound, so ``rows`` must be even); every ``every``-th column is one-way, alternating
-    south and north (the first southbound, the last, which must be one of them, northbound).
-    Every 10th grid station is a pick location, every 10th shifted by 5 a drop location.
-    Park stations sit on one-way sidings 3 m beside the even rows, one every ``park_every``
-    segments, so parked AGVs block no road.
-    """
-    stations, segments = _grid(rows, cols, step, every, park_every)
-    for k, st in enumerate(stations[: rows * cols]):
-        kind = "pick" if k % 10 == 0 else "drop" if k % 10 == 5 else None
-        if kind:
-            stations[k] = Station(st.id, st.x, st.y, frozenset({kind}))
-    return Layout.build(f"grid{len(stations)}", stations, segments)
-
-
-def spur_grid(
-    rows: int = 40, cols: int = 46, step: float = 8.0, every: int = 3, park_every: int = 4
-) -> Layout:
-    """:func:`grid_layout`'s aisles and park sidings, with the pick and drop locations on
-    single-station spurs instead: every 10th grid station gets a spur (bidirectional, 5 m,
-    below and right of it) holding a pick location, every 10th shifted by 5 one holding a
-    drop location (2,428 stations at the defaults)."""
-    stations, segments = _grid(rows, cols, step, every, park_every)
-    for k, st in enumerate(list(stations[: rows * cols])):
-        kind = "pick" if k % 10 == 0 else "drop" if k % 10 == 5 else None
-        if kind:
-            spur = f"{kind[0]}{st.id[1:]}"
-            stations.append(Station(spur, st.x + 3.0, st.y - 4.0, frozenset({kind})))
-            segments.append(Segment(st.id, spur, bidirectional=True))
-    return Layout.build(f"spurgrid{len(stations)}", stations, segments)
-
-
-def _grid(rows, cols, step, every, park_every) -> tuple[list[Station], list[Segment]]:
-    if rows % 2 or (cols - 1) % every or ((cols - 1) // every) % 2 == 0:
-        raise ValueError("the grid would not be strongly connected")
-    stations = [Station(f"g{i}_{j}", j * step, i * step) for i in range(rows) for j in range(cols)]
-    segments = []
-    for i in range(rows):
-        for j in range(cols - 1):
-            a, b = f"g{i}_{j}", f"g{i}_{j + 1}"
-            segments.append(Segment(a, b) if i % 2 == 0 else Segment(b, a))
-    for c, j in enumerate(range(0, cols, every)):
-        for i in range(rows - 1):
-            a, b = f"g{i + 1}_{j}", f"g{i}_{j}"
-            segments.append(Segment(a, b) if c % 2 == 0 else Segment(b, a))
-    for i in range(0, rows, 2):  # even rows run east
-        for j in range(1, cols - 1, park_every):
-            park = f"k{i}_{j}"
-            stations.append(Station(park, (j + 0.5) * step, i * step + 3.0, frozenset({"park"})))
-            segments += [Segment(f"g{i}_{j}", park), Segment(park, f"g{i}_{j + 1}")]
-    return stations, segments
 
 
 def loops_and_corridor() -> Layout:

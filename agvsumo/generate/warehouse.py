@@ -1,8 +1,5 @@
-"""Deterministic generators of the shipped and benchmark layouts.
-
-``python tools/layouts.py`` (re)writes the warehouse: ``networks/warehouse.xml``, its
-network ``networks/warehouse.net.xml`` and the scenario ``scenarios/warehouse.sumocfg``
-(with its routes and agvsumo settings). A test regenerates them and compares the bytes.
+"""The warehouse: the shipped layout (``python -m agvsumo generate warehouse``), and larger
+or smaller ones of the same shape.
 
 The warehouse is modelled on the test layout of the report (section 6.1, appendix A):
 
@@ -20,26 +17,28 @@ The warehouse is modelled on the test layout of the report (section 6.1, appendi
 
 from __future__ import annotations
 
-import argparse
-import sys
 from itertools import combinations, pairwise
-from pathlib import Path
 
-from agvsumo.convert import convert_layout
-from agvsumo.generate import grid_layout  # noqa: F401 (the benchmark grid, here for the tools)
-from agvsumo.layout import Layout, Segment, Station, read_layout, write_layout
-
-ROOT = Path(__file__).resolve().parent.parent
+from agvsumo.layout import Layout, Segment, Station
 
 ROWS = 5  # main aisles
 SIDINGS = 10  # pick/drop sidings per aisle
 STEP = 8.0  # m between aisle stations
 ROW_GAP = 20.0  # m between aisles
 SIDE = 6.0  # m from an aisle to its sidings
+REMOTE = 6  # the remote pick locations p1..p6
 
 
-def warehouse_layout(source: str | None = None) -> Layout:
-    """The shipped warehouse layout (see the module docstring)."""
+def warehouse_layout(aisles: int = ROWS, sidings: int = SIDINGS, step: float = STEP,
+                     source: str | None = None) -> Layout:  # fmt: skip
+    """The warehouse (see the module docstring): ``aisles`` eastbound main aisles with
+    ``sidings`` pick/drop sidings each, ``step`` metres between aisle stations; the
+    defaults are the shipped one."""
+    if aisles < 1 or sidings < REMOTE + 3 or not step > 0:
+        raise ValueError(
+            f"a warehouse needs at least 1 aisle, {REMOTE + 3} sidings per aisle and a "
+            f"positive step (got {aisles}, {sidings}, {step})"
+        )
     stations: list[Station] = []
     segments: list[Segment] = []
 
@@ -54,52 +53,52 @@ def warehouse_layout(source: str | None = None) -> Layout:
         for a, b in pairwise(ids):
             seg(a, b)
 
-    east_x = STEP * (SIDINGS + 1)  # 88: the east spine
-    west_x = -STEP  # -8: the west spine
-    number = 7  # picks p1..p6 are the remote ones
-    for r in range(ROWS):
+    east_x = step * (sidings + 1)  # 88: the east spine
+    west_x = -step  # -8: the west spine
+    number = REMOTE + 1  # picks p1..p6 are the remote ones
+    for r in range(aisles):
         y = ROW_GAP * r
-        aisle = [st(f"r{r}a{k}", STEP * k, y) for k in range(SIDINGS + 1)]
+        aisle = [st(f"r{r}a{k}", step * k, y) for k in range(sidings + 1)]
         chain(aisle)
-        for k in range(SIDINGS):
+        for k in range(sidings):
             side = SIDE if k % 2 == 0 else -SIDE
-            p = st(f"p{number}", STEP * k, y + side, "pick")
-            d = st(f"d{number}", STEP * (k + 1), y + side, "drop")
+            p = st(f"p{number}", step * k, y + side, "pick")
+            d = st(f"d{number}", step * (k + 1), y + side, "drop")
             chain([aisle[k], p, d, aisle[k + 1]])
             number += 1
-    west = [st(f"w{r}", west_x, ROW_GAP * r) for r in range(ROWS)]
-    east = [st(f"e{r}", east_x, ROW_GAP * r) for r in range(ROWS)]
-    for r in range(ROWS):
+    west = [st(f"w{r}", west_x, ROW_GAP * r) for r in range(aisles)]
+    east = [st(f"e{r}", east_x, ROW_GAP * r) for r in range(aisles)]
+    for r in range(aisles):
         seg(west[r], f"r{r}a0")
-        seg(f"r{r}a{SIDINGS}", east[r])
+        seg(f"r{r}a{sidings}", east[r])
     chain(east)
     chain(west[::-1])
     # top: westbound return aisle with parking sidings above it
-    top_y = ROW_GAP * (ROWS - 1) + 16.0
-    top = [st(f"t{j}", east_x - STEP * j, top_y) for j in range(SIDINGS + 3)]
+    top_y = ROW_GAP * (aisles - 1) + 16.0
+    top = [st(f"t{j}", east_x - step * j, top_y) for j in range(sidings + 3)]
     seg(east[-1], top[0])
     chain(top)
     seg(top[-1], west[-1])
     for j in range(len(top) - 1):
-        k = st(f"k{j + 1}", east_x - STEP * j - STEP / 2, top_y + SIDE, "park")
+        k = st(f"k{j + 1}", east_x - step * j - step / 2, top_y + SIDE, "park")
         chain([top[j], k, top[j + 1]])
     # bottom: eastbound aisle from the west spine to the east spine
-    bottom = [st(f"b{j}", west_x + STEP * j, -16.0) for j in range(SIDINGS + 3)]
+    bottom = [st(f"b{j}", west_x + step * j, -16.0) for j in range(sidings + 3)]
     seg(west[0], bottom[0])
     chain(bottom)
     seg(bottom[-1], east[0])
     # the remote loop with p1..p6, far below every drop location
-    v1, v2 = st("v1", STEP, -32.0), st("v2", STEP * SIDINGS, -32.0)
-    south = [st(f"s{j}", STEP * (j + 1), -48.0) for j in range(SIDINGS)]
+    v1, v2 = st("v1", step, -32.0), st("v2", step * sidings, -32.0)
+    south = [st(f"s{j}", step * (j + 1), -48.0) for j in range(sidings)]
     chain([bottom[2], v1, south[0]])
     chain(south)
-    chain([south[-1], v2, bottom[SIDINGS + 1]])
-    for n, j in enumerate(range(2, 8), start=1):
-        p = st(f"p{n}", STEP * (j + 1) + STEP / 2, -48.0 - SIDE, "pick")
+    chain([south[-1], v2, bottom[sidings + 1]])
+    for n, j in enumerate(range(2, 2 + REMOTE), start=1):
+        p = st(f"p{n}", step * (j + 1) + step / 2, -48.0 - SIDE, "pick")
         chain([south[j], p, south[j + 1]])
     # charge stations on bidirectional dead-end spurs west of the west spine
-    for r in range(ROWS):
-        c = st(f"c{r + 1}", west_x - STEP, ROW_GAP * r, "park", "charge")
+    for r in range(aisles):
+        c = st(f"c{r + 1}", west_x - step, ROW_GAP * r, "park", "charge")
         seg(west[r], c, bidirectional=True)
     return Layout.build("warehouse", stations, segments, source=source)
 
@@ -132,27 +131,3 @@ def crossings(layout: Layout) -> list[tuple[Segment, Segment]]:
         if d1 * d2 <= 0 and d3 * d4 <= 0:
             found.append((s, t))
     return found
-
-
-def write_warehouse(root: Path = ROOT) -> list[Path]:
-    """Write the warehouse layout, network and scenario under ``root``."""
-    layout_path = root / "networks" / "warehouse.xml"
-    layout_path.parent.mkdir(parents=True, exist_ok=True)
-    write_layout(warehouse_layout(), layout_path)
-    layout = read_layout(layout_path)
-    net, cfg = convert_layout(layout, root / "scenarios", root / "networks")
-    scen = root / "scenarios"
-    return [layout_path, net, cfg, scen / "warehouse.rou.xml", scen / "warehouse.agvsumo.toml"]
-
-
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--root", type=Path, default=ROOT, help="project folder to write into")
-    args = parser.parse_args(argv)
-    for path in write_warehouse(args.root):
-        print(f"wrote {path}")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -394,6 +394,7 @@ def _run_dask(todo: list[Run], address: str, appender: Appender, bar) -> None:
                 row = fut.result()
             except Exception as exc:  # the worker died or the task could not run
                 row = _failed_row(runs[fut], f"{type(exc).__name__}: {exc}")
+            fut.release()  # its row is written: a worker that dies now need not redo it
             appender.write(row)
             failed += row["status"] == "failed"
             bar.update(1)

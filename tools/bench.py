@@ -1,6 +1,7 @@
 """Speed of agvsumo runs against bare SUMO, measured in the same process run.
 
-``python tools/bench.py [--duration S] [--controllers cnet field] [--repeat N] [--quick]``
+``python tools/bench.py [--duration S] [--controllers cnet field] [--repeat N] [--quick]
+[--large]``
 
 For each case it prints simulated seconds per wall second of a full agvsumo run (fleet,
 controller, transports, measures: the wall time of :func:`agvsumo.sim.run`, start-up
@@ -10,7 +11,13 @@ libsumo, no Python per vehicle), and their ratio. Cases:
 
 * the warehouse with 14 AGVs (goal: at least 1,000 simulated s per wall s);
 * a generated grid of 2,060 stations with 200 AGVs (goals: within 2x of bare SUMO; the
-  field controller no more than 2x slower than CNET).
+  field controller no more than 2x slower than CNET);
+* with ``--large``, a grid of 10,550 stations with 1,000 AGVs (issue 14's goals: CNET at
+  least 40 and the field method at least 20 simulated s per wall s).
+
+Every measurement runs in a process of its own, so each prints its peak resident memory
+(``peak MB``: the process's maximum resident set, start-up and distance tables included);
+the median row gives the largest.
 
 Timings on a shared machine are noisy: each case is measured ``--repeat`` times, bare SUMO
 and every controller interleaved (in turn forwards and backwards), and the median of each
@@ -22,9 +29,12 @@ repetition.
 from __future__ import annotations
 
 import argparse
+import multiprocessing
+import resource
 import sys
 import tempfile
 import time
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import libsumo
@@ -72,20 +82,36 @@ def bare_sumo(cfg: Path, agvs: int, duration: float, seed: int = 0) -> float:
 
 def agvsumo_run(
     cfg: Path, agvs: int, duration: float, controller: str, rate: str | None
-) -> tuple[float, object]:
+) -> tuple[float, str]:
     settings = (("creation_rate", rate),) if rate else ()
     t0 = time.perf_counter()
     result = run(
         RunConfig(cfg, controller=controller, agvs=agvs, duration=duration, settings=settings)
     )
-    return time.perf_counter() - t0, result
+    return time.perf_counter() - t0, f"{result.status}, busy {result.measures['busy_pct']:.0f}%"
 
 
-def grid_scenario(tmp: Path) -> Path:
-    layout = grid_layout()
+def _measure(what: str, cfg: Path, agvs: int, duration: float, rate: str | None):
+    """One measurement in this (fresh) process: wall s, status, peak resident MB."""
+    if what == "bare":
+        wall, status = bare_sumo(cfg, agvs, duration), ""
+    else:
+        wall, status = agvsumo_run(cfg, agvs, duration, what, rate)
+    return wall, status, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
+def measure(what: str, cfg: Path, agvs: int, duration: float, rate: str | None):
+    """:func:`_measure` in a process of its own (libsumo holds one simulation per process,
+    and the peak memory is then this run's)."""
+    with ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("spawn")) as pool:
+        return pool.submit(_measure, what, cfg, agvs, duration, rate).result()
+
+
+def grid_scenario(tmp: Path, rows: int = 40, cols: int = 46, agvs: int = 200) -> Path:
+    layout = grid_layout(rows, cols)
     src = tmp / f"{layout.name}.xml"
     write_layout(layout, src)
-    _, cfg = convert_layout(read_layout(src), tmp, agvs=200)
+    _, cfg = convert_layout(read_layout(src), tmp, agvs=agvs)
     return cfg
 
 
@@ -95,40 +121,49 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--controllers", nargs="+", default=["cnet"])
     parser.add_argument("--repeat", type=int, default=3, help="measurements of each case")
     parser.add_argument("--quick", action="store_true", help="short runs (for CI)")
+    parser.add_argument("--large", action="store_true", help="also 1,000 AGVs, 10,550 stations")
     args = parser.parse_args(argv)
     duration = 300.0 if args.quick else args.duration
     repeat = 1 if args.quick else max(1, args.repeat)
     with tempfile.TemporaryDirectory() as tmp:
         cases = [
-            ("warehouse", ROOT / "scenarios" / "warehouse.sumocfg", 14),
-            ("grid", grid_scenario(Path(tmp)), 200),
+            ("warehouse", ROOT / "scenarios" / "warehouse.sumocfg", 14, None),
+            ("grid", grid_scenario(Path(tmp)), 200, "0.002"),  # 200 AGVs mostly busy
         ]
-        rates = {"warehouse": None, "grid": "0.002"}  # the grid: 200 AGVs mostly busy  # fmt: skip
+        if args.large:
+            big = Path(tmp) / "large"
+            cases.append(("large", grid_scenario(big, 100, 94, 1000), 1000, "0.002"))
         print(f"{'case':10s} {'controller':10s} {'AGVs':>4s} {'run':>6s} {'agvsumo sim-s/s':>16s} "
-              f"{'bare SUMO sim-s/s':>18s} {'ratio':>6s} {'vs first':>8s}  status")  # fmt: skip
-        for name, cfg, agvs in cases:
-            walls: dict[str, list[float]] = {c: [] for c in ["bare", *args.controllers]}
-            status: dict[str, str] = {}
-            for r in range(repeat):
-                order = ["bare", *args.controllers]
-                for what in order if r % 2 == 0 else order[::-1]:
-                    if what == "bare":
-                        walls["bare"].append(bare_sumo(cfg, agvs, duration))
-                        continue
-                    wall, result = agvsumo_run(cfg, agvs, duration, what, rates[name])
-                    walls[what].append(wall)
-                    status[what] = f"{result.status}, busy {result.measures['busy_pct']:.0f}%"
-                for controller in args.controllers:
-                    _line(name, controller, agvs, str(r + 1), duration, walls, args.controllers,
-                          r, status[controller])  # fmt: skip
-            if repeat > 1:
-                for controller in args.controllers:
-                    _line(name, controller, agvs, "median", duration, walls, args.controllers)
+              f"{'bare SUMO sim-s/s':>18s} {'ratio':>6s} {'vs first':>8s} {'peak MB':>8s}"
+              "  status")  # fmt: skip
+        for name, cfg, agvs, rate in cases:
+            _case(name, cfg, agvs, rate, duration, repeat, args.controllers)
     return 0
 
 
-def _line(name, controller, agvs, label, duration, walls, controllers, r=None, status=""):
-    """One row: repetition ``r`` (0-based), or the medians over all repetitions."""
+def _case(name, cfg, agvs, rate, duration, repeat, controllers) -> None:
+    """Every controller and bare SUMO on one case, ``repeat`` times, interleaved."""
+    walls: dict[str, list[float]] = {c: [] for c in ["bare", *controllers]}
+    peaks: dict[str, list[float]] = {c: [] for c in ["bare", *controllers]}
+    status: dict[str, str] = {}
+    for r in range(repeat):
+        order = ["bare", *controllers]
+        for what in order if r % 2 == 0 else order[::-1]:
+            wall, status[what], peak = measure(what, cfg, agvs, duration, rate)
+            walls[what].append(wall)
+            peaks[what].append(peak)
+        for controller in controllers:
+            _line(name, controller, agvs, str(r + 1), duration, walls, peaks, controllers,
+                  r, status[controller])  # fmt: skip
+    if repeat > 1:
+        for controller in controllers:
+            _line(name, controller, agvs, "median", duration, walls, peaks, controllers)
+
+
+def _line(name, controller, agvs, label, duration, walls, peaks, controllers, r=None,
+          status=""):  # fmt: skip
+    """One row: repetition ``r`` (0-based), or the medians over all repetitions (and the
+    largest peak memory, bare SUMO's in brackets)."""
 
     def pick(values):
         return values[r] if r is not None else float(np.median(values))
@@ -139,8 +174,11 @@ def _line(name, controller, agvs, label, duration, walls, controllers, r=None, s
     wall, bare = walls[controller], walls["bare"]
     first = ratio(wall, walls[controllers[0]]) if len(controllers) > 1 else float("nan")
     speeds = f"{duration / pick(wall):16.0f} {duration / pick(bare):18.0f}"
+    peak = peaks[controller][r] if r is not None else max(peaks[controller])
+    bare_peak = peaks["bare"][r] if r is not None else max(peaks["bare"])
     print(f"{name:10s} {controller:10s} {agvs:4d} {label:>6s} {speeds} "
-          f"{ratio(wall, bare):6.2f} {first:8.2f}  {status}")  # fmt: skip
+          f"{ratio(wall, bare):6.2f} {first:8.2f} {peak:8.0f}  {status} "
+          f"(bare SUMO {bare_peak:.0f} MB)")  # fmt: skip
 
 
 if __name__ == "__main__":

@@ -109,6 +109,7 @@ def measure(what: str, cfg: Path, agvs: int, duration: float, rate: str | None):
 
 def grid_scenario(tmp: Path, rows: int = 40, cols: int = 46, agvs: int = 200) -> Path:
     layout = grid_layout(rows, cols)
+    tmp.mkdir(parents=True, exist_ok=True)
     src = tmp / f"{layout.name}.xml"
     write_layout(layout, src)
     _, cfg = convert_layout(read_layout(src), tmp, agvs=agvs)

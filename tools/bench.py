@@ -97,7 +97,16 @@ def _measure(what: str, cfg: Path, agvs: int, duration: float, rate: str | None)
         wall, status = bare_sumo(cfg, agvs, duration), ""
     else:
         wall, status = agvsumo_run(cfg, agvs, duration, what, rate)
-    return wall, status, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    return wall, status, _peak_mb()
+
+
+def _peak_mb() -> float:
+    """This process's peak resident memory (MB): VmHWM, which starts afresh with the
+    process's program (ru_maxrss would keep the forking parent's peak across the exec)."""
+    for line in Path("/proc/self/status").read_text().splitlines():
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1]) / 1024
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # not Linux
 
 
 def measure(what: str, cfg: Path, agvs: int, duration: float, rate: str | None):

@@ -150,3 +150,28 @@ def test_awards_are_acknowledged_whenever_a_message_can_go_missing():
     assert not acks(Channel()) and not acks(Channel(delay=3))
     assert acks(Channel(loss=0.1))
     assert acks(Channel(airtime=Airtime(1000.0, 1.0)))  # a full channel drops messages
+
+
+@pytest.mark.parametrize("other_busy", [False, True])
+def test_an_acknowledgement_again_settles_the_auction_it_answers(other_busy):
+    # agv0 took t0 but its acknowledgement was lost; asked again it acknowledges, and the
+    # transport is not awarded a second time (nor does it fail), even with no reply wait
+    cnet = CnetController(LAYOUT, DIST, Dropping(cnet_ack=1), {"replyTimeout": 0.0}, None)
+    other = agv(1, "a", load="tX", load_drop="d") if other_busy else agv(1, "a")
+    decide_steps(cnet, [agv(0, "x"), other], [transport("t0", "y")], range(5, 12))
+    assert cnet.assigned == {"agv0": "t0"} and not cnet.calls
+
+
+def test_an_agv_freed_while_an_auction_is_open_is_asked_at_once():
+    # delay 2: the busy AGV's decline is under way when it drops its load and is free
+    cnet = CnetController(LAYOUT, DIST, Channel(delay=2), {}, None)
+    cnet.assigned["agv0"], cnet.carrying["agv0"], cnet.pick_of["tX"] = "tX", "tX", "a"
+    t1, inbox = transport("t1", "y"), {}
+    for step in range(5, 30):
+        if step < 8:
+            a = agv(0, None, committed="d", left=3.0, load="tX", load_drop="d")
+        else:
+            a = agv(0, "d")  # dropped at step 8
+        cnet.decide(view([a], [t1], step=step), inbox)
+        inbox = cnet.channel.end_step({})
+    assert cnet.assigned == {"agv0": "t1"} and cnet.waiting == []

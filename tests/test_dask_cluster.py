@@ -53,9 +53,10 @@ def test_a_killed_worker_leaves_the_rows_of_the_local_pool(tmp_path):
                                 "--nworkers", "1", "--no-dashboard"], log))  # fmt: skip
         address = pd.read_json(info, typ="series")["address"]
         out = tmp_path / "dask.csv"
-        batch = subprocess.Popen([sys.executable, "-m", "agvsumo", "batch", str(spec.path),
-                                  "--cluster", address, "--out", str(out), "-q"],
-                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)  # fmt: skip
+        command = [sys.executable, "-m", "agvsumo", "batch", str(spec.path),
+                   "--cluster", address, "--out", str(out), "-q"]  # fmt: skip
+        batch = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                 text=True)  # fmt: skip
         wait_for(lambda: complete_rows(out) >= 2, 120)  # half-way: some runs done
         os.killpg(procs[1].pid, signal.SIGKILL)  # a worker with its nanny
         done_at_kill = complete_rows(out)

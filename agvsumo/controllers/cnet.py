@@ -22,7 +22,8 @@ perfect:
   steps, a deployed system's known latency) plus ``replyTimeout`` seconds have passed, then
   awards among the replies it has; replies to an earlier round are ignored;
 * a transport that got no bid but not every AGV's reply (silence is no decline) asks again
-  after ``retryAfter`` seconds, besides whenever an AGV becomes free;
+  after ``retryAfter`` seconds, besides whenever an AGV becomes free; one whose auction was
+  still open when an AGV became free asks again at once;
 * an AGV that receives an award while it is assigned already (it bid in two auctions at
   once) refuses it, and the transport auctions again at once;
 * on a lossy channel (``msg_loss`` > 0, or a capacity that may drop messages) the AGV
@@ -111,12 +112,15 @@ class CnetController:
         self._out: list[Decision] = []
         self._bidders: _Bidders | None = None
         self._awarded: list[str] = []  # AGVs that took an award this step
+        self._freed_at = -math.inf  # when an AGV last became free
 
     def decide(self, view: View, inbox: dict[str, list[Message]]) -> list[Decision]:
         self._out, self._awarded = [], []
         self._bidders = None
         ready = [view.agvs[i] for i in view.ready]
         freed = self._free_finished(view, ready) or view.step <= 1  # step 1: the fleet enters
+        if freed:
+            self._freed_at = view.time
         self._forget_picked(view)
         if inbox:
             self._read(view, inbox)
@@ -175,6 +179,8 @@ class CnetController:
             call.bids[k] = _bid(bids[k])
         for k in own:
             self._reply_own(view, view.agvs[k], t.id, rnd)
+        if self.calls.get(t.id) is not call:
+            return "won"  # its AGV acknowledged again: the auction is settled
         return self._settle(view, t, call)
 
     def _settle(self, view: View, t: TransportView, call: _Call) -> str:
@@ -190,10 +196,12 @@ class CnetController:
 
     def _award(self, view: View, t: TransportView, call: _Call, k: int | None) -> str:
         if k is None:
-            del self.calls[t.id]
+            self.calls.pop(t.id, None)
             if t.id not in self.waiting:
                 self.waiting.append(t.id)
-            if not call.everyone and len(call.bids) < len(view.agvs):  # silence is no decline
+            if not call.everyone and self._freed_at >= call.started:
+                self.retry_at[t.id] = view.time  # an AGV became free meanwhile: ask it now
+            elif not call.everyone and len(call.bids) < len(view.agvs):  # silence: no decline
                 self.retry_at[t.id] = view.time + self.params["retryAfter"]
             else:
                 self.retry_at.pop(t.id, None)
@@ -227,6 +235,8 @@ class CnetController:
     def _forget_picked(self, view: View) -> None:
         for tid in [t for t in self.calls if t not in view.transports]:
             del self.calls[tid]
+        if self.waiting:  # a transport another AGV took (messages went astray) waits no more
+            self.waiting = [t for t in self.waiting if t in view.transports or t in self.calls]
 
     # ------------------------------------------------------------ messages that waited
 

@@ -46,6 +46,7 @@ import numpy as np
 
 from agvsumo.comms import Channel, Message
 from agvsumo.controllers import Param
+from agvsumo.controllers.bidders import Bidders
 from agvsumo.distances import Distances
 from agvsumo.layout import Layout
 from agvsumo.view import (
@@ -110,7 +111,7 @@ class CnetController:
         self.retry_at: dict[str, float] = {}  # waiting transports some AGVs did not answer
         self._rounds: dict[str, int] = {}
         self._out: list[Decision] = []
-        self._bidders: _Bidders | None = None
+        self._bidders: Bidders | None = None
         self._awarded: list[str] = []  # AGVs that took an award this step
         self._freed_at = -math.inf  # when an AGV last became free
 
@@ -302,9 +303,10 @@ class CnetController:
         if self.acks:
             self._reply_own(view, agv, tid, rnd)
 
-    def _bidders_for(self, view: View) -> _Bidders:
+    def _bidders_for(self, view: View) -> Bidders:
         if self._bidders is None:
-            self._bidders = _Bidders(self, view)
+            generic = type(self).bid is not CnetController.bid  # a subclass bids otherwise
+            self._bidders = Bidders(self, view, generic)
         return self._bidders
 
     def _free_finished(self, view: View, ready: list[AgvView]) -> bool:
@@ -350,59 +352,3 @@ class CnetController:
 def _bid(value: float) -> float | None:
     """A reply's content: the bid, or None for a decline (nan in the bid array)."""
     return None if value != value else float(value)
-
-
-class _Bidders:
-    """The AGVs' replies in one step's auctions, computed for all at once.
-
-    Within a step nothing an AGV bids with changes (the fleet acts on the decisions
-    afterwards) except that a winner declines from then on; so :meth:`CnetController.bid`
-    over every AGV becomes one array of distances per auction, with the same values (the
-    same two numbers added), the same declines and the same award (the smallest bid, the
-    lower index on a tie). A subclass that bids otherwise keeps its own ``bid``.
-    """
-
-    def __init__(self, cnet: CnetController, view: View):
-        self.cnet, self.view = cnet, view
-        self.ids = [a.id for a in view.agvs]
-        self.generic = type(cnet).bid is not CnetController.bid
-        if self.generic:
-            return
-        d = cnet.distances
-        free = [a for a in view.agvs if a.id not in cnet.assigned and a.load is None]
-        self.free = np.array([a.index for a in free], dtype=np.intp)
-        self.rows = np.array([d.index[a.committed] for a in free], dtype=np.intp)
-        self.left = np.array([a.committed_distance for a in free], dtype=float)
-        self.open = np.ones(len(free), dtype=bool)
-        self.slot = {a.id: k for k, a in enumerate(free)}
-
-    def bids(self, transport: TransportView) -> np.ndarray:
-        """Every AGV's bid in fleet order (nan: it declines)."""
-        out = np.full(len(self.ids), np.nan)
-        if self.generic:
-            for a in self.view.agvs:
-                b = self.cnet.bid(a, transport)
-                out[a.index] = np.nan if b is None else b
-            return out
-        col = self.cnet.distances.index[transport.pick]
-        live = np.flatnonzero(self.open)
-        out[self.free[live]] = self.left[live] + self.cnet.distances.matrix[self.rows[live], col]
-        return out
-
-    def best(self, transport: TransportView) -> int | None:
-        """The index of the AGV with the smallest finite bid (the lower index on a tie)."""
-        if self.generic:
-            bids = self.bids(transport)
-            ok = np.flatnonzero(np.isfinite(bids))
-            return int(ok[np.argmin(bids[ok])]) if ok.size else None
-        live = np.flatnonzero(self.open)
-        if not live.size:
-            return None
-        col = self.cnet.distances.index[transport.pick]
-        bids = self.left[live] + self.cnet.distances.matrix[self.rows[live], col]
-        k = int(np.argmin(bids))  # the first smallest: the lowest index
-        return int(self.free[live[k]]) if math.isfinite(bids[k]) else None
-
-    def awarded(self, agv: AgvView) -> None:
-        if not self.generic and agv.id in self.slot:
-            self.open[self.slot[agv.id]] = False

@@ -180,13 +180,15 @@ class Channel:
             self.delivered[kind] += n
             return None
         if broadcast:
-            late = np.full(n, _late_code(self._on_air(kind, sender)), np.intp)
+            late = np.full(n, self._on_air(kind, sender), np.intp)
         else:
-            late = np.array([_late_code(self._on_air(kind, sender, r)) for r in receivers], np.intp)
-        now, gone = self._fates(kind, late)
-        for k in np.flatnonzero(~now & ~gone).tolist():
-            self._later(receivers[k], Message(kind, sender, payload, receivers[k]), late[k])
-        return now
+            late = np.array([self._on_air(kind, sender, r) for r in receivers], np.intp)
+        return self._route_now(kind, late, lambda k: Message(kind, sender, payload, receivers[k]))
+
+    def arrives_now(self, kind: str, sender: str, receiver: str, payload: Any = None) -> bool:
+        """One unicast sent with :meth:`send_now`: whether it was read at once."""
+        got = self.send_now(kind, sender, (receiver,), payload)
+        return got is None or bool(got[0])
 
     def send_each_now(self, kind: str, senders: Sequence[str], receiver: str,
                       payload_of: Callable[[int], Any]) -> np.ndarray | None:  # fmt: skip
@@ -198,18 +200,31 @@ class Channel:
         if self.perfect:
             self.delivered[kind] += n
             return None
-        late = np.array([_late_code(self._on_air(kind, s, receiver)) for s in senders], np.intp)
+        late = np.array([self._on_air(kind, s, receiver) for s in senders], np.intp)
+        return self._route_now(
+            kind, late, lambda k: Message(kind, senders[k], payload_of(k), receiver)
+        )
+
+    def _route_now(self, kind: str, late: np.ndarray,
+                   message: Callable[[int], Message]) -> np.ndarray:  # fmt: skip
+        """Which of the deliveries sent now (``late``: see :meth:`_fates`) are read now;
+        ``message(k)``, built only for those that must wait, goes into the inbox later."""
         now, gone = self._fates(kind, late)
         for k in np.flatnonzero(~now & ~gone).tolist():
-            self._later(receiver, Message(kind, senders[k], payload_of(k), receiver), late[k])
+            msg = message(k)
+            self._later(msg.receiver, msg, late[k])
         return now
 
+    def round_trip(self, step_length: float) -> float:
+        """Seconds a reply to a message read now takes at the least: twice the delay."""
+        return 2 * self.delay * step_length
+
     def _fates(self, kind: str, late: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Of deliveries sent now, ``late``: the whole steps each waits for airtime (-1:
-        dropped): which arrive now (counted as delivered) and which never (lost, counted,
-        or dropped); the rest arrive after the delay and the wait."""
+        """Of deliveries sent now, ``late``: the whole steps each waits for airtime
+        (:data:`DROPPED`: none): which arrive now (counted as delivered) and which never
+        (lost, counted, or dropped); the rest arrive after the delay and the wait."""
         n = len(late)
-        dropped = late < 0
+        dropped = late == DROPPED
         lost = self.rng.random(n) < self.loss if self.loss > 0.0 else np.zeros(n, bool)
         lost &= ~dropped
         self.lost[kind] += int(lost.sum())
@@ -275,7 +290,7 @@ class Channel:
                     if direct:
                         out.setdefault(name, []).append(msg)
                         self.delivered[msg.kind] += 1
-                    elif late[k] is not None:
+                    elif late[k] != DROPPED:
                         self._enqueue(name, msg, late[k])
         if direct:
             for msg in self._unicasts:
@@ -284,7 +299,7 @@ class Channel:
         else:
             for msg in self._unicasts:
                 extra = self._on_air(msg.kind, msg.sender, msg.receiver)
-                if extra is not None:
+                if extra != DROPPED:
                     self._enqueue(msg.receiver, msg, extra)
         self._batches.clear()
         self._listeners.clear()
@@ -348,8 +363,8 @@ class Channel:
 
     # ------------------------------------------------------------ airtime
 
-    def _on_air(self, kind: str, sender: str, receiver: str | None = None) -> int | None:
-        """Steps one transmission arrives late for want of airtime (None: dropped)."""
+    def _on_air(self, kind: str, sender: str, receiver: str | None = None) -> int:
+        """Steps one transmission arrives late for want of airtime (or :data:`DROPPED`)."""
         if self.airtime is None:
             return 0
         xy = None
@@ -357,20 +372,24 @@ class Channel:
             xy = self.locate(sender)
             if xy is None and receiver is not None:
                 xy = self.locate(receiver)  # the access point in the receiver's cell sends
-        return self.airtime.admit(kind, self._step, xy)
+        return _late(self.airtime.admit(kind, self._step, xy))
 
-    def _broadcasts_on_air(self, msgs: list[Message]) -> list[int | None]:
+    def _broadcasts_on_air(self, msgs: list[Message]) -> list[int]:
         """The lateness of each of this step's broadcasts (one transmission each)."""
         if self.airtime is None:
             return [0] * len(msgs)
         xs = np.concatenate([batch.x for batch in self._batches]).tolist()
         ys = np.concatenate([batch.y for batch in self._batches]).tolist()
         return [
-            self.airtime.admit(m.kind, self._step, (x, y))
+            _late(self.airtime.admit(m.kind, self._step, (x, y)))
             for m, x, y in zip(msgs, xs, ys, strict=True)
         ]
 
 
-def _late_code(late: int | None) -> int:
-    """Steps late, or -1 for a message dropped for want of airtime."""
-    return -1 if late is None else late
+#: The lateness of a message dropped for want of airtime.
+DROPPED = -1
+
+
+def _late(steps: int | None) -> int:
+    """:meth:`Airtime.admit`'s answer as a lateness (None: :data:`DROPPED`)."""
+    return DROPPED if steps is None else steps

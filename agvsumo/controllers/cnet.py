@@ -209,8 +209,7 @@ class CnetController:
             return "failed"
         agv = view.agvs[k]
         call.awarded, call.awarded_at = agv.id, view.time
-        got = self.channel.send_now("cnet-award", t.id, (agv.id,), (t.id, call.round))
-        if got is None or got[0]:
+        if self.channel.arrives_now("cnet-award", t.id, agv.id, (t.id, call.round)):
             self._take(view, agv, t.id, call.round)
             if not self.acks and self.assigned.get(agv.id) == t.id:
                 self.calls.pop(t.id, None)  # no loss: a taken award needs no acknowledgement
@@ -231,7 +230,7 @@ class CnetController:
                 self._settle(view, t, call)
 
     def _wait(self, view: View, timeout: str) -> float:
-        return 2 * self.channel.delay * view.step_length + self.params[timeout] - 1e-9
+        return self.channel.round_trip(view.step_length) + self.params[timeout] - 1e-9
 
     def _forget_picked(self, view: View) -> None:
         for tid in [t for t in self.calls if t not in view.transports]:
@@ -266,15 +265,14 @@ class CnetController:
             self._reply_own(view, agv, t.id, rnd)
             return
         bid = self.bid(agv, t)
-        got = self.channel.send_now("cnet-reply", agv.id, (t.id,), (t.id, rnd, bid))
+        got = self.channel.arrives_now("cnet-reply", agv.id, t.id, (t.id, rnd, bid))
         call = self.calls.get(t.id)
-        if (got is None or got[0]) and call is not None and call.round == rnd:
+        if got and call is not None and call.round == rnd:
             call.bids[agv.index] = bid
 
     def _reply_own(self, view: View, agv: AgvView, tid: str, rnd: int) -> None:
         """Asked by its own transport (its acknowledgement went astray): acknowledge."""
-        got = self.channel.send_now("cnet-ack", agv.id, (tid,), (tid, rnd))
-        if got is None or got[0]:
+        if self.channel.arrives_now("cnet-ack", agv.id, tid, (tid, rnd)):
             self._acknowledged(tid, agv.id)
 
     def _acknowledged(self, tid: str, agv_id: str) -> None:
@@ -290,8 +288,8 @@ class CnetController:
         if agv.id in self.assigned or agv.load is not None:
             if self.assigned.get(agv.id) == tid:
                 return
-            got = self.channel.send_now("cnet-refuse", agv.id, (tid,), (tid, rnd))
-            if (got is None or got[0]) and call is not None and call.awarded == agv.id:
+            got = self.channel.arrives_now("cnet-refuse", agv.id, tid, (tid, rnd))
+            if got and call is not None and call.awarded == agv.id:
                 call.again = True
             return
         self.assigned[agv.id] = tid

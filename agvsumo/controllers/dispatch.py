@@ -170,7 +170,13 @@ class Dispatcher:
         if tid is None:
             return
         del self.holder[tid]
-        self.mail.send("cancel", "server", agv_id, tid, self._now, ("agv", agv_id))
+        self._tell_released(agv_id, tid)
+
+    def _tell_released(self, agv_id: str, tid: str) -> None:
+        """The assigner tells ``agv_id`` it no longer serves ``tid``: the server reliably,
+        a transport (dyncnet) plainly, as its next announcement repairs a loss."""
+        sender, key = ("server", ("agv", agv_id)) if self.SERVER else (tid, None)
+        self.mail.send(self.CANCEL, sender, agv_id, tid, self._now, key)
 
     def _handle(self, kind: str, sender: str, receiver: str, payload: Any) -> None:
         """A message arrives (now, or after waiting in the channel)."""
@@ -204,7 +210,7 @@ class Dispatcher:
         if number == self._sent.get(agv_id):
             self._current.add(agv_id)
 
-    def _report_moves(self, view: View, moved: list[AgvView]) -> None:
+    def _report_moves(self, moved: list[AgvView]) -> None:
         """State reports of the AGVs that entered a segment."""
         ids = [a.id for a in moved]
         for a in moved:
@@ -272,11 +278,13 @@ class Dispatcher:
                 self.carrying.discard(agv.id)
                 self.free_since[agv.id] = view.time
                 self.freed = True
+        if not self.SERVER:
+            return  # no state reports
         edges = [a.edge for a in view.agvs]
-        if self._edges is not None and self.SERVER:
+        if self._edges is not None:
             moved = [a for a, e in zip(view.agvs, self._edges, strict=True) if a.edge != e]
             if moved:
-                self._report_moves(view, moved)
+                self._report_moves(moved)
         self._edges = edges
 
     def _picked(self, agv_id: str, tid: str) -> None:
@@ -286,8 +294,7 @@ class Dispatcher:
         if other is not None and self.job.get(other) == tid:
             del self.job[other]
         if other is not None and other != agv_id:
-            sender, key = ("server", ("agv", other)) if self.SERVER else (tid, None)
-            self.mail.send(self.CANCEL, sender, other, tid, self._now, key)
+            self._tell_released(other, tid)
         if self.job.get(agv_id) == tid:
             del self.job[agv_id]
 

@@ -143,7 +143,7 @@ class DynCnetController(Dispatcher):
 
     def _settle(self, view: View, t: TransportView, rnd: _Round) -> None:
         """Award ``t`` once every AGV has replied or the deadline has passed."""
-        wait = 2 * self.channel.delay * view.step_length + self.params["replyTimeout"]
+        wait = self.channel.round_trip(view.step_length) + self.params["replyTimeout"]
         if len(rnd.replies) < len(view.agvs) and view.time < rnd.started + wait - 1e-9:
             self.rounds[t.id] = rnd
             return
@@ -164,7 +164,7 @@ class DynCnetController(Dispatcher):
             if said is None or said[0] is None or not best + self.params["switchMargin"] < said[0]:
                 return  # no news of the holder, or not enough gain: it keeps t
             del self.holder[t.id]
-            self.mail.send("dyncnet-release", t.id, holder, t.id, view.time)
+            self._tell_released(holder, t.id)
         self.holder[t.id] = winner.id
         self.mail.send("dyncnet-award", t.id, winner.id, (t.id, t.pick), view.time)
 

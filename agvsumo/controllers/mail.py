@@ -59,8 +59,7 @@ class Mail:
 
     def _transmit(self, seq, kind, sender, receiver, payload, key) -> None:
         body = (seq, key, payload)
-        got = self.channel.send_now(kind, sender, (receiver,), body)
-        if got is None or got[0]:
+        if self.channel.arrives_now(kind, sender, receiver, body):
             self._arrive(kind, sender, receiver, body)
 
     def read(self, inbox: dict[str, list[Message]], kinds: frozenset[str]) -> None:
@@ -86,10 +85,7 @@ class Mail:
         self.handle(kind, sender, receiver, payload)
 
     def _ack(self, kind: str, sender: str, receiver: str, key, seq: int) -> None:
-        body = (0, key, seq)
-        got = self.channel.send_now(f"{kind}-ack", sender, (receiver,), body)
-        if got is None or got[0]:
-            self._arrive(f"{kind}-ack", sender, receiver, body)
+        self._transmit(0, f"{kind}-ack", sender, receiver, seq, key)
 
     def resend_due(self, now: float) -> None:
         """Send again every reliable message whose acknowledgement is overdue."""

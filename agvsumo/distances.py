@@ -1,97 +1,156 @@
-"""Route distances between stations, computed once per layout (scipy's Dijkstra).
+"""Route distances to the stations AGVs drive to, searched per target (scipy's Dijkstra).
 
-:class:`Distances` holds the all-pairs shortest route distances and the predecessor matrix
-for path reconstruction. The distance from a station *through one of its outgoing
-segments* (needed by the field method, report 4.4.1 step 1) is ``length(s, n) + D[n, t]``:
-an O(1) lookup, never a new search.
+Controllers and the fleet only ever ask how far it is, and which way, from *any* station to
+a *target*: a pick, drop, park or charge station (bids, costs and the field method's
+partial fields, report 4.4.1 step 1, read distances to pick locations; AGVs are routed to
+pick, drop and park stations). So :class:`Distances` keeps one column per target: the
+distances from every station to it, found by one Dijkstra search backwards from the target
+(over the reversed segments), the first time that target is asked for. Memory and start-up
+grow with the targets used, not with the stations squared: at 10,550 stations and 3,030
+targets all columns take 256 MB and 3.4 s, spread over the run (the all-pairs tables took
+1.3 GB and 13.6 s before the first step), and a short run computes only what it needs.
+
+A route is read off a column: from a station, the next station is the first of its
+successors (in name order) through which the distance to the target is exactly the
+station's own (``length(s, n) + D[n, t] == D[s, t]``: the Dijkstra search that set
+``D[s, t]`` added those very two numbers, so one successor always matches). Among equally
+short routes this rule is ours: it depends on the layout only, not on the search's order.
+The distance *through one of its outgoing segments* (the field method) is the same sum, an
+O(1) lookup. Destinations that are no target (a test, a user's question) get a column of
+their own too, when first asked for.
+
+The layout's diameter (its longest shortest route, which sets the priority growth period,
+report 4.3.2) is found exactly without all pairs: eccentricity bounds from forward and
+backward searches (Takes and Kosters, "Determining the diameter of small world networks",
+2011, for directed graphs) leave a few dozen searches to make, the rest pruned.
 """
 
 from __future__ import annotations
 
 import functools
-import hashlib
-import os
-import tempfile
+from collections.abc import Iterable, Sequence
 from itertools import repeat
-from pathlib import Path
 
 import numpy as np
 from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import shortest_path
+from scipy.sparse.csgraph import dijkstra
 
-from agvsumo.layout import Layout, layout_to_xml
+from agvsumo.layout import Layout
 
-CACHE_VERSION = 2  # 2: two .npy files, mapped into memory instead of read (was one .npz)
-
-
-def cache_dir() -> Path:
-    """Where distance tables are kept between runs: ``$XDG_CACHE_HOME/agvsumo`` (default
-    ``~/.cache/agvsumo``). Entries are keyed by a hash of the layout, so a changed layout
-    never meets a stale table."""
-    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
-    return Path(base) / "agvsumo"
+_PRUNE_MARGIN = 1e-9  # relative; a searched bound may be off by rounding, never by this
 
 
 class Distances:
-    """Shortest route distances (m) and paths between the stations of one layout.
+    """Shortest route distances (m) and routes from every station to the targets."""
 
-    The tables are computed once per layout and kept in :func:`cache_dir`, so runs of one
-    scenario (a batch, a benchmark) share them; ``cache=False`` always computes.
-    """
-
-    def __init__(self, layout: Layout, cache: bool = True):
+    def __init__(self, layout: Layout):
         self.layout = layout
         self.ids: list[str] = list(layout.stations)
         self.index: dict[str, int] = {s: i for i, s in enumerate(self.ids)}
-        path = cache_dir() / f"distances-{_layout_key(layout)}" if cache else None
-        tables = _load(path, len(self.ids)) if path is not None else None
-        if tables is None:
-            tables = self._compute()
-            if path is not None:
-                _store(path, tables)
-        self.matrix: np.ndarray = tables[0]
-        self._pred: np.ndarray = tables[1]
         self.length: dict[tuple[str, str], float] = {
             (u, v): seg.length for u, v, seg in layout.directions()
         }
+        kinds = (layout.picks, layout.drops, layout.parks, layout.charges)
+        self.targets: list[str] = list(dict.fromkeys(s for kind in kinds for s in kind))
+        self.column: dict[str, int] = {t: k for k, t in enumerate(self.targets)}
+        self._graph = _graph(layout, self.index)
+        self._reverse = self._graph.T.tocsr()
+        # a row per target; np.empty reserves address space only, so the memory used is
+        # that of the columns computed
+        self._to = np.empty((len(self.targets), len(self.ids)))
+        self._done: set[int] = set()
 
-    def _compute(self) -> tuple[np.ndarray, np.ndarray]:
-        n = len(self.ids)
-        rows, cols, vals = [], [], []
-        for u, v, seg in self.layout.directions():
-            rows.append(self.index[u])
-            cols.append(self.index[v])
-            vals.append(seg.length)
-        graph = csr_matrix((vals, (rows, cols)), shape=(n, n))
-        dist, pred = shortest_path(graph, method="D", directed=True, return_predecessors=True)
-        return dist, pred.astype(np.int32)
+    # ------------------------------------------------------------ columns
+
+    @property
+    def searched(self) -> int:
+        """How many target columns have been searched so far."""
+        return len(self._done)
+
+    @property
+    def nbytes(self) -> int:
+        """The memory the searched columns take."""
+        return len(self._done) * len(self.ids) * self._to.itemsize
+
+    def columns(self, stations: Iterable[str]) -> list[int]:
+        """The column numbers of these destinations, a station that is no target getting
+        one of its own (the table grows: rare, for questions beyond the controllers')."""
+        column = self.column
+        out = [column.get(s, -1) for s in stations]
+        if -1 in out:
+            out = [c if c >= 0 else self._add(s) for c, s in zip(out, stations, strict=True)]
+        return out
+
+    def _add(self, station: str) -> int:
+        if station not in self.index:
+            raise KeyError(station)
+        c = self.column.get(station)
+        if c is None:
+            c = self.column[station] = len(self.targets)
+            self.targets.append(station)
+            if c >= len(self._to):  # double the rows, copying only the computed ones
+                grown = np.empty((2 * len(self._to) + 1, len(self.ids)))
+                done = sorted(self._done)
+                grown[done] = self._to[done]
+                self._to = grown
+        return c
+
+    def _fill(self, cols: Sequence[int]) -> None:
+        missing = sorted({c for c in cols if c not in self._done})
+        if missing:
+            sources = [self.index[self.targets[c]] for c in missing]
+            self._to[missing] = dijkstra(self._reverse, indices=sources)
+            self._done.update(missing)
+
+    def to(self, target: str) -> np.ndarray:
+        """The distances from every station (in :attr:`ids` order) to ``target``, read-only."""
+        c = self.column.get(target)
+        if c is None:
+            c = self._add(target)
+        if c not in self._done:
+            self._fill((c,))
+        out = self._to[c]
+        out.flags.writeable = False
+        return out
+
+    def table(self, stations: Sequence[int], cols: Sequence[int]) -> np.ndarray:
+        """Distances from the stations with these indices (rows) to the targets of these
+        :attr:`column` numbers (columns), a new array."""
+        self._fill(cols)
+        return self._to[np.ix_(cols, stations)].T
+
+    # ------------------------------------------------------------ questions
 
     def __call__(self, a: str, b: str) -> float:
         """Shortest route distance from station ``a`` to station ``b``."""
-        return self.matrix.item(self.index[a], self.index[b])
+        return float(self.to(b)[self.index[a]])
 
-    def row(self, a: str, columns: list[int]) -> list[float]:
-        """Distances from station ``a`` to the stations with these indices (as floats)."""
-        if len(columns) > 8:  # numpy pays off for many columns, Python for a few
-            return self.matrix[self.index[a]][columns].tolist()
-        return list(map(self.matrix.item, repeat(self.index[a], len(columns)), columns))
+    def row(self, a: str, cols: list[int]) -> list[float]:
+        """Distances from station ``a`` to the targets of these :attr:`column` numbers."""
+        if len(self._done) < len(self.targets):
+            self._fill(cols)
+        i = self.index[a]
+        if len(cols) > 8:  # numpy pays off for many columns, Python for a few
+            return self._to[cols, i].tolist()
+        return list(map(self._to.item, cols, repeat(i, len(cols))))
 
     def via(self, station: str, nxt: str, target: str) -> float:
         """Distance from ``station`` to ``target`` when leaving over the segment to ``nxt``."""
-        return self.length[station, nxt] + float(self.matrix[self.index[nxt], self.index[target]])
+        return self.length[station, nxt] + float(self.to(target)[self.index[nxt]])
 
     def path(self, a: str, b: str) -> list[str]:
-        """The stations of a shortest route from ``a`` to ``b``, both included."""
-        ia, ib = self.index[a], self.index[b]
-        if ia == ib:
-            return [a]
-        out = [ib]
-        while out[-1] != ia:
-            prev = int(self._pred[ia, out[-1]])
-            if prev < 0:
-                raise ValueError(f"no route from {a!r} to {b!r}")
-            out.append(prev)
-        return [self.ids[i] for i in reversed(out)]
+        """The stations of a shortest route from ``a`` to ``b``, both included (the module
+        doc says which of equally short routes)."""
+        col, index, length, succ = self.to(b), self.index, self.length, self.successors
+        here = a
+        out = [a]
+        if not np.isfinite(col[index[a]]):
+            raise ValueError(f"no route from {a!r} to {b!r}")
+        while here != b:
+            left = col.item(index[here])
+            here = next(n for n in succ[here] if length[here, n] + col.item(index[n]) == left)
+            out.append(here)
+        return out
 
     @functools.cached_property
     def successors(self) -> dict[str, tuple[str, ...]]:
@@ -103,37 +162,47 @@ class Distances:
     def diameter(self) -> float:
         """The longest shortest route between two stations: "the full length" of a layout
         (finite: a valid layout is strongly connected)."""
-        return float(self.matrix.max()) if self.matrix.size else 0.0
+        return diameter(self._graph)
 
 
-def _layout_key(layout: Layout) -> str:
-    return hashlib.sha256(layout_to_xml(layout) + f"v{CACHE_VERSION}".encode()).hexdigest()[:32]
+def _graph(layout: Layout, index: dict[str, int]) -> csr_matrix:
+    rows, cols, vals = [], [], []
+    for u, v, seg in layout.directions():
+        rows.append(index[u])
+        cols.append(index[v])
+        vals.append(seg.length)
+    n = len(index)
+    return csr_matrix((vals, (rows, cols)), shape=(n, n))
 
 
-def _files(base: Path) -> tuple[Path, Path]:
-    return base.with_name(base.name + ".dist.npy"), base.with_name(base.name + ".pred.npy")
-
-
-def _load(base: Path, n: int) -> tuple[np.ndarray, np.ndarray] | None:
-    """The cached tables, mapped read-only into memory: a run reads only the rows it
-    needs, from the page cache the runs of a batch share, instead of 50 MB for a
-    2,000-station layout at every start."""
-    try:
-        dist, pred = (np.asarray(np.load(f, mmap_mode="r")) for f in _files(base))
-    except (OSError, ValueError, EOFError):
-        return None  # absent or unreadable: compute again
-    if dist.shape != (n, n) or pred.shape != (n, n):
-        return None
-    return dist, pred
-
-
-def _store(base: Path, tables: tuple[np.ndarray, np.ndarray]) -> None:
-    """Write atomically; a cache that cannot be written is simply not kept."""
-    try:
-        base.parent.mkdir(parents=True, exist_ok=True)
-        for f, table in zip(_files(base), tables, strict=True):
-            with tempfile.NamedTemporaryFile(dir=base.parent, suffix=".npy", delete=False) as fh:
-                np.save(fh, table)
-            os.replace(fh.name, f)
-    except OSError:
-        pass
+def diameter(graph: csr_matrix) -> float:
+    """The largest eccentricity ``max_v max_u d(v, u)`` of a directed graph, exactly: the
+    largest of the forward searches made (the same floats a search from every station
+    gives). A search from ``v`` (eccentricity ``e``) and one backwards to it bound every
+    ``u``: ``ecc(u) <= d(u, v) + e`` and ``ecc(u) >= max(d(u, v), e - d(v, u))``; stations
+    whose upper bound is below the best found are never searched. The next search starts
+    in turn at the largest upper and the largest lower bound."""
+    n = graph.shape[0]
+    if n == 0:
+        return 0.0
+    reverse = graph.T.tocsr()
+    upper, lower = np.full(n, np.inf), np.zeros(n)
+    open_ = np.ones(n, dtype=bool)
+    best, v, turn = 0.0, 0, 0
+    while True:
+        forward = dijkstra(graph, indices=v)
+        ecc = float(forward.max())
+        if not np.isfinite(ecc):
+            return ecc  # not strongly connected
+        best = max(best, ecc)
+        open_[v] = False
+        backward = dijkstra(reverse, indices=v)
+        np.minimum(upper, backward + ecc, out=upper)
+        np.maximum(lower, np.maximum(backward, ecc - forward), out=lower)
+        open_ &= upper >= best * (1 - _PRUNE_MARGIN)
+        live = np.flatnonzero(open_)
+        if not live.size:
+            return best
+        turn += 1
+        bound = upper if turn % 2 else lower
+        v = int(live[np.argmax(bound[live])])

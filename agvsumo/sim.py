@@ -90,6 +90,9 @@ class RunResult:
     samples: pd.DataFrame
     transports: list = field(default_factory=list)
     wall_s: float = 0.0
+    # where the wall time went (start-up: from the call to the first step; steps; the
+    # measures) and the memory the distance columns took: what the benchmark prints
+    cost: dict[str, float] = field(default_factory=dict)
 
     def tables(self) -> dict[str, pd.DataFrame]:
         return {
@@ -152,6 +155,7 @@ def _parse_settings(known: dict[str, Param], sources: list[tuple[str, object]]) 
 
 def run(config: RunConfig) -> RunResult:
     """Simulate ``config`` and compute its measures."""
+    entered = wallclock.perf_counter()
     if not (math.isfinite(config.duration) and config.duration > 0):
         raise AgvsumoError(f"duration {config.duration!r} must be a positive number of seconds")
     scenario = load_scenario(config.scenario)
@@ -196,7 +200,9 @@ def run(config: RunConfig) -> RunResult:
             fleet = Fleet(layout, distances, sumo, starts, book, rec, fleet_settings, topology)
             channel.locate = _Locator(fleet, book, layout)
             try:
+                stepping = wallclock.perf_counter()
                 status = _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt)
+                stepped = wallclock.perf_counter()
                 for agv_id, odo in fleet.odometers().items():
                     rec.event(fleet.time, "odometer", agv_id, None, None, odo)
             except sumo.error as exc:
@@ -204,7 +210,7 @@ def run(config: RunConfig) -> RunResult:
         finally:
             sumo.close()
     events, samples = rec.events_frame(), rec.samples_frame()
-    return RunResult(
+    result = RunResult(
         config,
         status,
         {**run_p, **ctrl_p},
@@ -214,6 +220,10 @@ def run(config: RunConfig) -> RunResult:
         list(book.all.values()),
         wallclock.perf_counter() - wall0,
     )
+    done = wallclock.perf_counter()
+    result.cost = {"startup_s": stepping - entered, "steps_s": stepped - stepping,
+                   "finish_s": done - stepped, "routing_mb": distances.nbytes / 1e6}  # fmt: skip
+    return result
 
 
 def _channel(run_p: dict, rng: np.random.Generator, dt: float) -> Channel:

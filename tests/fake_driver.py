@@ -90,7 +90,7 @@ class FakeRun:
         self.driver = FakeDriver(layout, starts)
         self.book = TransportBook(layout, 100.0, 1.0, np.random.default_rng(0))
         self.rec = Recorder()
-        self.fleet = Fleet(layout, Distances(layout, cache=False), self.driver, starts,
+        self.fleet = Fleet(layout, Distances(layout), self.driver, starts,
                            self.book, self.rec, FleetSettings(**settings))  # fmt: skip
         self.time = 0.0
 

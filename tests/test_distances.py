@@ -1,10 +1,17 @@
+import itertools
 import math
+import os
 
 import numpy as np
 import pytest
 from helpers import SPUR_AND_CORRIDOR
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import shortest_path
 
 from agvsumo.distances import Distances
+from agvsumo.generate import random_layout
 from agvsumo.layout import parse_layout
 
 
@@ -35,9 +42,9 @@ def test_paths(dist):
 
 @pytest.mark.parametrize("n", [0, 3, 20])  # a few columns one by one, many with numpy
 def test_a_row_of_distances(dist, n):
-    cols = [i % len(dist.ids) for i in range(n)]
+    cols = [i % len(dist.targets) for i in range(n)]
     got = dist.row("b", cols)
-    assert got == [dist("b", dist.ids[c]) for c in cols]
+    assert got == [dist("b", dist.targets[c]) for c in cols]
     assert all(type(v) is float for v in got)
 
 
@@ -51,19 +58,40 @@ def test_diameter(dist):
     assert dist.diameter == max(dist(a, b) for a in dist.ids for b in dist.ids)
 
 
-def test_tables_are_cached_and_a_bad_cache_is_recomputed(tmp_path, monkeypatch):
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    layout = parse_layout(SPUR_AND_CORRIDOR)
-    first = Distances(layout)
-    (entry,) = (tmp_path / "agvsumo").glob("distances-*.dist.npy")
-    (pred,) = (tmp_path / "agvsumo").glob("distances-*.pred.npy")
-    second = Distances(layout)
-    assert (second.matrix == first.matrix).all() and second.path("y", "a") == first.path("y", "a")
-    assert not second.matrix.flags.writeable  # mapped from the cache, read-only
-    entry.write_bytes(b"not a table")
-    third = Distances(layout)
-    assert (third.matrix == first.matrix).all()
-    np.save(pred, np.zeros((2, 2), dtype=np.int32))  # a table of the wrong size
-    assert Distances(layout).path("y", "a") == first.path("y", "a")
-    fresh = Distances(layout, cache=False)
-    assert (fresh.matrix == first.matrix).all()
+def test_columns_are_searched_when_first_asked_for():
+    d = Distances(parse_layout(SPUR_AND_CORRIDOR))
+    assert d.searched == 0
+    pick = d.layout.picks[0]
+    first = d.to(pick)
+    assert d.searched == 1 and not first.flags.writeable
+    d.table([0, 1], [d.column[pick]])
+    assert d.searched == 1  # known already
+
+
+def _all_pairs(d: Distances) -> np.ndarray:
+    rows, cols, vals = zip(*[(d.index[u], d.index[v], s.length) for u, v, s in
+                             d.layout.directions()], strict=True)  # fmt: skip
+    n = len(d.ids)
+    return shortest_path(csr_matrix((vals, (rows, cols)), shape=(n, n)), method="D")
+
+
+@settings(max_examples=int(os.environ.get("AGVSUMO_EXAMPLES", "25")), deadline=None)
+@given(st.data())
+def test_targets_routes_and_diameter_against_all_pairs(data):
+    layout = random_layout(lambda lo, hi: data.draw(st.integers(lo, hi)), "drawn")
+    d = Distances(layout)
+    full = _all_pairs(d)
+    assert d.diameter == full.max()  # the same forward searches: exactly equal
+    for t in d.targets:
+        assert np.allclose(d.to(t), full[:, d.index[t]], rtol=1e-12, atol=0)
+    targets = list(d.targets)
+    others = data.draw(st.lists(st.sampled_from(d.ids), max_size=12))  # a column each
+    for b in others:
+        assert np.allclose(d.to(b), full[:, d.index[b]], rtol=1e-12, atol=0)
+    for a in data.draw(st.lists(st.sampled_from(d.ids), min_size=1, max_size=8)):
+        assert d.row(a, d.columns(others)) == [d(a, b) for b in others]
+        for t in targets:
+            route = d.path(a, t)
+            assert route[0] == a and route[-1] == t
+            metres = sum(d.length[u, v] for u, v in itertools.pairwise(route))
+            assert metres == pytest.approx(full[d.index[a], d.index[t]], rel=1e-12)

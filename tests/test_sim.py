@@ -9,6 +9,7 @@ import pytest
 from helpers import cli
 
 from agvsumo.errors import AgvsumoError
+from agvsumo.scenario import load_scenario
 from agvsumo.sim import RunConfig, resolve_params, resolve_run_params, run, write_outputs
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -29,6 +30,12 @@ def test_same_seed_same_measures_bit_for_bit(controller):
     pd.testing.assert_frame_equal(a.events, b.events)
     c = run(RunConfig(WAREHOUSE, controller=controller, duration=1200, seed=8))
     assert not same(a.measures, c.measures)
+    # where the time went: three phases that add up to the call, and the distance columns
+    # searched (every pick location's at least: each got transports in 20 minutes)
+    phases = a.cost["startup_s"] + a.cost["steps_s"] + a.cost["finish_s"]
+    assert min(a.cost.values()) > 0 and a.wall_s < phases
+    layout = load_scenario(WAREHOUSE).layout
+    assert a.cost["routing_mb"] >= len(layout.picks) * len(layout.stations) * 8 / 1e6
 
 
 def test_field_method_survives_lost_and_late_messages():

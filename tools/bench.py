@@ -17,7 +17,10 @@ libsumo, no Python per vehicle), and their ratio. Cases:
 
 Every measurement runs in a process of its own, so each prints its peak resident memory
 (``peak MB``: the process's maximum resident set, start-up and distance tables included);
-the median row gives the largest.
+the median row gives the largest. ``ratio`` is a whole run's wall time over bare SUMO's
+stepping; ``steps`` compares the stepping alone (bare SUMO's start is not timed), and
+``start s`` is the run's start-up (scenario read, checks, distances, SUMO load, up to the
+first step), ``route MB`` the memory of the distance columns the run searched.
 
 Timings on a shared machine are noisy: each case is measured ``--repeat`` times, bare SUMO
 and every controller interleaved (in turn forwards and backwards), and the median of each
@@ -29,6 +32,7 @@ repetition.
 from __future__ import annotations
 
 import argparse
+import math
 import multiprocessing
 import resource
 import sys
@@ -82,22 +86,25 @@ def bare_sumo(cfg: Path, agvs: int, duration: float, seed: int = 0) -> float:
 
 def agvsumo_run(
     cfg: Path, agvs: int, duration: float, controller: str, rate: str | None
-) -> tuple[float, str]:
+) -> tuple[float, str, dict[str, float]]:
+    """Wall seconds of a whole run, its status, and where the time went (``cost``)."""
     settings = (("creation_rate", rate),) if rate else ()
     t0 = time.perf_counter()
     result = run(
         RunConfig(cfg, controller=controller, agvs=agvs, duration=duration, settings=settings)
     )
-    return time.perf_counter() - t0, f"{result.status}, busy {result.measures['busy_pct']:.0f}%"
+    status = f"{result.status}, busy {result.measures['busy_pct']:.0f}%"
+    return time.perf_counter() - t0, status, result.cost
 
 
 def _measure(what: str, cfg: Path, agvs: int, duration: float, rate: str | None):
-    """One measurement in this (fresh) process: wall s, status, peak resident MB."""
+    """One measurement in this (fresh) process: wall s, status, cost, peak resident MB."""
     if what == "bare":
-        wall, status = bare_sumo(cfg, agvs, duration), ""
+        wall = bare_sumo(cfg, agvs, duration)
+        status, cost = "", {"steps_s": wall, "startup_s": 0.0, "routing_mb": 0.0}
     else:
-        wall, status = agvsumo_run(cfg, agvs, duration, what, rate)
-    return wall, status, _peak_mb()
+        wall, status, cost = agvsumo_run(cfg, agvs, duration, what, rate)
+    return wall, status, cost, _peak_mb()
 
 
 def _peak_mb() -> float:
@@ -144,8 +151,8 @@ def main(argv: list[str] | None = None) -> int:
             big = Path(tmp) / "large"
             cases.append(("large", grid_scenario(big, 100, 94, 1000), 1000, "0.002"))
         print(f"{'case':10s} {'controller':10s} {'AGVs':>4s} {'run':>6s} {'agvsumo sim-s/s':>16s} "
-              f"{'bare SUMO sim-s/s':>18s} {'ratio':>6s} {'vs first':>8s} {'peak MB':>8s}"
-              "  status")  # fmt: skip
+              f"{'bare SUMO sim-s/s':>18s} {'ratio':>6s} {'steps':>6s} {'vs first':>8s} "
+              f"{'start s':>7s} {'route MB':>8s} {'peak MB':>8s}  status")  # fmt: skip
         for name, cfg, agvs, rate in cases:
             _case(name, cfg, agvs, rate, duration, repeat, args.controllers)
     return 0
@@ -153,27 +160,27 @@ def main(argv: list[str] | None = None) -> int:
 
 def _case(name, cfg, agvs, rate, duration, repeat, controllers) -> None:
     """Every controller and bare SUMO on one case, ``repeat`` times, interleaved."""
-    walls: dict[str, list[float]] = {c: [] for c in ["bare", *controllers]}
-    peaks: dict[str, list[float]] = {c: [] for c in ["bare", *controllers]}
+    kinds = ["bare", *controllers]
+    got: dict[str, dict[str, list[float]]] = {c: {} for c in kinds}
     status: dict[str, str] = {}
     for r in range(repeat):
-        order = ["bare", *controllers]
-        for what in order if r % 2 == 0 else order[::-1]:
-            wall, status[what], peak = measure(what, cfg, agvs, duration, rate)
-            walls[what].append(wall)
-            peaks[what].append(peak)
+        for what in kinds if r % 2 == 0 else kinds[::-1]:
+            wall, status[what], cost, peak = measure(what, cfg, agvs, duration, rate)
+            for key, value in {**cost, "wall": wall, "peak": peak}.items():
+                got[what].setdefault(key, []).append(value)
         for controller in controllers:
-            _line(name, controller, agvs, str(r + 1), duration, walls, peaks, controllers,
-                  r, status[controller])  # fmt: skip
+            _line(name, controller, agvs, str(r + 1), duration, got, controllers, r,
+                  status[controller])  # fmt: skip
     if repeat > 1:
         for controller in controllers:
-            _line(name, controller, agvs, "median", duration, walls, peaks, controllers)
+            _line(name, controller, agvs, "median", duration, got, controllers)
 
 
-def _line(name, controller, agvs, label, duration, walls, peaks, controllers, r=None,
-          status=""):  # fmt: skip
+def _line(name, controller, agvs, label, duration, got, controllers, r=None, status=""):
     """One row: repetition ``r`` (0-based), or the medians over all repetitions (and the
-    largest peak memory, bare SUMO's in brackets)."""
+    largest peak memory, bare SUMO's in brackets). ``ratio`` is the whole run's wall time
+    over bare SUMO's stepping, ``steps`` the run's stepping alone over bare SUMO's (start-up
+    is printed apart, in seconds: bare SUMO's is not timed)."""
 
     def pick(values):
         return values[r] if r is not None else float(np.median(values))
@@ -181,14 +188,15 @@ def _line(name, controller, agvs, label, duration, walls, peaks, controllers, r=
     def ratio(a, b):
         return pick([x / y for x, y in zip(a, b, strict=True)])
 
-    wall, bare = walls[controller], walls["bare"]
-    first = ratio(wall, walls[controllers[0]]) if len(controllers) > 1 else float("nan")
-    speeds = f"{duration / pick(wall):16.0f} {duration / pick(bare):18.0f}"
-    peak = peaks[controller][r] if r is not None else max(peaks[controller])
-    bare_peak = peaks["bare"][r] if r is not None else max(peaks["bare"])
+    mine, bare = got[controller], got["bare"]
+    first = ratio(mine["wall"], got[controllers[0]]["wall"]) if len(controllers) > 1 else math.nan
+    speeds = f"{duration / pick(mine['wall']):16.0f} {duration / pick(bare['wall']):18.0f}"
+    peak = mine["peak"][r] if r is not None else max(mine["peak"])
+    bare_peak = bare["peak"][r] if r is not None else max(bare["peak"])
     print(f"{name:10s} {controller:10s} {agvs:4d} {label:>6s} {speeds} "
-          f"{ratio(wall, bare):6.2f} {first:8.2f} {peak:8.0f}  {status} "
-          f"(bare SUMO {bare_peak:.0f} MB)")  # fmt: skip
+          f"{ratio(mine['wall'], bare['wall']):6.2f} {ratio(mine['steps_s'], bare['wall']):6.2f} "
+          f"{first:8.2f} {pick(mine['startup_s']):7.2f} {pick(mine['routing_mb']):8.0f} "
+          f"{peak:8.0f}  {status} (bare SUMO {bare_peak:.0f} MB)")  # fmt: skip
 
 
 if __name__ == "__main__":

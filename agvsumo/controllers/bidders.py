@@ -42,9 +42,10 @@ class Bidders:
                 b = self.cnet.bid(a, transport)
                 out[a.index] = np.nan if b is None else b
             return out
-        col = self.cnet.distances.index[transport.pick]
         live = np.flatnonzero(self.open)
-        out[self.free[live]] = self.left[live] + self.cnet.distances.matrix[self.rows[live], col]
+        out[self.free[live]] = (
+            self.left[live] + self.cnet.distances.to(transport.pick)[self.rows[live]]
+        )
         return out
 
     def best(self, transport: TransportView) -> int | None:
@@ -56,8 +57,7 @@ class Bidders:
         live = np.flatnonzero(self.open)
         if not live.size:
             return None
-        col = self.cnet.distances.index[transport.pick]
-        bids = self.left[live] + self.cnet.distances.matrix[self.rows[live], col]
+        bids = self.left[live] + self.cnet.distances.to(transport.pick)[self.rows[live]]
         k = int(np.argmin(bids))  # the first smallest: the lowest index
         return int(self.free[live[k]]) if math.isfinite(bids[k]) else None
 

@@ -92,10 +92,9 @@ class CentralController(Dispatcher):
     def costs(self, view: View, agvs, transports: list[TransportView]) -> np.ndarray:
         """The cost matrix (AGVs x transports) of the module doc."""
         p = self.params
-        index = self.distances.index
-        rows = np.array([index[a.committed] for a in agvs], dtype=int)
-        cols = np.array([index[t.pick] for t in transports], dtype=int)
-        cost = self.distances.matrix[np.ix_(rows, cols)].astype(float)
+        d = self.distances
+        rows = [d.index[a.committed] for a in agvs]
+        cost = d.table(rows, d.columns([t.pick for t in transports]))
         bonus = np.array(
             [
                 p["priorWeight"] * t.priority + p["ageWeight"] * (view.time - t.created)

@@ -111,8 +111,7 @@ def partial_fields(
     if not transports:
         return out
     # distances.via(target, j, pick) for all picks at once: length(target, j) + D[j, pick]
-    index = distances.index
-    cols = [index[t.pick] for t in transports]
+    cols = distances.columns([t.pick for t in transports])
     via = [(j, distances.length[target, j], distances.row(j, cols)) for j in directions]
     for k, t in enumerate(transports):
         if t.pick == target:
@@ -471,10 +470,8 @@ class FieldController:
         appended: list[str] = []
         transports, agvs = self._fields_for(view, agent, station)  # the same on every pass
         d = self.distances
-        index, cols, picks = d.index, [], {}
-        for t in transports:
-            cols.append(index[t.pick])
-            picks[t.id] = t.pick
+        cols = d.columns([t.pick for t in transports])
+        picks = {t.id: t.pick for t in transports}
         for _ in range(64):  # each pass adds one station; the look-ahead bounds them
             if dist > self.params["lookAhead"]:
                 break

@@ -28,7 +28,7 @@ class Parking:
         self.enters = enters
         self.successors = successors
         self.parks = distances.layout.parks
-        self.park_index = {p: distances.index[p] for p in self.parks}
+        self.park_cols = distances.columns(self.parks)
         self.park_set = frozenset(self.parks)
 
     def tick(self, agv: Agv, agvs: list[Agv], now: float) -> None:
@@ -58,10 +58,10 @@ class Parking:
         The way starts where the AGV is committed to (the end of its authorised path)."""
         here = agv.path[-1][1]
         taken = {a.park_target for a in agvs if a.parking and a is not agv}
-        row = self.distances.matrix[self.distances.index[here]]
+        row = self.distances.row(here, self.park_cols)
         owner = self.res.owner
         free = sorted(
-            (row[self.park_index[p]], k, p)
+            (row[k], k, p)
             for k, p in enumerate(self.parks)
             if p != here and p not in taken and owner.get(p, agv.index) == agv.index
         )

@@ -31,11 +31,13 @@ def test_same_seed_same_measures_bit_for_bit(controller):
     c = run(RunConfig(WAREHOUSE, controller=controller, duration=1200, seed=8))
     assert not same(a.measures, c.measures)
     # where the time went: three phases that add up to the call, and the distance columns
-    # searched (every pick location's at least: each got transports in 20 minutes)
+    # searched (whole columns, no more than one per pick, drop and park station)
     phases = a.cost["startup_s"] + a.cost["steps_s"] + a.cost["finish_s"]
     assert min(a.cost.values()) > 0 and a.wall_s < phases
     layout = load_scenario(WAREHOUSE).layout
-    assert a.cost["routing_mb"] >= len(layout.picks) * len(layout.stations) * 8 / 1e6
+    columns = a.cost["routing_mb"] * 1e6 / (len(layout.stations) * 8)
+    assert columns == round(columns)
+    assert len(layout.picks) / 2 < columns <= len({*layout.picks, *layout.drops, *layout.parks})
 
 
 def test_field_method_survives_lost_and_late_messages():

@@ -37,6 +37,7 @@ from scipy.sparse.csgraph import dijkstra
 
 from agvsumo.layout import Layout
 
+BATCH = 32  # columns searched together (see Distances._fill)
 _PRUNE_MARGIN = 1e-9  # relative; a searched bound may be off by rounding, never by this
 
 
@@ -96,8 +97,18 @@ class Distances:
         return c
 
     def _fill(self, cols: Sequence[int]) -> None:
-        missing = sorted({c for c in cols if c not in self._done})
+        """Search the columns not yet known, and a few more while at it: one search call
+        of :data:`BATCH` columns costs half as much per column as one call per column at
+        2,060 stations (scipy checks the graph on every call), the same at 10,550."""
+        missing = {c for c in cols if c not in self._done}
         if missing:
+            more = (c for c in range(len(self.targets)) if c not in self._done)
+            while len(missing) < BATCH:
+                c = next(more, None)
+                if c is None:
+                    break
+                missing.add(c)
+            missing = sorted(missing)
             sources = [self.index[self.targets[c]] for c in missing]
             self._to[missing] = dijkstra(self._reverse, indices=sources)
             self._done.update(missing)
@@ -141,16 +152,29 @@ class Distances:
     def path(self, a: str, b: str) -> list[str]:
         """The stations of a shortest route from ``a`` to ``b``, both included (the module
         doc says which of equally short routes)."""
-        col, index, length, succ = self.to(b), self.index, self.length, self.successors
-        here = a
-        out = [a]
-        if not np.isfinite(col[index[a]]):
+        col, out_edges = self.to(b), self._out_edges
+        here, goal = self.index[a], self.index[b]
+        if not np.isfinite(col[here]):
             raise ValueError(f"no route from {a!r} to {b!r}")
-        while here != b:
-            left = col.item(index[here])
-            here = next(n for n in succ[here] if length[here, n] + col.item(index[n]) == left)
-            out.append(here)
-        return out
+        d = col.item
+        route = [here]
+        while here != goal:
+            left = d(here)
+            for nxt, metres in out_edges[here]:
+                if metres + d(nxt) == left:
+                    break
+            else:  # cannot happen: the search set ``left`` from one of these sums
+                raise RuntimeError(f"no shortest next station from {self.ids[here]!r}")
+            here = nxt
+            route.append(here)
+        ids = self.ids
+        return [ids[i] for i in route]
+
+    @functools.cached_property
+    def _out_edges(self) -> list[tuple[tuple[int, float], ...]]:
+        """Each station's (next station, segment length) pairs, by index, in name order."""
+        index, length = self.index, self.length
+        return [tuple((index[n], length[s, n]) for n in self.successors[s]) for s in self.ids]
 
     @functools.cached_property
     def successors(self) -> dict[str, tuple[str, ...]]:

@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import shortest_path
 
-from agvsumo.distances import Distances
+from agvsumo.distances import BATCH, Distances
 from agvsumo.generate import random_layout
 from agvsumo.layout import parse_layout
 
@@ -63,9 +63,10 @@ def test_columns_are_searched_when_first_asked_for():
     assert d.searched == 0
     pick = d.layout.picks[0]
     first = d.to(pick)
-    assert d.searched == 1 and not first.flags.writeable
+    batch = min(BATCH, len(d.targets))  # searched together
+    assert d.searched == batch and not first.flags.writeable
     d.table([0, 1], [d.column[pick]])
-    assert d.searched == 1  # known already
+    assert d.searched == batch  # known already
 
 
 def _all_pairs(d: Distances) -> np.ndarray:

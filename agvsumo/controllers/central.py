@@ -33,7 +33,6 @@ import math
 from typing import ClassVar
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from agvsumo.controllers import Param
 from agvsumo.controllers.dispatch import SERVER_PARAMS, Dispatcher
@@ -52,6 +51,9 @@ def matching(cost: np.ndarray) -> list[tuple[int, int]]:
     if cost.size == 0:
         return []
     finite = np.where(np.isfinite(cost), cost, UNREACHABLE)
+    # imported here: scipy.optimize takes 0.37 s to import, paid by central runs only
+    from scipy.optimize import linear_sum_assignment
+
     rows, cols = linear_sum_assignment(finite)
     return [(int(r), int(c)) for r, c in zip(rows, cols, strict=True) if math.isfinite(cost[r, c])]
 

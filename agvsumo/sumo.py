@@ -29,6 +29,21 @@ class VehicleState(NamedTuple):
     speed: float
 
 
+def _getters(api) -> tuple:
+    """The four per-vehicle getters :meth:`Sumo.vehicles` polls. Under libsumo, the
+    compiled functions its Python methods forward to: each method is one Python call more,
+    and skipping it makes reading a vehicle 23% cheaper (0.84 -> 0.65 us for the four,
+    timeit on the warehouse); the methods where a libsumo lacks them."""
+    veh = api.vehicle
+    public = (veh.getRoadID, veh.getLanePosition, veh.getStopState, veh.getSpeed)
+    compiled = getattr(api, "_libsumo", None)
+    names = ("vehicle_getRoadID", "vehicle_getLanePosition", "vehicle_getStopState",
+             "vehicle_getSpeed")  # fmt: skip
+    if compiled is None or not all(hasattr(compiled, n) for n in names):
+        return public
+    return tuple(getattr(compiled, n) for n in names)
+
+
 class SumoError(AgvsumoError):
     """SUMO refused to start or failed during the run."""
 
@@ -69,6 +84,7 @@ class Sumo:
         self._read_step = -1  # ... after this many steps
         self._held: set[str] = set()  # put to rest while stopped at their stop
         self._driven: set[str] = set()  # given a new route since the last step
+        self._getters = _getters(api)
 
     def step(self) -> None:
         self.api.simulationStep()
@@ -90,12 +106,7 @@ class Sumo:
                 self._started = True
         new = tuple.__new__  # VehicleState(...) without the Python-level __new__
         if self._poll:
-            road, pos, stop, speed = (
-                veh.getRoadID,
-                veh.getLanePosition,
-                veh.getStopState,
-                veh.getSpeed,
-            )
+            road, pos, stop, speed = self._getters
             watched = list(self._watched)
             try:
                 states = {

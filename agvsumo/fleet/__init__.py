@@ -220,8 +220,12 @@ class Fleet:
         horizon = self.settings.reserve_ahead
         now, agvs = self.time, self.agvs
         tick, authorise = self.parking.tick, self.motion.authorise
+        parks = self.parking.park_set
         for agv in agvs:
-            if agv.standing or agv.parking:  # the only AGVs parking rules act on (tick)
+            # the only AGVs parking rules act on (Parking.tick's two tests, first parts):
+            # most standing AGVs stand parked, and asking tick for each cost 0.05 ms a step
+            # at 200 AGVs (wall, 1,800 steps of the grid)
+            if (agv.parking and agv.plan) or (agv.standing and agv.at not in parks):
                 tick(agv, agvs, now)
             if agv.request is None and len(agv.path) - agv.standing >= horizon:
                 agv.blocked_by = agv.waiting_since = None  # full horizon: nothing to reserve

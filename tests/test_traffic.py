@@ -1,6 +1,8 @@
 """The traffic rules without SUMO: topology (zones, regions, capacity), reservations, and
 the fleet's rules on a fake driver that drives exactly what the fleet authorises."""
 
+import dataclasses
+
 import pytest
 from fake_driver import FakeRun
 
@@ -281,5 +283,5 @@ def test_following_a_cruising_agv_is_what_progress_does():
         a, b = copy.deepcopy(agv), copy.deepcopy(agv)
         motion.progress(a, st, 5.0)
         cruise(b, st, 5.0)
-        assert vars(a) == vars(b)
+        assert dataclasses.asdict(a) == dataclasses.asdict(b)
     assert seen > 50

@@ -30,7 +30,7 @@ class FleetSettings:
     clearance: float = 1.5  # m: AGV length + min gap, the body's reach behind its front
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Agv:
     """An AGV's state. ``path`` is what SUMO drives it along: ``path[0]`` the direction its
     front is on, then the directions it is authorised to drive. ``at``, ``committed_from``

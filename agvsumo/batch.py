@@ -254,7 +254,7 @@ def one_run(r: Run) -> dict:
         demand = params = None
         if r.replay:  # the taxi peer always replays (read_spec)
             scenario = load_scenario(Path(r.base) / r.scenario)
-            params = resolve_run_params(scenario.settings.get("settings", {}), r.settings,
+            params = resolve_run_params(scenario.run_settings(), r.settings,
                                         r.profile)  # fmt: skip
             demand = replay_demand(r, scenario.layout, params["creation_rate"])
         if r.controller in TAXI_PEERS:

@@ -43,12 +43,23 @@ ROWS = [
     ("head_on_steps", "steps with AGVs head-on", "", "{:.0f}"),
     ("teleports", "teleports", "", "{:.0f}"),
 ]
+#: printed when the run had batteries
+ENERGY_ROWS = [
+    ("energy_kwh", "energy drawn, all AGVs", "kWh", "{:.3f}"),
+    ("charged_kwh", "energy charged, all AGVs", "kWh", "{:.3f}"),
+    ("charging_pct", "AGV time charging", "%", "{:.1f}"),
+    ("charges_per_agv_hour", "charges begun", "per AGV-hour", "{:.3f}"),
+    ("min_soc_pct", "lowest state of charge", "%", "{:.1f}"),
+    ("stranded_agvs", "AGVs stranded (battery empty)", "", "{:.0f}"),
+]
 
 
 def format_measures(measures: dict[str, float]) -> list[str]:
-    width = max(len(f"{label} ({unit})" if unit else label) for _, label, unit, _ in ROWS)
+    energy = measures.get("energy_kwh", float("nan"))
+    rows = ROWS + (ENERGY_ROWS if energy == energy else [])  # batteries on: not nan
+    width = max(len(f"{label} ({unit})" if unit else label) for _, label, unit, _ in rows)
     lines = []
-    for key, label, unit, fmt in ROWS:
+    for key, label, unit, fmt in rows:
         name = f"{label} ({unit})" if unit else label
         value = measures.get(key, float("nan"))
         text = "n/a" if value != value else fmt.format(value)

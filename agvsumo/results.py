@@ -40,6 +40,8 @@ MEASURE_COLUMNS = [
     "distance_m", "deadlocks", "detours", "collisions", "shared_station_steps",
     "head_on_steps", "teleports", "simulated_s",
     "lost_messages", "dropped_messages", "channel_load_pct", "airtime_wait_s",
+    "energy_kwh", "charged_kwh", "charging_pct", "charges_per_agv_hour", "min_soc_pct",
+    "stranded_agvs",
 ]  # fmt: skip
 #: The message counts' names before issue 13, and their names now (same values).
 OLD_NAMES = {

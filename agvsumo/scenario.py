@@ -16,6 +16,9 @@ for agvsumo's settings of that scenario:
     [settings]                              # any --set name: creation_rate, dwell, ...
     creation_rate = 0.00035
 
+    [battery]                               # batteries on, with these battery_* settings
+    capacity_kwh = 1.0                      # (battery_capacity_kwh: agvsumo.battery)
+
 Paths are relative to the settings file. Command-line options override these values.
 An AGV "at a station" stands with its front at the end of a segment into that station,
 held by a stop (see ``shared/SUMO-NOTES.md``: a vehicle at the end of its route vanishes).
@@ -191,6 +194,16 @@ class Scenario:
     agvs: int
     start: tuple[str, ...]
     settings: dict
+
+    def run_settings(self) -> dict:
+        """The scenario's settings: its ``[settings]``, and a ``[battery]`` table as
+        ``battery = true`` with each of its keys as a ``battery_`` setting."""
+        out = dict(self.settings.get("settings", {}))
+        table = self.settings.get("battery")
+        if isinstance(table, dict):
+            out["battery"] = True
+            out.update((f"battery_{k}", v) for k, v in table.items())
+        return out
 
     def starts(self, n: int, topology: Topology | None = None) -> list[str]:
         """Start stations for ``n`` AGVs: the listed ones first, then the default rule."""

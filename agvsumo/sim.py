@@ -23,12 +23,14 @@ import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
+from agvsumo.battery import battery_params, battery_settings
 from agvsumo.comms import Airtime, Channel, Receivers, channel_measures
 from agvsumo.controllers import Param, registry
 from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
 from agvsumo.files import write_atomically
 from agvsumo.fleet import Fleet, FleetSettings
+from agvsumo.fleet.energy import ENERGY_MEASURES
 from agvsumo.metrics import Recorder, RunInfo, measures, wait_by_pick, wait_by_priority
 from agvsumo.profiles import DEFAULT_PROFILE, profile_settings
 from agvsumo.scenario import AGV_VTYPE, load_scenario, routes_xml
@@ -61,6 +63,7 @@ RUN_PARAMS: dict[str, Param] = {
         0.0, "side in m of the square radio cells (0: one medium for the whole floor)", 0.0
     ),
     "msg_queue": Param(2.0, "seconds a message may wait for airtime before it is dropped", 0.0),
+    **battery_params(),
 }
 
 
@@ -160,7 +163,7 @@ def run(config: RunConfig) -> RunResult:
         raise AgvsumoError(f"duration {config.duration!r} must be a positive number of seconds")
     scenario = load_scenario(config.scenario)
     run_p, ctrl_p = resolve_params(
-        config.controller, scenario.settings.get("settings", {}), config.settings, config.profile
+        config.controller, scenario.run_settings(), config.settings, config.profile
     )
     layout = scenario.layout
     n_agvs = config.agvs if config.agvs is not None else scenario.agvs
@@ -185,6 +188,7 @@ def run(config: RunConfig) -> RunResult:
         reserve_ahead=run_p["reserve_ahead"],
         park_after=run_p["park_after"],
         stall_timeout=run_p["stall_timeout"],
+        battery=battery_settings(run_p),
     )
     wall0 = wallclock.perf_counter()
     with tempfile.TemporaryDirectory(prefix="agvsumo-run-") as tmp:
@@ -276,6 +280,10 @@ def _measures(events: pd.DataFrame, samples: pd.DataFrame, fleet: Fleet, dt: flo
         agvs=float(n_agvs),
         simulated_s=fleet.time,
     )
+    if fleet.energy is None:
+        out.update((m, math.nan) for m in ENERGY_MEASURES)
+    else:
+        out.update(fleet.energy.measures(fleet.time / 3600.0))
     return out
 
 
@@ -308,6 +316,8 @@ def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt) -> st
             fleet.advance()
             inbox = channel.end_step(lambda v=view: _Receivers(fleet, v, layout))
             rec.sample(now, len(book.open), channel.total_transmitted, channel.total_delivered)
+            if fleet.energy is not None:
+                rec.sample_soc(now, fleet.energy.soc_pct())
             if step % 100 == 0:
                 bar.update(100)
             if fleet.status != "ok":

@@ -136,6 +136,10 @@ class Sumo:
             self.api.vehicle.subscribe(vid, SUBSCRIBED)
         self._watched[vid] = None
 
+    def halt(self, vid: str) -> None:
+        """Stop ``vid`` where it is, for good (its battery is empty): speed 0 from now on."""
+        self.api.vehicle.setSpeed(vid, 0.0)
+
     def rest(self, vid: str) -> None:
         """Stop reading ``vid``: it stands at its hold stop until :meth:`drive` moves it."""
         if vid in self._watched:

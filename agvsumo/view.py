@@ -6,6 +6,7 @@ Each step the fleet builds a :class:`View`; the controller returns a list of dec
 * :class:`Reroute` -- replace the part of the plan the AGV is not yet committed to;
 * :class:`PickUp` / :class:`Drop` -- at a standing AGV's station, with an empty plan;
 * :class:`Stay` -- drop the uncommitted plan: stop at the next committed station;
+* :class:`Charge` -- at a standing AGV's charge station, with an empty plan (batteries on);
 * :class:`Assign` / :class:`Consider` -- what the AGV works for, recorded for the measures
   (a binding assignment, or the field method's current most important transport);
   ``Consider(agv, None)`` also ends a binding assignment not yet picked up (CNET's AGV
@@ -25,10 +26,12 @@ from types import MappingProxyType
 
 import numpy as np
 
+from agvsumo.battery import BatterySettings
 from agvsumo.distances import Distances
 from agvsumo.layout import Layout
 
 IDLE, MOVING, WAITING, DWELLING = "idle", "moving", "waiting", "dwelling"
+CHARGING = "charging"  # standing on a charge station with the charge task (batteries on)
 
 
 @dataclass(frozen=True)
@@ -43,16 +46,17 @@ class AgvView:
     offset: float  # m driven along ``edge``
     x: float
     y: float
-    state: str  # idle | moving | waiting | dwelling
+    state: str  # idle | moving | waiting | dwelling | charging
     load: str | None  # the transport it carries
     load_drop: str | None  # that transport's drop location
     committed: str  # last station it is committed to (see module doc)
     committed_from: str  # the station it reaches ``committed`` from
     committed_distance: float  # m to drive to reach ``committed``
     plan: tuple[str, ...]  # stations after ``committed`` it intends to visit
-    task: str | None  # "pick" | "drop" | "wait-drop" while busy at a station
+    task: str | None  # "pick" | "drop" | "wait-drop" | "charge" while busy at a station
     parking: bool  # driving to (or standing on) a park station by the fleet's rule
     detoured: bool  # the fleet moved it aside to resolve a deadlock this step
+    soc: float | None = None  # state of charge, percent; None without batteries
 
     @property
     def xy(self) -> tuple[float, float]:
@@ -87,6 +91,7 @@ class View:
     drop_occupied: frozenset[str]  # drop locations still holding a dropped packet
     ready: tuple[int, ...]  # indices of AGVs standing at a station with no plan and no task
     positions_of: Callable[[], np.ndarray] | None = None  # the fleet's, all AGVs at once
+    battery: BatterySettings | None = None  # the AGVs' batteries; None: no energy model
 
     def agv(self, agv_id: str) -> AgvView:
         return self.agvs[int(agv_id.removeprefix("agv"))]
@@ -123,6 +128,14 @@ class Drop:
 
 @dataclass(frozen=True)
 class Stay:
+    agv: str
+
+
+@dataclass(frozen=True)
+class Charge:
+    """Charge on the charge station the AGV stands on, free, until the battery is at its
+    full level (:class:`~agvsumo.battery.BatterySettings`) or a new plan sends it away."""
+
     agv: str
 
 

@@ -31,6 +31,8 @@ class FakeDriver:
 
     def step(self) -> None:
         for v in self.veh.values():
+            if v.get("halted"):
+                continue
             left = SPEED
             while left > 0:
                 edge = v["route"][v["k"]]
@@ -51,7 +53,8 @@ class FakeDriver:
     def _state(self, v: dict) -> VehicleState:
         edge = v["route"][v["k"]]
         stopped = edge == v["hold"][0] and v["offset"] >= v["hold"][1] - 1e-9
-        return VehicleState(edge, v["offset"], stopped, 0.0 if stopped else SPEED)
+        still = stopped or v.get("halted", False)
+        return VehicleState(edge, v["offset"], stopped, 0.0 if still else SPEED)
 
     # ---------------------------------------------------------------- the protocol
 
@@ -60,6 +63,9 @@ class FakeDriver:
 
     def rest(self, vid: str) -> None:
         pass
+
+    def halt(self, vid: str) -> None:
+        self.veh[vid]["halted"] = True
 
     def drive(self, vid, edges, hold_edge, hold_pos, hold) -> None:
         v = self.veh[vid]

@@ -24,6 +24,7 @@ from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
 from agvsumo.fleet.agv import Agv, ControllerError, FleetSettings, is_idle
 from agvsumo.fleet.deadlock import Escapes
+from agvsumo.fleet.energy import Energy
 from agvsumo.fleet.monitor import Coverage, Monitor
 from agvsumo.fleet.motion import Driver, Motion
 from agvsumo.fleet.parking import Parking
@@ -38,6 +39,7 @@ from agvsumo.transports import TransportBook
 from agvsumo.view import (
     Append,
     Assign,
+    Charge,
     Consider,
     Decision,
     Drop,
@@ -84,7 +86,9 @@ class Fleet:
         row_of = {d: k for k, d in enumerate(directions)}
         self.motion = Motion(topo, self.length, self.res, sumo, settings, self.monitor.coverage,
                              self.agvs, row_of)  # fmt: skip
-        self.tasks = Tasks(book, recorder, sumo.odometer, settings.dwell)
+        self.energy = Energy(settings.battery, len(self.agvs)) if settings.battery else None
+        self.tasks = Tasks(book, recorder, sumo.odometer, settings.dwell, self.energy,
+                           frozenset(layout.charges))  # fmt: skip
         succ = distances.successors
         self.parking = Parking(distances, self.res, recorder, settings, topo.enters, succ)
         escapes = Escapes(self.agvs, self.res, topo, succ)
@@ -128,11 +132,22 @@ class Fleet:
             if agv.task:
                 self.tasks.finish(agv, now)
         self._ready = self.monitor.count_states(self.agvs, dt)
+        if self.energy is not None:
+            for agv in self.energy.step(self.agvs, dt):
+                self._strand(agv, now)
         teleported = self.sumo.teleports()
         self.monitor.count_step(len(self.sumo.collisions()), teleported)
         if teleported:  # never with --time-to-teleport -1; if it happens, it is a deadlock
             self.rec.event(now, "deadlock", None, None, "teleport")
             self.status = "deadlock"
+
+    def _strand(self, agv: Agv, now: float) -> None:
+        """Its battery is empty: it stops where it is and keeps what it holds, for good
+        (others wait for it, and the stall detector ends the run if they must)."""
+        agv.stranded = True
+        agv.plan.clear()
+        self.sumo.halt(agv.id)
+        self.rec.event(now, "stranded", agv.id, agv.load, agv.at or agv.path[0][1])
 
     # ------------------------------------------------------------ the view
 
@@ -148,6 +163,7 @@ class Fleet:
             frozenset(self.book.dropped_packets),
             self._ready,
             self.positions,
+            self.settings.battery,
         )
 
     def positions(self) -> np.ndarray:
@@ -172,6 +188,10 @@ class Fleet:
         now = self.time
         for d in decisions:
             agv = self._agv(d.agv)
+            if agv.stranded:
+                continue  # it cannot act on anything any more
+            if agv.task == "charge" and isinstance(d, (Append, Reroute)):
+                self.tasks.end_charge(agv, now)  # sent away: charging ends
             if isinstance(d, Append):
                 if agv.parking:
                     Parking.unpark(agv)
@@ -188,6 +208,8 @@ class Fleet:
                 self.tasks.pick_up(agv, d.transport, now)
             elif isinstance(d, Drop):
                 self.tasks.drop(agv, now)
+            elif isinstance(d, Charge):
+                self.tasks.charge(agv, now)
             elif isinstance(d, Assign):
                 agv.assigned = d.transport
                 self.rec.event(now, "considered", agv.id, d.transport, None)

@@ -5,9 +5,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from agvsumo.battery import BatterySettings
 from agvsumo.errors import AgvsumoError
 from agvsumo.sumo import VehicleState
-from agvsumo.view import DWELLING, IDLE, MOVING, WAITING
+from agvsumo.view import CHARGING, DWELLING, IDLE, MOVING, WAITING
 
 Direction = tuple[str, str]
 
@@ -28,6 +29,7 @@ class FleetSettings:
     park_after: float = 10.0  # s idle before an AGV drives to a park station
     stall_timeout: float = 300.0  # s with AGVs wanting to move and none moving: a deadlock
     clearance: float = 1.5  # m: AGV length + min gap, the body's reach behind its front
+    battery: BatterySettings | None = None  # None: no energy accounts (the report's runs)
 
 
 @dataclass(eq=False, slots=True)
@@ -48,7 +50,7 @@ class Agv:
     plan: list[str] = field(default_factory=list)  # stations after the authorised path
     load: str | None = None
     assigned: str | None = None
-    task: str | None = None  # pick | drop | wait-drop
+    task: str | None = None  # pick | drop | wait-drop | charge
     task_transport: str | None = None
     task_until: float = math.inf
     parking: bool = False
@@ -60,6 +62,7 @@ class Agv:
     blocked_at: tuple[str, ...] = ()  # that request
     waiting_since: float | None = None  # standing, its request refused since
     detoured: bool = False  # moved aside by the fleet this step
+    stranded: bool = False  # its battery ran empty: it stands where it is for good
     prev: Direction | None = None  # the direction it drove before path[0]
     tail: list[str] = field(default_factory=list)  # stations its body may still cover
     state: VehicleState | None = None  # as SUMO last reported it
@@ -98,13 +101,15 @@ class Agv:
 
 
 def state_of(agv: Agv) -> str:
-    """Idle, moving, waiting or dwelling: the one classification the fleet's time per state,
-    its views and its rules use."""
+    """Idle, moving, waiting, dwelling or charging: the one classification the fleet's time
+    per state, its views and its rules use."""
     task = agv.task
     if task == "pick" or task == "drop":
         return DWELLING
     if not agv.standing:
         return MOVING
+    if task == "charge":
+        return CHARGING
     return WAITING if agv.plan or task == "wait-drop" else IDLE
 
 

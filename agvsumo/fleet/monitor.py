@@ -12,7 +12,7 @@
 from __future__ import annotations
 
 from agvsumo.fleet.agv import Agv, Direction
-from agvsumo.view import DWELLING, IDLE, MOVING, WAITING
+from agvsumo.view import CHARGING, DWELLING, IDLE, MOVING, WAITING
 
 
 class Coverage:
@@ -87,7 +87,8 @@ class Monitor:
 
     def __init__(self, two_way: frozenset[Direction]):
         self.coverage = Coverage(two_way)
-        self.state_seconds = {IDLE: 0.0, MOVING: 0.0, WAITING: 0.0, DWELLING: 0.0}
+        self.state_seconds = {IDLE: 0.0, MOVING: 0.0, WAITING: 0.0, DWELLING: 0.0,
+                              CHARGING: 0.0}  # fmt: skip
         self.busy_seconds = 0.0
         self.collisions = 0
         self.teleports = 0
@@ -102,7 +103,7 @@ class Monitor:
         :func:`~agvsumo.fleet.agv.is_busy` written out: calling the two for each of 200
         AGVs cost 0.2 ms a step on the 2,060-station grid, 8% of a CNET step (cProfile,
         900 steps); ``tests/test_traffic.py`` pins the two to each other."""
-        idle = moving = waiting = dwelling = busy = 0
+        idle = moving = waiting = dwelling = charging = busy = 0
         ready = []
         for agv in agvs:
             task = agv.task
@@ -110,6 +111,8 @@ class Monitor:
                 dwelling += 1
             elif not agv.standing:
                 moving += 1
+            elif task == "charge":
+                charging += 1
             elif agv.plan or task:  # task: wait-drop
                 waiting += 1
             else:
@@ -122,6 +125,8 @@ class Monitor:
         seconds[MOVING] += moving * dt
         seconds[WAITING] += waiting * dt
         seconds[DWELLING] += dwelling * dt
+        if charging:
+            seconds[CHARGING] += charging * dt
         self.busy_seconds += busy * dt
         return tuple(ready)
 

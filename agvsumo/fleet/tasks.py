@@ -8,6 +8,7 @@ drop location still holds a packet, then takes ``dwell`` seconds.
 from __future__ import annotations
 
 from agvsumo.fleet.agv import Agv, ControllerError
+from agvsumo.fleet.energy import Energy
 from agvsumo.metrics import Recorder
 from agvsumo.transports import TransportBook
 
@@ -15,11 +16,14 @@ EPS = 1e-9
 
 
 class Tasks:
-    def __init__(self, book: TransportBook, recorder: Recorder, odometer, dwell: float):
+    def __init__(self, book: TransportBook, recorder: Recorder, odometer, dwell: float,
+                 energy: Energy | None = None, chargers: frozenset[str] = frozenset()):  # fmt: skip
         self.book = book
         self.rec = recorder
         self.odometer = odometer  # vehicle id -> metres driven
         self.dwell = dwell
+        self.energy = energy
+        self.chargers = chargers
 
     def _standing_free(self, agv: Agv, what: str) -> str:
         if not agv.standing or agv.plan or agv.task:
@@ -50,8 +54,8 @@ class Tasks:
         self.rec.event(now, "drop", agv.id, agv.task_transport, agv.at)
 
     def finish(self, agv: Agv, now: float) -> None:
-        """Advance the AGV's task: a pick-up or a drop whose dwell is over, or a waiting
-        drop whose location has become free."""
+        """Advance the AGV's task: a pick-up or a drop whose dwell is over, a waiting drop
+        whose location has become free, or a charge that has reached the full level."""
         task = agv.task
         if task == "pick" and now >= agv.task_until - EPS:
             t = self.book.finish_pick(agv.task_transport)
@@ -62,6 +66,9 @@ class Tasks:
         elif task == "wait-drop":
             if self.book.drop_free(agv.at):
                 self._start_drop(agv, now)
+        elif task == "charge":
+            if self.energy.pct(agv.index) >= self.energy.settings.full_pct:
+                self.end_charge(agv, now)
         elif task == "drop" and now >= agv.task_until - EPS:
             station = agv.at
             t = self.book.finish_drop(agv.task_transport, station)
@@ -71,6 +78,21 @@ class Tasks:
             self.rec.event(now, "dropped", agv.id, t.id, station)
             self.rec.event(now, "trip", agv.id, None, station, self.odometer(agv.id))
             agv.idle_since = now
+
+    def charge(self, agv: Agv, now: float) -> None:
+        """Charge on the charge station it stands on (one AGV per station: the fleet's
+        reservations see to that), until the full level or a new plan."""
+        station = self._standing_free(agv, "charge")
+        if self.energy is None or station not in self.chargers:
+            raise ControllerError(f"{agv.id} cannot charge at {station}: no charger there")
+        agv.task = "charge"
+        agv.parking = False
+        self.rec.event(now, "charge", agv.id, None, station, self.energy.pct(agv.index))
+
+    def end_charge(self, agv: Agv, now: float) -> None:
+        agv.task = None
+        agv.idle_since = now
+        self.rec.event(now, "charged", agv.id, None, agv.at, self.energy.pct(agv.index))
 
     def cancel_wait(self, agv: Agv) -> None:
         """A loaded AGV waiting for its drop location to clear gives the drop up for now

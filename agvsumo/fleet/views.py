@@ -85,6 +85,11 @@ class LiveAgvView:
         return agv.ahead
 
     @property
+    def soc(self) -> float | None:
+        energy = self._fleet.energy
+        return None if energy is None else energy.pct(self.index)
+
+    @property
     def plan(self) -> tuple[str, ...]:
         return tuple(self._agv.plan)
 

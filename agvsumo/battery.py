@@ -1,0 +1,78 @@
+"""Battery settings: what an AGV's pack holds, draws and takes, and the energy levels the
+controllers act on (issue 15). The fleet keeps the accounts (:mod:`agvsumo.fleet.energy`);
+controllers read an AGV's state of charge from its view and these settings from the
+:class:`~agvsumo.view.View`.
+
+Defaults describe a small warehouse AGV or AMR (about 100 kg payload, a 24 V lithium pack
+of about 40 Ah): 1 kWh; 50 W base load; 0.02 Wh/m empty and 0.03 Wh/m loaded, so that one
+driving all the time at 1 m/s runs about 8 h on a charge; a 0.4 kW charger, 2.9 h from
+empty to full with the base load drawn meanwhile. Those are near the averages reported for
+commercial AMRs (about 8.4 h of operation and 2.7 h of charging: esdtronix.com,
+"Autonomous mobile robots (AMRs) and power source"). The thresholds are openTCS's energy
+levels (critical 15%, good 60%, fully recharged 95%), as in its sample plant model.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+
+from agvsumo.errors import AgvsumoError
+
+
+@dataclass(frozen=True)
+class BatterySettings:
+    capacity_kwh: float = 1.0
+    base_w: float = 50.0  # always drawn
+    dwell_w: float = 150.0  # on top, while picking up or dropping
+    empty_wh_per_m: float = 0.02
+    loaded_wh_per_m: float = 0.03
+    charge_kw: float = 0.4
+    start_pct: float = 100.0  # state of charge at the start
+    critical_pct: float = 15.0  # below: go and charge (openTCS: critical)
+    good_pct: float = 60.0  # above: may leave the charger for work (openTCS: good)
+    full_pct: float = 95.0  # charging ends (openTCS: fully recharged)
+
+
+#: each setting's name (``battery_`` + the field's name) and what it means
+_HELP = {
+    "capacity_kwh": "battery capacity, kWh",
+    "base_w": "power drawn all the time (controls, sensors, radio), W",
+    "dwell_w": "power drawn on top while picking up or dropping, W",
+    "empty_wh_per_m": "traction energy per metre driven empty, Wh",
+    "loaded_wh_per_m": "traction energy per metre driven loaded, Wh",
+    "charge_kw": "charger power, kW",
+    "start_pct": "state of charge at the start, percent",
+    "critical_pct": "below this state of charge an AGV goes and charges, percent",
+    "good_pct": "above this a charging AGV may leave for work, percent",
+    "full_pct": "charging ends at this state of charge, percent",
+}
+
+
+def battery_params() -> dict:
+    """The run settings of the batteries (:data:`agvsumo.sim.RUN_PARAMS`): ``battery``
+    (off by default: the report's runs have no energy model) and one ``battery_`` setting
+    per :class:`BatterySettings` field, defaulting to it."""
+    from agvsumo.controllers import Param  # the settings' own type, defined there
+
+    default = BatterySettings()
+    out = {"battery": Param(False, "give the AGVs batteries: energy accounts and charging")}
+    for f in fields(BatterySettings):
+        out[f"battery_{f.name}"] = Param(getattr(default, f.name), _HELP[f.name], 0.0)
+    return out
+
+
+def battery_settings(run: dict) -> BatterySettings | None:
+    """The batteries a run's settings ask for, or None; a level out of 0-100 or out of
+    order is a one-line error."""
+    if not run["battery"]:
+        return None
+    s = BatterySettings(**{f.name: run[f"battery_{f.name}"] for f in fields(BatterySettings)})
+    levels = (s.critical_pct, s.good_pct, s.full_pct)
+    if not 0 <= s.critical_pct <= s.good_pct <= s.full_pct <= 100 or s.start_pct > 100:
+        raise AgvsumoError(
+            f"battery levels must satisfy 0 <= critical <= good <= full <= 100 and start <= "
+            f"100 (got {', '.join(f'{v:g}' for v in levels)}, start {s.start_pct:g})"
+        )
+    if s.capacity_kwh <= 0:
+        raise AgvsumoError("battery_capacity_kwh must be above 0")
+    return s

@@ -24,10 +24,14 @@ class Bidders:
         self.cnet, self.view = cnet, view
         self.ids = [a.id for a in view.agvs]
         self.generic = generic
+        self.rules = None
         if self.generic:
             return
         d = cnet.distances
         free = [a for a in view.agvs if a.id not in cnet.assigned and a.load is None]
+        self.rules = cnet.charging if cnet.charging.on(view) else None
+        if self.rules is not None:
+            free = [a for a in free if not self.rules.busy(view, a)]
         self.free = np.array([a.index for a in free], dtype=np.intp)
         self.rows = np.array([d.index[a.committed] for a in free], dtype=np.intp)
         self.left = np.array([a.committed_distance for a in free], dtype=float)
@@ -42,11 +46,22 @@ class Bidders:
                 b = self.cnet.bid(a, transport)
                 out[a.index] = np.nan if b is None else b
             return out
-        live = np.flatnonzero(self.open)
+        live = self._live(transport)
         out[self.free[live]] = (
             self.left[live] + self.cnet.distances.to(transport.pick)[self.rows[live]]
         )
         return out
+
+    def _live(self, transport: TransportView) -> np.ndarray:
+        """The slots of the free AGVs still bidding, those short of energy for this
+        transport left out (batteries on)."""
+        live = np.flatnonzero(self.open)
+        if self.rules is not None and live.size:
+            agvs, view = self.view.agvs, self.view
+            ok = [self.rules.affordable(view, agvs[self.free[k]], transport.pick, transport.drop)
+                  for k in live.tolist()]  # fmt: skip
+            live = live[np.array(ok, dtype=bool)]
+        return live
 
     def best(self, transport: TransportView) -> int | None:
         """The index of the AGV with the smallest finite bid (the lower index on a tie)."""
@@ -54,7 +69,7 @@ class Bidders:
             bids = self.bids(transport)
             ok = np.flatnonzero(np.isfinite(bids))
             return int(ok[np.argmin(bids[ok])]) if ok.size else None
-        live = np.flatnonzero(self.open)
+        live = self._live(transport)
         if not live.size:
             return None
         bids = self.left[live] + self.cnet.distances.to(transport.pick)[self.rows[live]]

@@ -71,10 +71,14 @@ class CentralController(Dispatcher):
     def dispatch(self, view: View, new: list[TransportView]) -> None:
         if not (new or self.freed or self.moved):
             return
+        rules = self.charging if self.charging.on(view) else None
         agvs = [
             a
             for a in view.agvs
-            if a.load is None and a.task is None and not self._picks_now(view, a)
+            if a.load is None
+            and (a.task is None or a.task == "charge")
+            and not self._picks_now(view, a)
+            and not (rules is not None and rules.busy(view, a))
         ]
         held = {self.job[a.id] for a in view.agvs if a.id in self.job and a not in agvs}
         transports = [
@@ -109,6 +113,11 @@ class CentralController(Dispatcher):
             j = column.get(self.job.get(agv.id))
             if j is not None:
                 cost[i, j] -= p["switchBonus"]
+        if self.charging.on(view):  # short of energy for the trip: no pair (batteries)
+            for i, agv in enumerate(agvs):
+                for j, t in enumerate(transports):
+                    if not self.affordable(agv, t):
+                        cost[i, j] = np.inf
         return cost
 
     def _picks_now(self, view: View, agv) -> bool:

@@ -47,6 +47,7 @@ import numpy as np
 from agvsumo.comms import Channel, Message
 from agvsumo.controllers import Param
 from agvsumo.controllers.bidders import Bidders
+from agvsumo.controllers.charging import ChargeRules
 from agvsumo.distances import Distances
 from agvsumo.layout import Layout
 from agvsumo.view import (
@@ -114,10 +115,13 @@ class CnetController:
         self._bidders: Bidders | None = None
         self._awarded: list[str] = []  # AGVs that took an award this step
         self._freed_at = -math.inf  # when an AGV last became free
+        self.charging = ChargeRules(layout, distances)
+        self._view: View | None = None  # this step's, for the charging rules in bid()
 
     def decide(self, view: View, inbox: dict[str, list[Message]]) -> list[Decision]:
         self._out, self._awarded = [], []
         self._bidders = None
+        self._view = view
         ready = [view.agvs[i] for i in view.ready]
         freed = self._free_finished(view, ready) or view.step <= 1  # step 1: the fleet enters
         if freed:
@@ -125,6 +129,8 @@ class CnetController:
         self._forget_picked(view)
         if inbox:
             self._read(view, inbox)
+        if self.charging.on(view):
+            self._out.extend(self.charging.decide(view, {*self.assigned, *self.carrying}))
         new = [t for tid, t in view.transports.items() if tid not in self.known]
         self.known.update(t.id for t in new)
         queue = [
@@ -152,6 +158,11 @@ class CnetController:
         """The AGV's bid for a transport: its route distance, or None (decline)."""
         if agv.id in self.assigned or agv.load is not None:
             return None
+        if self.charging.on(self._view) and (
+            self.charging.busy(self._view, agv)
+            or not self.charging.affordable(self._view, agv, transport.pick, transport.drop)
+        ):
+            return None  # charging, or short of energy for the trip
         return agv.committed_distance + self.distances(agv.committed, transport.pick)
 
     # ------------------------------------------------------------ the transport's side
@@ -332,8 +343,8 @@ class CnetController:
         out: list[Decision] = []
         for agv in agvs:
             tid = self.assigned.get(agv.id)
-            if tid is None or agv.task is not None:
-                continue
+            if tid is None or (agv.task is not None and agv.task != "charge"):
+                continue  # (a new plan ends a charge)
             if agv.load is None:
                 target = self.pick_of[tid]  # if another AGV took it, it finds out there
                 action = PickUp(agv.id, tid)

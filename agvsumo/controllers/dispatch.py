@@ -48,6 +48,7 @@ import numpy as np
 
 from agvsumo.comms import Channel, Message
 from agvsumo.controllers import Param
+from agvsumo.controllers.charging import ChargeRules
 from agvsumo.controllers.mail import Mail
 from agvsumo.distances import Distances
 from agvsumo.layout import Layout
@@ -109,6 +110,7 @@ class Dispatcher:
         self.freed = False  # an AGV became free this step
         self.moved = 0  # state reports the server received this step
         self.mail = Mail(channel, self._handle, self.params.get("resendAfter", 5.0))
+        self.charging = ChargeRules(layout, distances)
         self._edges: list[tuple[str, str]] | None = None
         self._out: list[Decision] = []
         self._new: list[str] = []  # transports the assigner learnt of this step
@@ -129,6 +131,9 @@ class Dispatcher:
             self.mail.read(inbox, self.KINDS)
         self._announce_new(view)
         self.mail.resend_due(view.time)
+        if self.charging.on(view):  # each AGV's own rule, before it is offered work
+            self._out.extend(self.charging.decide(view, {*self.job, *self.target,
+                                                         *self.carrying}))  # fmt: skip
         seen = self._server_view(view)
         self.dispatch(seen, [seen.transports[t] for t in self._new if t in seen.transports])
         self._drive(view)
@@ -142,8 +147,17 @@ class Dispatcher:
     # ------------------------------------------------------------ the assigner's side
 
     def free(self, agv: AgvView) -> bool:
-        """Neither carrying nor working for a transport nor busy at a station."""
-        return agv.load is None and agv.id not in self.job and agv.task is None
+        """Neither carrying nor working for a transport nor busy at a station (charging
+        above the good level is no such work; batteries: :mod:`.charging`)."""
+        if agv.load is not None or agv.id in self.job:
+            return False
+        if agv.task is None:
+            return not (self.charging.on(self._view) and self.charging.busy(self._view, agv))
+        return agv.task == "charge" and not self.charging.busy(self._view, agv)
+
+    def affordable(self, agv: AgvView, t: TransportView) -> bool:
+        """Whether the AGV has the energy for ``t`` (always, without batteries)."""
+        return self.charging.affordable(self._view, agv, t.pick, t.drop)
 
     def distance(self, agv: AgvView, pick: str) -> float:
         """Route metres from where the AGV is (its committed station and what is left to
@@ -302,8 +316,8 @@ class Dispatcher:
         """Route each AGV to the pick location of its transport, or to the drop location
         of its load, and pick up or drop there."""
         for agv in view.agvs:
-            if agv.task is not None:
-                continue
+            if agv.task is not None and agv.task != "charge":
+                continue  # (a new plan ends a charge)
             if agv.id in self.carrying:
                 target, action = agv.load_drop, [Drop(agv.id)]
             elif agv.id in self.target:

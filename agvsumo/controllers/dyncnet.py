@@ -111,8 +111,13 @@ class DynCnetController(Dispatcher):
             queue.extend(view.transports[a] for a in self._take_aborted(view))
 
     def bid(self, view: View, agv: AgvView, t: TransportView) -> float | None:
-        """The AGV's bid for ``t`` (route metres), or None (decline)."""
-        if agv.load is not None or agv.task is not None:
+        """The AGV's bid for ``t`` (route metres), or None (decline; with batteries also
+        while it charges below the good level or lacks the energy for ``t``)."""
+        if agv.load is not None or (agv.task is not None and agv.task != "charge"):
+            return None
+        if self.charging.on(view) and (
+            self.charging.busy(view, agv) or not self.affordable(agv, t)
+        ):
             return None
         d = self.distance(agv, t.pick)
         mine = self.target.get(agv.id)
@@ -195,7 +200,8 @@ class DynCnetController(Dispatcher):
         """The winner takes ``tid`` and aborts the transport it worked for."""
         agv = view.agv(agv_id)
         left = self.target.get(agv_id)
-        if left == tid or agv.load is not None or agv.task is not None:
+        busy = agv.task is not None and agv.task != "charge"  # a new plan ends a charge
+        if left == tid or agv.load is not None or busy:
             return  # busy: the transport learns at its next announcement
         if left is not None:
             self.mail.send("dyncnet-abort", agv_id, left, left, view.time)

@@ -39,16 +39,23 @@ class GreedyController(Dispatcher):
         free = [a for a in view.agvs if self.free(a)]
         if not waiting or not free:
             return
+        ok = self.affordable  # energy for the trip (batteries: .charging), else always
         if len(free) < len(waiting):
             free.sort(key=lambda a: (self.free_since.get(a.id, 0.0), a.index))
             for agv in free:
-                best = min(waiting, key=lambda t: (self.distance(agv, t.pick), transport_order(t)))
+                options = [t for t in waiting if ok(agv, t)]
+                if not options:
+                    continue
+                best = min(options, key=lambda t: (self.distance(agv, t.pick), transport_order(t)))
                 if math.isfinite(self.distance(agv, best.pick)):
                     self.assign(agv.id, best)
                     waiting.remove(best)
         else:
             for t in waiting:
-                best = min(free, key=lambda a: (self.distance(a, t.pick), a.index))
+                options = [a for a in free if ok(a, t)]
+                if not options:
+                    continue
+                best = min(options, key=lambda a: (self.distance(a, t.pick), a.index))
                 if math.isfinite(self.distance(best, t.pick)):
                     self.assign(best.id, t)
                     free.remove(best)

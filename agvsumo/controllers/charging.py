@@ -1,0 +1,95 @@
+"""Charging rules for the controllers that assign transports for good (CNET, greedy,
+central, dyncnet), after openTCS's energy levels (issue 15; :mod:`agvsumo.battery`).
+
+* An AGV with nothing to do whose state of charge is below *critical* drives to the nearest
+  charge station that no other AGV stands on or drives to, and charges there.
+* While it charges it is not free for work below *good*; above *good* it may take a
+  transport, which ends the charge (the fleet: a new plan ends it). At *full* the fleet
+  ends the charge and the AGV is free.
+* A transport is taken (bid for, matched) only if the AGV's energy suffices for the trip:
+  to the pick location, to the drop location and on to the charge station nearest to the
+  drop location, with the base load over the time that takes at top speed, two dwells,
+  and a reserve of :data:`RESERVE_PCT` of the capacity left at the end (our choice: the
+  report and openTCS leave the margin open).
+
+Without batteries (``view.battery`` is None) or without charge stations, every rule is
+off and every transport is affordable.
+"""
+
+from __future__ import annotations
+
+from agvsumo.distances import Distances
+from agvsumo.layout import Layout
+from agvsumo.view import AgvView, Charge, Decision, Reroute, View
+
+RESERVE_PCT = 5.0  # of the capacity, left when the AGV reaches the charger after a trip
+TOP_SPEED = 1.0  # m/s: agvsumo.scenario.AGV_VTYPE's maxSpeed, the trip-time estimate's
+DWELL_S = 10.0  # s: the default dwell (a run's own dwell is the fleet's; the estimate's)
+
+
+class ChargeRules:
+    def __init__(self, layout: Layout, distances: Distances):
+        self.distances = distances
+        self.chargers = list(layout.charges)
+        self.bound: dict[str, str] = {}  # AGV -> the charge station it drives to or is on
+        self._nearest: dict[str, float] = {}
+
+    def on(self, view: View | None) -> bool:
+        return view is not None and view.battery is not None and bool(self.chargers)
+
+    def busy(self, view: View, agv: AgvView) -> bool:
+        """Not free for work: bound for a charger, and not yet charged up to *good*."""
+        return agv.id in self.bound and agv.soc < view.battery.good_pct
+
+    def affordable(self, view: View, agv: AgvView, pick: str, drop: str) -> bool:
+        """Whether the AGV's energy suffices for the transport (module doc)."""
+        if not self.on(view):
+            return True
+        b, d = view.battery, self.distances
+        empty = agv.committed_distance + d(agv.committed, pick)
+        loaded = d(pick, drop)
+        empty += self._to_charger(drop)
+        seconds = (empty + loaded) / TOP_SPEED + 2 * DWELL_S
+        wh = (b.empty_wh_per_m * empty + b.loaded_wh_per_m * loaded
+              + b.base_w * seconds / 3600.0 + b.dwell_w * 2 * DWELL_S / 3600.0)  # fmt: skip
+        capacity_wh = b.capacity_kwh * 1000.0
+        return agv.soc / 100.0 * capacity_wh - wh >= RESERVE_PCT / 100.0 * capacity_wh
+
+    def _to_charger(self, station: str) -> float:
+        """Metres from ``station`` to its nearest charge station (kept: asked per AGV and
+        transport in every auction)."""
+        metres = self._nearest.get(station)
+        if metres is None:
+            metres = self._nearest[station] = min(self.distances(station, c) for c in self.chargers)
+        return metres
+
+    def decide(self, view: View, working: set[str]) -> list[Decision]:
+        """Send AGVs below *critical* with nothing to do (not in ``working``) to charge,
+        start charges on arrival and forget AGVs that charged or were given work."""
+        if not self.on(view):
+            return []
+        out: list[Decision] = []
+        for agv_id, station in list(self.bound.items()):
+            agv = view.agv(agv_id)
+            if agv_id in working or (agv.task is None and agv.soc >= view.battery.full_pct):
+                del self.bound[agv_id]  # off to work, or charged
+            elif agv.station == station and agv.task is None and not agv.plan:
+                out.append(Charge(agv_id))
+        taken = set(self.bound.values()) | {a.station for a in view.agvs if a.station}
+        for i in view.ready:
+            agv = view.agvs[i]
+            if agv.id in self.bound or agv.id in working or agv.load is not None:
+                continue
+            if agv.soc >= view.battery.critical_pct:
+                continue
+            free = [c for c in self.chargers if c not in taken or c == agv.station]
+            if not free:
+                continue  # all taken: it asks again next step
+            c = min(free, key=lambda c: (self.distances(agv.committed, c), c))
+            self.bound[agv.id] = c
+            taken.add(c)
+            if agv.station == c:
+                out.append(Charge(agv.id))
+            else:
+                out.append(Reroute(agv.id, tuple(self.distances.path(agv.committed, c)[1:])))
+        return out

@@ -1,0 +1,85 @@
+"""The peers' charging rules (controllers/charging.py): by hand on hand-built views, then
+whole runs of eight hours in which no AGV runs flat."""
+
+import dataclasses
+from pathlib import Path
+from types import MappingProxyType
+
+import pytest
+
+from agvsumo.battery import BatterySettings
+from agvsumo.controllers.charging import DWELL_S, RESERVE_PCT, ChargeRules
+from agvsumo.distances import Distances
+from agvsumo.layout import parse_layout
+from agvsumo.sim import RunConfig, run
+from agvsumo.view import AgvView, Charge, Reroute, View
+
+ROOT = Path(__file__).resolve().parent.parent
+
+# a one-way ring a b c d e f of 10 m segments; c and f charge stations, b a pick, e a drop
+RING = parse_layout("""<layout name="ring">
+  <station id="a" x="0" y="0"/><station id="b" x="10" y="0" type="pick"/>
+  <station id="c" x="20" y="0" type="charge"/><station id="d" x="20" y="10"/>
+  <station id="e" x="10" y="10" type="drop"/><station id="f" x="0" y="10" type="charge"/>
+  <segment from="a" to="b"/><segment from="b" to="c"/><segment from="c" to="d"/>
+  <segment from="d" to="e"/><segment from="e" to="f"/><segment from="f" to="a"/>
+</layout>""")
+DIST = Distances(RING)
+BATTERY = BatterySettings(capacity_kwh=0.1, base_w=36.0, dwell_w=36.0, empty_wh_per_m=0.1,
+                          loaded_wh_per_m=0.2)  # fmt: skip
+
+
+def agv(i, station, soc, task=None, plan=()) -> AgvView:
+    s = RING.stations[station]
+    return AgvView(f"agv{i}", i, station, ("f", "a"), 0.0, s.x, s.y, "idle", None, None,
+                   station, "f", 0.0, tuple(plan), task, False, False, soc)  # fmt: skip
+
+
+def view(agvs, battery=BATTERY) -> View:
+    ready = tuple(a.index for a in agvs if a.station and not a.plan and a.task is None)
+    return View(1.0, 1, 1.0, tuple(agvs), MappingProxyType({}), RING, DIST, frozenset(), ready,
+                None, battery)  # fmt: skip
+
+
+def test_a_trip_is_affordable_with_its_reserve_left():
+    rules = ChargeRules(RING, DIST)
+    # from a: 10 m empty to b, 30 m loaded to e, 10 m empty on to f (the nearest charger)
+    metres_s = (20 + 30) / 1.0 + 2 * DWELL_S
+    wh = 0.1 * 20 + 0.2 * 30 + 36.0 * metres_s / 3600 + 36.0 * 2 * DWELL_S / 3600
+    need_pct = 100 * wh / 100 + RESERVE_PCT
+    assert rules.affordable(view([]), agv(0, "a", need_pct + 0.01), "b", "e")
+    assert not rules.affordable(view([]), agv(0, "a", need_pct - 0.01), "b", "e")
+    assert rules.affordable(view([], battery=None), agv(0, "a", None), "b", "e")  # no batteries
+
+
+def test_low_agvs_go_to_the_nearest_free_charger_and_charge_there():
+    rules = ChargeRules(RING, DIST)
+    low = [agv(0, "b", 10.0), agv(1, "a", 12.0), agv(2, "d", 14.0), agv(3, "e", 50.0)]
+    out = rules.decide(view(low), working=set())
+    assert out == [Reroute("agv0", ("c",)), Reroute("agv1", ("b", "c", "d", "e", "f"))]
+    assert rules.bound == {"agv0": "c", "agv1": "f"}  # agv2: both chargers taken; agv3 ok
+    assert rules.busy(view(low), low[0]) and not rules.busy(view(low), low[3])
+    arrived = [agv(0, "c", 10.0), agv(1, "e", 11.0, plan=("f",))]
+    assert rules.decide(view(arrived), working=set()) == [Charge("agv0")]
+    charged = [agv(0, "c", 96.0), dataclasses.replace(arrived[1], soc=61.0)]
+    assert not rules.busy(view(charged), charged[1])  # above good: may take work
+    assert rules.decide(view(charged), working={"agv1"}) == []
+    assert rules.bound == {}  # agv0 full, agv1 given work
+
+
+def test_an_agv_at_work_is_not_sent_to_charge():
+    rules = ChargeRules(RING, DIST)
+    assert rules.decide(view([agv(0, "b", 5.0)]), working={"agv0"}) == []
+    assert rules.decide(view([agv(0, "b", 5.0)], battery=None), working=set()) == []
+
+
+@pytest.mark.parametrize("controller", ["cnet", "greedy", "central", "dyncnet"])
+def test_eight_hours_on_the_warehouse_and_nobody_runs_flat(controller):
+    result = run(RunConfig(ROOT / "scenarios" / "warehouse.sumocfg", controller=controller,
+                           duration=8 * 3600, settings=(("battery", "1"),)))  # fmt: skip
+    m = result.measures
+    assert result.status == "ok" and m["stranded_agvs"] == 0 and m["min_soc_pct"] > 0
+    assert m["charged_kwh"] > 0 and m["charging_pct"] > 0
+    charges = result.events[result.events.kind == "charge"]
+    assert set(charges.station) <= {"c1", "c2", "c3", "c4", "c5"}  # the charge stations
+    assert (charges.value < 15.0).all()  # each went to charge below the critical level

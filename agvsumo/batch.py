@@ -297,6 +297,11 @@ def replay_demand(r: Run, layout: Layout, rate: float) -> Path:
 
 
 def _taxi_run(r: Run, demand: Path, params: dict):
+    if params["battery"]:
+        raise AgvsumoError(
+            "the taxi peer runs without batteries: SUMO's taxi dispatcher has no charging "
+            "rules (a taxi never drives to a charger by itself), so its fleet would run flat"
+        )
     return run_taxi(TaxiConfig(Path(r.base) / r.scenario, demand, r.agvs, r.duration,
                                TAXI_PEERS[r.controller], r.seed, params["dwell"],
                                params["stall_timeout"]))  # fmt: skip

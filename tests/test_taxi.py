@@ -113,3 +113,16 @@ def test_taxi_in_a_spec_needs_replay(tmp_path):
     spec.write_text(f'scenarios = ["{cfg.relative_to(tmp_path)}"]\ncontrollers = ["taxi"]\n')
     done = cli("batch", spec)
     assert done.returncode == 1 and "replay" in done.stderr
+
+
+def test_taxi_with_batteries_is_a_failed_row_that_says_why(tmp_path):
+    cfg = make_scenario(tmp_path, SPUR_AND_CORRIDOR, agvs=2)
+    toml = cfg.with_name(cfg.name.replace(".sumocfg", ".agvsumo.toml"))
+    toml.write_text(toml.read_text() + "\n[battery]\nstart_pct = 90\n")  # batteries on
+    spec = tmp_path / "spec.toml"
+    spec.write_text(
+        f'scenarios = ["{cfg.relative_to(tmp_path)}"]\ncontrollers = ["taxi"]\n'
+        "seeds = 1\nduration = 60\nreplay = true\n"
+    )
+    (row,) = [one_run(r) for r in read_spec(spec).runs]
+    assert row["status"] == "failed" and "no charging rules" in row["error"]

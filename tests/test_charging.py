@@ -9,6 +9,14 @@ import pytest
 
 from agvsumo.battery import BatterySettings
 from agvsumo.controllers.charging import DWELL_S, RESERVE_PCT, ChargeRules
+from agvsumo.controllers.field import FieldParams, TransportField, calculated_field
+from agvsumo.controllers.field_charging import (
+    PREFIX,
+    charger_fields,
+    charger_weight,
+    counted,
+    is_charger,
+)
 from agvsumo.distances import Distances
 from agvsumo.layout import parse_layout
 from agvsumo.sim import RunConfig, run
@@ -73,7 +81,32 @@ def test_an_agv_at_work_is_not_sent_to_charge():
     assert rules.decide(view([agv(0, "b", 5.0)], battery=None), working=set()) == []
 
 
-@pytest.mark.parametrize("controller", ["cnet", "greedy", "central", "dyncnet"])
+def test_charge_station_fields_by_hand():
+    b = BatterySettings(critical_pct=20, good_pct=60)
+    assert counted(10, b, knows_transports=True) and counted(30, b, knows_transports=False)
+    assert not counted(30, b, knows_transports=True) and not counted(70, b, False)
+    assert charger_weight(10, b, 1.0) == 0.5 and charger_weight(30, b, 2.0) == 2.0
+    # from a, by its only direction b: to c 20 m, to f 50 m; hold-position on f itself
+    assert charger_fields("a", ["b"], ["c", "f"], 0.5, DIST) == {
+        f"{PREFIX}c": {"b": 10.0}, f"{PREFIX}f": {"b": 25.0}}  # fmt: skip
+    assert charger_fields("f", ["a"], ["f"], 0.5, DIST) == {f"{PREFIX}f": {None: 0.5}}
+    assert is_charger(f"{PREFIX}c") and not is_charger("t1") and not is_charger(None)
+
+
+def test_a_charge_station_in_the_calculated_field_beats_a_transport_when_low():
+    t = TransportField("t1", "e", 10)  # the highest priority, 40 m on by b
+    w = charger_weight(5, BATTERY, 1.0)  # 5% of a critical 15%: a third
+    extra = charger_fields("a", ["b"], ["c"], w, DIST)
+    cf = calculated_field("a", None, [t], [], {"t1": 40.0, f"{PREFIX}c": 20.0}, DIST,
+                          FieldParams(), extra)  # fmt: skip
+    assert cf.choice == ("b", f"{PREFIX}c")
+    # step 4 over both sources by b: the charger's 20 m / 3 is the minimum, the transport's
+    # 40 m * (1 + 5 / 10) the rest
+    fmin = 20.0 / 3
+    assert cf.values["b"][0] == pytest.approx(fmin + fmin / (1 + fmin / 60.0))
+
+
+@pytest.mark.parametrize("controller", ["cnet", "greedy", "central", "dyncnet", "field"])
 def test_eight_hours_on_the_warehouse_and_nobody_runs_flat(controller):
     result = run(RunConfig(ROOT / "scenarios" / "warehouse.sumocfg", controller=controller,
                            duration=8 * 3600, settings=(("battery", "1"),)))  # fmt: skip
@@ -82,4 +115,14 @@ def test_eight_hours_on_the_warehouse_and_nobody_runs_flat(controller):
     assert m["charged_kwh"] > 0 and m["charging_pct"] > 0
     charges = result.events[result.events.kind == "charge"]
     assert set(charges.station) <= {"c1", "c2", "c3", "c4", "c5"}  # the charge stations
-    assert (charges.value < 15.0).all()  # each went to charge below the critical level
+    if controller != "field":  # the field method also charges idle AGVs below good
+        assert (charges.value < 15.0).all()  # each went to charge below the critical level
+    assert (charges.value < 60.0).all()
+
+
+def test_the_field_method_charges_on_the_plant_without_a_stall():
+    # queues for a charger wait as long as a charge lasts: no stall (it was one)
+    result = run(RunConfig(ROOT / "scenarios" / "plant.sumocfg", controller="field",
+                           duration=8 * 3600, settings=(("battery", "1"),)))  # fmt: skip
+    assert result.status == "ok" and result.measures["stranded_agvs"] == 0
+    assert result.measures["charging_pct"] > 0

@@ -30,6 +30,7 @@ PAYLOAD_BYTES: dict[str, int] = {
     # AGV field: id, x/y, next station, range, its transport's id
     "transport-field": 22,
     "agv-field": 22,
+    "charger-field": 10,  # station id, x/y (batteries)
     "ack": 8,
     # CNET (6.2.1) and dyncnet: request (transport id, round, pick x/y), reply (AGV id,
     # round, bid, flag), award, refuse, release, abort (two ids and a round)

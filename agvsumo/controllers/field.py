@@ -53,9 +53,27 @@ import numpy as np
 
 from agvsumo.comms import Channel, Message
 from agvsumo.controllers import Param
+from agvsumo.controllers.charging import ChargeRules
+from agvsumo.controllers.field_charging import (
+    PREFIX,
+    charger_fields,
+    charger_weight,
+    counted,
+    is_charger,
+)
 from agvsumo.distances import Distances
 from agvsumo.layout import Layout
-from agvsumo.view import Append, Assign, Consider, Decision, Drop, PickUp, Reroute, View
+from agvsumo.view import (
+    Append,
+    Assign,
+    Charge,
+    Consider,
+    Decision,
+    Drop,
+    PickUp,
+    Reroute,
+    View,
+)
 
 HOLD = None  # the hold-position direction (report 4.3.3, 4.4.3)
 SWEEP_EVERY = 5.0  # s between removals of stale cache entries (stale ones are never read)
@@ -224,13 +242,18 @@ def calculated_field(
     my_distance: dict[str, float],
     distances: Distances,
     p: FieldParams,
+    extra: dict[str, dict] | None = None,
 ) -> CalculatedField:
-    """Steps 1 to 4 of report 4.4 on ``target`` (see the functions above)."""
+    """Steps 1 to 4 of report 4.4 on ``target`` (see the functions above); ``extra``: the
+    weighted partial fields of charge stations (:mod:`.field_charging`), joining at the
+    repulsion step."""
     fields = partial_fields(target, distances.successors[target], transports, distances)
     by_id = {}
     for t in transports:
         by_id[t.id] = t
     apply_priority_and_freshness(fields, by_id, p)
+    if extra:
+        fields.update(extra)
     apply_repulsion(fields, agvs, my_distance, p)
     apply_turn_around(fields, came_from, p)
     return CalculatedField(target, came_from, combine(fields, p))
@@ -262,6 +285,7 @@ class AgvAgent:
     route_m: float = 0.0  # the route distance between them, kept for the next step
     plan_key: tuple | None = None  # (committed station, plan) of plan_m
     plan_m: float = 0.0  # metres along that plan, kept while it stays the same
+    chargers: dict[str, tuple[float]] = field(default_factory=dict)  # station -> (time,)
 
 
 class FieldController:
@@ -282,6 +306,8 @@ class FieldController:
             0.1, "transport range growth with interested AGVs, m/s over their number", 0.0),
         "freshHalfLife": Param(5.0, "seconds for a cache entry's freshness to halve", 0.001),
         "freshThreshold": Param(0.1, "freshness below which a cache entry is removed", 0.0),
+        "paramCharge": Param(1.0, "charge station field weight, batteries (field_charging.py)",
+                             0.0),
     }  # fmt: skip
 
     def __init__(self, layout: Layout, distances: Distances, channel: Channel, params: dict,
@@ -299,6 +325,7 @@ class FieldController:
         self.transports: dict[str, TransportAgent] = {}
         self.agents: dict[str, AgvAgent] = {}
         self.trace = trace
+        self.charging = ChargeRules(layout, distances)
         # age at which freshness = 0.5 ** (age / half-life) drops below the threshold
         floor = q["freshThreshold"]
         self.lifetime = (q["freshHalfLife"] * math.log2(1.0 / floor)) if floor > 0 else math.inf
@@ -308,6 +335,8 @@ class FieldController:
     def decide(self, view: View, inbox: dict[str, list[Message]]) -> list[Decision]:
         out: list[Decision] = []
         self._transport_agents(view, inbox)
+        if self.charging.on(view):
+            self._charger_agents(view)
         at: dict[str, list] = {}  # pick location -> its open transports, this step
         for t in view.transports.values():
             at.setdefault(t.pick, []).append(t)
@@ -325,8 +354,13 @@ class FieldController:
                     elif task == "drop":  # putting its packet down: it listens again
                         dropping.append(agv.id)
                 continue
-            if agv.task is not None:
-                continue  # picking up: nothing to decide
+            low = self._below_good(view, agv)  # batteries
+            if agv.task is not None and not (agv.task == "charge" and not low):
+                if agv.task == "charge" and agv.id in agents:  # keeps others off its charger
+                    senders.append(agv.id)
+                    payloads.append((agents[agv.id].mit, 0.0))
+                    rows.append(agv.index)
+                continue  # picking up, or charging below good: nothing to decide
             agent = agents.get(agv.id)
             if agent is None:
                 agent = agents[agv.id] = AgvAgent(agv.id)
@@ -343,18 +377,23 @@ class FieldController:
                         if tid == mit:
                             acked.append(tid)  # an ack from this AGV to the transport
                             ackers.append(agent.id)
+                    elif kind == "charger-field":
+                        agent.chargers[payload] = (now,)
             if now >= agent.next_sweep:  # stale entries are never read (see _fields_for)
                 agent.next_sweep = now + SWEEP_EVERY
                 oldest = now - lifetime
-                for cache in (agent.transports, agent.agvs):
+                for cache in (agent.transports, agent.agvs, agent.chargers):
                     for key in [k for k, v in cache.items() if v[-1] < oldest]:
                         del cache[key]  # its freshness fell below the threshold
-            if not agent.transports and agent.mit is None:
+            wants = low and bool(self._chargers_for(view, agv, agent))
+            if not agent.transports and agent.mit is None and not wants:
                 # no transport known or wanted (most idle AGVs): no buffer to fill (what
                 # _fill_buffer would find), a pick-up only if a packet is right here
                 if station is not None and station in at and not agv.plan:
-                    out.extend(self._pick_up(agent, agv, at[station]))
-                    continue
+                    picked = self._pick_up(view, agent, agv, at[station])
+                    if picked:
+                        out.extend(picked)
+                        continue
                 senders.append(agv.id)
                 payloads.append(NO_TRANSPORT)
                 rows.append(agv.index)
@@ -376,7 +415,7 @@ class FieldController:
                 target, dist = plan[-1], agv.committed_distance + agent.plan_m
             filled = False  # the fill put a station into the buffer
             if dist <= look_ahead:
-                if agent.transports:
+                if agent.transports or wants:
                     buffer = (target, came_from, dist)
                     decided = self._fill_buffer(view, agv, agent, station, buffer)
                     filled = bool(decided) and isinstance(decided[-1], Append)
@@ -384,9 +423,13 @@ class FieldController:
                 else:  # an empty cache: nothing to decide for, idle (what _fill_buffer does)
                     self._set_mit(agent, None, out)
             # report 4.3: fill the buffer, then act; a pick-up only with the buffer empty
-            if station is not None and not plan and not filled and station in at:
-                out.extend(self._pick_up(agent, agv, at[station]))
-                continue
+            if station is not None and not plan and not filled:
+                picked = self._pick_up(view, agent, agv, at[station]) if station in at else []
+                if picked:
+                    out.extend(picked)
+                    continue
+                if agv.task is None and agent.mit == PREFIX + station:  # held on its charger
+                    out.append(Charge(agv.id))
             # report 4.3.1: the AGV field: id, most important transport, distance to it
             pick = agent.mit_pick
             if pick:
@@ -437,8 +480,11 @@ class FieldController:
             ranges.append(agent.range)
         self.channel.broadcast_each("transport-field", senders, payloads, "agv", xs, ys, ranges)
 
-    def _fields_for(self, view: View, agent: AgvAgent, station: str | None):
-        if not agent.transports:
+    def _fields_for(self, view: View, agent: AgvAgent, station: str | None,
+                    chargers: frozenset[str] = frozenset()):  # fmt: skip
+        """The transport and AGV fields in the cache, fresh enough; ``chargers``: the
+        charge stations' field ids this AGV counts too (AGVs heading there repel)."""
+        if not agent.transports and not chargers:
             return [], []
         now, half = view.time, self.params["freshHalfLife"]
         here = view.transports
@@ -456,7 +502,7 @@ class FieldController:
         # only AGVs whose most important transport is among these can repel (report 4.4.2)
         agvs = []
         for a, ((mit, d), t) in agent.agvs.items():
-            if mit in ids and t >= oldest:
+            if (mit in ids or mit in chargers) and t >= oldest:
                 agvs.append(new(AgvField, (a, mit, d, freshness(now - t, half))))
         return transports, agvs
 
@@ -468,22 +514,31 @@ class FieldController:
         if dist > self.params["lookAhead"]:
             return out
         appended: list[str] = []
-        transports, agvs = self._fields_for(view, agent, station)  # the same on every pass
+        chargers = self._chargers_for(view, agv, agent)
+        ids = frozenset(PREFIX + c for c in chargers)
+        transports, agvs = self._fields_for(view, agent, station, ids)  # the same every pass
         d = self.distances
         cols = d.columns([t.pick for t in transports])
-        picks = {t.id: t.pick for t in transports}
+        picks = {t.id: t.pick for t in transports} | {PREFIX + c: c for c in chargers}
+        weight = (charger_weight(agv.soc, view.battery, self.params["paramCharge"])
+                  if chargers else 0.0)  # fmt: skip
         for _ in range(64):  # each pass adds one station; the look-ahead bounds them
             if dist > self.params["lookAhead"]:
                 break
-            if not transports:
+            if not transports and not chargers:
                 self._set_mit(agent, None, out)
                 break
             # {t.id: dist + self.distances(target, t.pick)}, one row of the table at once
             mine = {}  # {t.id: dist + self.distances(target, t.pick)}
             for t, r in zip(transports, d.row(target, cols)):  # noqa: B905 (equal lengths)
                 mine[t.id] = dist + r
+            extra = None
+            if chargers:
+                for c in chargers:
+                    mine[PREFIX + c] = dist + d(target, c)
+                extra = charger_fields(target, d.successors[target], chargers, weight, d)
             cf = calculated_field(target, came_from, transports, agvs, mine, self.distances,
-                                  self.p)  # fmt: skip
+                                  self.p, extra)  # fmt: skip
             direction, tid = cf.choice
             if self.trace == agv.id:
                 print(f"t={view.time:g} {agv.id} {cf.describe()}", file=sys.stderr)
@@ -498,13 +553,51 @@ class FieldController:
         return out
 
     def _set_mit(self, agent: AgvAgent, tid: str | None, out: list, pick: str | None = None):
+        """The AGV's most important transport (or charge station: recorded as none)."""
         if tid != agent.mit:
+            before = None if is_charger(agent.mit) else agent.mit
             agent.mit, agent.mit_pick = tid, pick
-            out.append(Consider(agent.id, tid))
+            shown = None if is_charger(tid) else tid
+            if shown != before:
+                out.append(Consider(agent.id, shown))
 
-    def _pick_up(self, agent: AgvAgent, agv, here: list) -> list[Decision]:
+    def _below_good(self, view: View, agv) -> bool:
+        """Batteries on, charge stations in the layout, and below the good level."""
+        return self.charging.on(view) and agv.soc < view.battery.good_pct
+
+    def _chargers_for(self, view: View, agv, agent: AgvAgent) -> list[str]:
+        """The charge stations whose fields this AGV counts (:func:`counted`): those it
+        heard of recently enough, in name order."""
+        if not self._below_good(view, agv) or not agent.chargers:
+            return []
+        oldest = view.time - self.lifetime
+        knows = any(t >= oldest for _, _, t in agent.transports.values())
+        if not counted(agv.soc, view.battery, knows):
+            return []
+        return sorted(c for c, (t,) in agent.chargers.items() if t >= oldest)
+
+    def _charger_agents(self, view: View) -> None:
+        """Each free charge station broadcasts its field over the layout (module doc of
+        :mod:`.field_charging`)."""
+        taken = {a.station for a in view.agvs if a.station is not None}
+        free = [c for c in self.charging.chargers if c not in taken]
+        stations = self.layout.stations
+        self.channel.broadcast_each("charger-field", [PREFIX + c for c in free], free, "agv",
+                                    [stations[c].x for c in free], [stations[c].y for c in free],
+                                    self.max_range)  # fmt: skip
+
+    def _pick_up(self, view: View, agent: AgvAgent, agv, here: list) -> list[Decision]:
         """Report 4.3.4: with an empty buffer on a station holding a transport, pick up
-        (its most important transport if that is the one here, else the most urgent)."""
+        (its most important transport if that is the one here, else the most urgent);
+        with batteries only one whose trip it can afford (the others it forgets)."""
+        if self.charging.on(view):
+            ok = [t for t in here if self.charging.affordable(view, agv, t.pick, t.drop)]
+            for t in here:
+                if t not in ok:
+                    agent.transports.pop(t.id, None)
+            if not ok:
+                return []
+            here = ok
         chosen = next((t for t in here if t.id == agent.mit), None) or max(
             here, key=lambda t: (t.priority, -t.created)
         )

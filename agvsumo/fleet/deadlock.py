@@ -189,17 +189,20 @@ def shortest_route(successors, start: str, goal, allowed=None) -> list[str] | No
     return None
 
 
-def stall(agvs: list[Agv], now: float, limit: float, last_progress: float):
+def stall(agvs: list[Agv], now: float, limit: float, last_progress: float,
+          charging: bool = False):  # fmt: skip
     """``(progress, culprits)``: the latest time an AGV that wants to move moved, and the
     AGVs of a stall, if there is one: AGVs want to move and none of them has moved for
     ``limit`` seconds (a slow queue that still moves is no deadlock), or one AGV that SUMO
-    should be driving has not moved for that long."""
+    should be driving has not moved for that long. With batteries (``charging``), an AGV
+    that waits, through the AGVs it waits for, for one that charges is in a queue for a
+    charger that moves when the charge ends: it does not count."""
     latest = -math.inf
     anyone = waiting = False
     stuck = []
     for a in agvs:
         since = a.waiting_since
-        if since is not None:
+        if since is not None and not (charging and waits_for_charging(a, agvs)):
             anyone = waiting = True
             latest = max(latest, since)
         if not a.standing:
@@ -211,3 +214,14 @@ def stall(agvs: list[Agv], now: float, limit: float, last_progress: float):
     if stuck or (waiting and now - progress >= limit):
         return progress, stuck or [a for a in agvs if a.waiting_since is not None]
     return progress, None
+
+
+def waits_for_charging(agv: Agv, agvs: list[Agv]) -> bool:
+    """Whether the AGVs ``agv`` waits for, followed one by one, end at one that charges."""
+    seen = {agv.index}
+    while agv.blocked_by is not None and agv.blocked_by not in seen:
+        agv = agvs[agv.blocked_by]
+        if agv.task == "charge":
+            return True
+        seen.add(agv.index)
+    return False

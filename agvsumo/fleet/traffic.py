@@ -37,6 +37,7 @@ class Traffic:
         self.rec = fleet.rec
         self.zones = fleet.topology.zones
         self.stall_timeout = fleet.settings.stall_timeout
+        self.charging = fleet.settings.battery is not None  # queues for chargers may wait
         self.escapes = escapes
         self.mouths: dict[str, tuple[str, ...]] = {}  # station -> regions it is the mouth of
         for z in fleet.topology.regions:
@@ -183,7 +184,8 @@ class Traffic:
     # ------------------------------------------------------------ 4. stalls
 
     def _check_stall(self, now: float) -> None:
-        progress, culprits = deadlock.stall(self.agvs, now, self.stall_timeout, self.last_progress)
+        progress, culprits = deadlock.stall(self.agvs, now, self.stall_timeout, self.last_progress,
+                                            self.charging)  # fmt: skip
         self.last_progress = progress
         if culprits is None or self.stalled:
             return

@@ -9,7 +9,6 @@ import pytest
 
 from agvsumo.battery import BatterySettings
 from agvsumo.controllers.charging import DWELL_S, RESERVE_PCT, ChargeRules
-from agvsumo.controllers.field import FieldParams, TransportField, calculated_field
 from agvsumo.controllers.field_charging import (
     PREFIX,
     charger_fields,
@@ -17,6 +16,7 @@ from agvsumo.controllers.field_charging import (
     counted,
     is_charger,
 )
+from agvsumo.controllers.field_steps import FieldParams, TransportField, calculated_field
 from agvsumo.distances import Distances
 from agvsumo.layout import parse_layout
 from agvsumo.sim import RunConfig, run

@@ -7,10 +7,10 @@ from types import MappingProxyType
 import pytest
 
 from agvsumo.comms import Channel, Message
-from agvsumo.controllers.field import (
+from agvsumo.controllers.field import FieldController
+from agvsumo.controllers.field_steps import (
     HOLD,
     AgvField,
-    FieldController,
     FieldParams,
     TransportField,
     apply_priority_and_freshness,

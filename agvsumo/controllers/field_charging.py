@@ -36,10 +36,10 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from agvsumo.battery import BatterySettings
+from agvsumo.controllers.field_steps import HOLD
 from agvsumo.distances import Distances
 
 PREFIX = "charge:"  # the id of a charge station's field: PREFIX + station
-HOLD = None  # the hold-position direction (as in field.py)
 MIN_WEIGHT = 1e-3
 
 

@@ -45,7 +45,7 @@ def cmd_convert(args: argparse.Namespace) -> int:
         layout = read_layout(path)
         print(f"wrote {path} ({result.format})")
     agvs = args.agvs if args.agvs is not None else result.agvs
-    net, cfg = convert_layout(layout, args.out, args.net_dir, agvs)
+    net, cfg = convert_layout(layout, args.out, args.net_dir, agvs, result.settings)
     print(
         f"wrote {net} and {cfg} ({len(layout.stations)} stations, "
         f"{sum(1 for _ in layout.directions())} edges)"

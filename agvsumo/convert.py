@@ -19,8 +19,10 @@ from __future__ import annotations
 import re
 import subprocess
 import tempfile
+from collections.abc import Mapping
 from importlib import metadata
 from pathlib import Path
+from types import MappingProxyType
 
 import sumo
 import sumolib
@@ -209,6 +211,7 @@ def convert_layout(
     out_dir: str | Path,
     net_dir: str | Path | None = None,
     agvs: int | None = None,
+    settings: Mapping[str, float] = MappingProxyType({}),
 ) -> tuple[Path, Path]:
     """Write ``NET_DIR/NAME.net.xml`` and the scenario ``OUT_DIR/NAME.sumocfg`` (with its
     routes and agvsumo settings); ``net_dir`` defaults to ``out_dir``.
@@ -223,5 +226,6 @@ def convert_layout(
     fleet = agvs if agvs is not None else default_fleet_size(layout, topology)
     topology.check_capacity(fleet)  # before anything is written
     build_net(layout, net_path)
-    cfg = write_scenario(layout, Path(layout.source), net_path, out_dir, fleet, topology)
+    cfg = write_scenario(layout, Path(layout.source), net_path, out_dir, fleet, topology,
+                         settings)  # fmt: skip
     return net_path, cfg

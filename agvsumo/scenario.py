@@ -28,8 +28,10 @@ from __future__ import annotations
 
 import os
 import tomllib
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from types import MappingProxyType
 
 from lxml import etree
 
@@ -140,8 +142,12 @@ def sumocfg_xml(net_file: str, route_file: str) -> bytes:
     return etree.tostring(root, pretty_print=True, xml_declaration=True, encoding="UTF-8")
 
 
-def settings_toml(layout_ref: str, starts: list[str], scenario: str) -> str:
+def settings_toml(layout_ref: str, starts: list[str], scenario: str,
+                  settings: Mapping[str, float] = MappingProxyType({})) -> str:  # fmt: skip
+    """The scenario's ``.agvsumo.toml``; ``settings``: run settings an import gave (each
+    with where it came from: the openTCS energy levels)."""
     quoted = ", ".join(f'"{s}"' for s in starts)
+    given = "".join(f"{k} = {v!r}  # from the imported model\n" for k, v in settings.items())
     return (
         f"# agvsumo settings of the scenario {scenario}.sumocfg beside this file.\n"
         "# `python -m agvsumo run` reads them; command-line options override them.\n"
@@ -154,7 +160,7 @@ def settings_toml(layout_ref: str, starts: list[str], scenario: str) -> str:
         f"start = [{quoted}]\n\n"
         "[settings]\n"
         "# Any `--set` name, e.g. creation_rate = 0.00035 or dwell = 10.0;\n"
-        "# `python -m agvsumo run SCENARIO --set no_such=1` lists the known names.\n"
+        "# `python -m agvsumo run SCENARIO --set no_such=1` lists the known names.\n" + given
     )
 
 
@@ -171,6 +177,7 @@ def write_scenario(
     out_dir: Path,
     agvs: int,
     topology: Topology | None = None,
+    settings: Mapping[str, float] = MappingProxyType({}),
 ) -> Path:
     """Write ``NAME.rou.xml``, ``NAME.sumocfg`` and ``NAME.agvsumo.toml`` into ``out_dir``."""
     starts = start_stations(layout, agvs, topology=topology)
@@ -178,7 +185,8 @@ def write_scenario(
     rel = lambda p: Path(os.path.relpath(Path(p).resolve(), out_dir.resolve())).as_posix()  # noqa: E731
     name = layout.name
     _write(out_dir / f"{name}.rou.xml", routes_xml(layout, starts))
-    _write(out_dir / f"{name}{SETTINGS_SUFFIX}", settings_toml(rel(layout_path), starts, name))
+    _write(out_dir / f"{name}{SETTINGS_SUFFIX}", settings_toml(rel(layout_path), starts, name,
+                                                                settings))  # fmt: skip
     cfg = out_dir / f"{name}.sumocfg"
     _write(cfg, sumocfg_xml(rel(net_path), f"{name}.rou.xml"))
     return cfg

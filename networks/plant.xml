@@ -1,7 +1,8 @@
 <?xml version='1.0' encoding='UTF-8'?>
 <!--
   Imported by agvsumo from plant.opentcs.xml (openTCS plant model 7.0.0).
-  Notice: plant.opentcs.xml:879: 8 vehicles give the default fleet size; their speeds, sizes and energy levels are not used (agvsumo's AGV type applies)
+  Notice: plant.opentcs.xml:879: 8 vehicles give the default fleet size; their speeds and sizes are not used (agvsumo's AGV type applies)
+  Notice: plant.opentcs.xml:879: energyLevelSufficientlyRecharged not used (a charging AGV may leave for work above energyLevelGood)
   Notice: plant.opentcs.xml:1040: block names written as valid ids (3): 'Block charger 1' -> 'Block_charger_1', 'Block charger 2' -> 'Block_charger_2', 'Block charger 3' -> 'Block_charger_3'
 -->
 <layout name="plant" version="1">

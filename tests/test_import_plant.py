@@ -139,3 +139,21 @@ def test_short_run_with_every_controller(controller):
     assert m["agvs"] == 8 and m["transports_done"] >= 1
     for key in ("deadlocks", "collisions", "shared_station_steps", "head_on_steps", "teleports"):
         assert m[key] == 0, key
+
+
+def test_the_vehicles_energy_levels_become_the_battery_levels(result, tmp_path):
+    assert result.settings == {"battery_critical_pct": 15.0, "battery_good_pct": 60.0,
+                               "battery_full_pct": 95.0}  # fmt: skip
+    # a model whose vehicles charge between 25% and 80%: convert, run with batteries
+    text = PLANT.read_text().replace('energyLevelCritical="15"', 'energyLevelCritical="25"')
+    text = text.replace('energyLevelGood="60"', 'energyLevelGood="70"')
+    (tmp_path / "m.xml").write_text(text.replace('energyLevelFullyRecharged="95"',
+                                                 'energyLevelFullyRecharged="80"'))  # fmt: skip
+    proc = cli("convert", tmp_path / "m.xml", "-o", tmp_path / "s")
+    assert proc.returncode == 0, proc.stderr
+    got = run(RunConfig(tmp_path / "s" / "plant.sumocfg", duration=30,
+                        settings=(("battery", "1"),))).params  # fmt: skip
+    assert (got["battery_critical_pct"], got["battery_good_pct"], got["battery_full_pct"]) == (
+        25.0, 70.0, 80.0)  # fmt: skip
+    off = run(RunConfig(tmp_path / "s" / "plant.sumocfg", duration=30))
+    assert not off.params["battery"]  # the levels alone do not turn batteries on

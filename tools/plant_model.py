@@ -323,7 +323,7 @@ def write_plant(root: Path = ROOT) -> list[Path]:
     # as `python -m agvsumo convert networks/plant.opentcs.xml -o scenarios --net-dir networks`
     result = load_any(model)
     layout = read_layout(write_import(result, nets / f"{result.layout.name}.xml"))
-    net, cfg = convert_layout(layout, scen, nets, result.agvs)
+    net, cfg = convert_layout(layout, scen, nets, result.agvs, result.settings)
     settings = scen / f"{layout.name}.agvsumo.toml"
     with settings.open("a") as fh:
         fh.write(f"creation_rate = {CREATION_RATE}  # written by tools/plant_model.py\n")

@@ -52,7 +52,9 @@ class ImportResult:
     """A checked layout and what the import learned beside it.
 
     ``renamed`` maps source ids to the station ids they became (only changed ones);
-    ``agvs`` is the fleet size the source suggests (openTCS: its vehicles), or ``None``.
+    ``agvs`` is the fleet size the source suggests (openTCS: its vehicles), or ``None``;
+    ``settings`` run settings it gives (openTCS: the vehicles' energy levels as the
+    ``battery_*_pct`` levels), written into a converted scenario's ``[settings]``.
     """
 
     layout: Layout
@@ -60,6 +62,7 @@ class ImportResult:
     notices: tuple[Notice, ...] = ()
     renamed: Mapping[str, str] = field(default_factory=dict)
     agvs: int | None = None
+    settings: Mapping[str, float] = field(default_factory=dict)
 
     @property
     def imported(self) -> bool:
@@ -194,6 +197,7 @@ class Draft:
         self.tracks: list[_Track] = []
         self.directions: dict[tuple[str, str], _Track] = {}
         self.agvs: int | None = None
+        self.settings: dict[str, float] = {}
         self.blocks: list[tuple[str, str, list[str], list[tuple[str, str]], int | None]] = []
         self.untyped_names: dict[str, None] = {}  # operations or actions with no type
         self._notices: list[Notice] = []
@@ -349,7 +353,8 @@ class Draft:
                     exc.line,
                 ) from None
             raise
-        return ImportResult(layout, self.format, self.notices(), renamed, self.agvs)
+        return ImportResult(layout, self.format, self.notices(), renamed, self.agvs,
+                            dict(self.settings))  # fmt: skip
 
     def _layout_blocks(self, ids: dict[str, str]) -> tuple[list[Block], list[int | None]]:
         """The blocks with station ids (block names made valid ids too); a block left

@@ -13,14 +13,17 @@ The mapping (``docs/import.md`` explains each choice):
   operations its link allows, or, when the link lists none, those of its location type.
   ``Load cargo`` -> pick, ``Unload cargo`` -> drop, ``CHARGE`` -> charge (``NOP`` sets
   nothing), other names by ``--map OPERATION=TYPE``;
-* the ``<vehicle>`` elements give the default fleet size;
+* the ``<vehicle>`` elements give the default fleet size, and the first one's energy
+  levels (critical, good, fully recharged) the battery levels a converted scenario's
+  ``[settings]`` holds (used when batteries are on, ``docs/batteries.md``);
 * a ``<block>`` becomes a layout block (:class:`~agvsumo.layout.Block`): its points, its
   paths' directions and the points its locations are linked to; ``SINGLE_VEHICLE_ONLY``
   -> ``single-vehicle``, ``SAME_DIRECTION_ONLY`` -> ``same-direction``. The fleet enforces
   them (``docs/running.md``).
 
 Envelopes, bounding boxes, orientations, peripheral operations, properties, locked
-locations and the vehicles' own speeds and energy levels are not used: each is a notice.
+locations, the vehicles' own speeds, other vehicles' energy levels and the sufficiently
+recharged level are not used: each is a notice.
 The visual layout (drawing only) is ignored.
 """
 
@@ -225,10 +228,11 @@ def _vehicles(draft: Draft, vehicles: list[etree._Element]) -> None:
         return
     draft.agvs = len(vehicles)
     draft.note(
-        f"{len(vehicles)} vehicles give the default fleet size; their speeds, sizes and "
-        "energy levels are not used (agvsumo's AGV type applies)",
+        f"{len(vehicles)} vehicles give the default fleet size; their speeds and sizes are "
+        "not used (agvsumo's AGV type applies)",
         vehicles[0].sourceline,
     )
+    _energy_levels(draft, vehicles)
     for el in vehicles:
         what = f"vehicle {el.get('name')!r}"
         if el.get("envelopeKey"):
@@ -236,6 +240,34 @@ def _vehicles(draft: Draft, vehicles: list[etree._Element]) -> None:
                 "vehicle envelopes not used", f"{what} ({el.get('envelopeKey')})", el.sourceline
             )
         _unused_children(draft, el, what)
+
+
+#: openTCS vehicle attribute -> the battery level setting it gives (agvsumo.battery)
+ENERGY_LEVELS = {"energyLevelCritical": "battery_critical_pct",
+                 "energyLevelGood": "battery_good_pct",
+                 "energyLevelFullyRecharged": "battery_full_pct"}  # fmt: skip
+
+
+def _energy_levels(draft: Draft, vehicles: list[etree._Element]) -> None:
+    """The first vehicle's energy levels become the battery levels (used when batteries
+    are on); vehicles with other levels, and the level agvsumo has no use for, are
+    notices."""
+    first = vehicles[0]
+    for attr, setting in ENERGY_LEVELS.items():
+        value = first.get(attr)
+        if value is None:
+            continue
+        try:
+            draft.settings[setting] = float(value)
+        except ValueError:
+            raise _error(first, draft.source, f"{attr}={value!r} is not a number") from None
+    for el in vehicles[1:]:
+        if any(el.get(a) != first.get(a) for a in ENERGY_LEVELS):
+            draft.item("energy levels other than the first vehicle's not used",
+                       repr(el.get("name")), el.sourceline)  # fmt: skip
+    if first.get("energyLevelSufficientlyRecharged") is not None:
+        draft.note("energyLevelSufficientlyRecharged not used (a charging AGV may leave for "
+                   "work above energyLevelGood)", first.sourceline)  # fmt: skip
 
 
 def _operations(el: etree._Element, source: str) -> list[str]:

@@ -110,11 +110,12 @@ class Appender:
         if not fresh:
             with path.open(newline="") as fh:
                 head = next(csv.reader(fh), [])
-            if head != cols:
+            if head != cols and not _older_measures(head, cols):
                 why = ("it was written before the message counts were renamed: read it, run "
                        "the spec into a new file with --out" if set(head) & set(OLD_NAMES)
                        else "its columns differ from this spec's: use another --out")  # fmt: skip
                 raise ScenarioError(why, str(path))
+            cols = head  # a file from before a measure was added keeps its columns
             _end_with_newline(path)
         self.fh = path.open("a", newline="")
         self.writer = csv.DictWriter(self.fh, fieldnames=cols, extrasaction="ignore")
@@ -132,6 +133,14 @@ class Appender:
 
     def close(self) -> None:
         self.fh.close()
+
+
+def _older_measures(head: list[str], cols: list[str]) -> bool:
+    """Whether ``head`` is ``cols`` less measures added since (the energy measures of issue
+    15, say): such a file takes new rows without them, so a committed study still resumes."""
+    missing = [c for c in cols if c not in head]
+    return bool(missing) and set(missing) <= set(MEASURE_COLUMNS) and head == [
+        c for c in cols if c in head]  # fmt: skip
 
 
 def _end_with_newline(path: Path) -> None:

@@ -12,6 +12,7 @@ import pytest
 
 from agvsumo.batch import read_spec, run_batch
 from agvsumo.errors import ScenarioError
+from agvsumo.fleet.energy import ENERGY_MEASURES
 from agvsumo.results import read_results
 from agvsumo.summary import against_baseline, ci95, paired_difference, summarize
 
@@ -230,6 +231,20 @@ def test_results_written_before_the_renames_are_read_under_the_new_names(tmp_pat
     spec = read_spec(write_spec(tmp_path, 'controllers = ["cnet"]\nduration = 30\n'))
     with pytest.raises(ScenarioError, match="before the message counts were renamed"):
         run_batch(spec, out=old, progress=False)
+
+
+def test_a_file_from_before_a_measure_was_added_takes_new_rows_without_it(tmp_path):
+    spec = read_spec(write_spec(tmp_path, 'controllers = ["cnet"]\nduration = 30\nseeds = 2\n'))
+    run_batch(spec, progress=False)
+    first = read_results(spec.results)
+    # the file as a batch before the energy measures wrote it, with one row
+    older = first.drop(columns=ENERGY_MEASURES).iloc[:1]
+    older.to_csv(spec.results, index=False)
+    run_batch(spec, progress=False)  # resumes: runs seed 1 and appends it
+    again = read_results(spec.results)
+    assert len(again) == 2 and not set(ENERGY_MEASURES) & set(again.columns)
+    assert again.key.tolist() == first.key.tolist()
+    assert again.distance_m.tolist() == first.distance_m.tolist()  # the same runs
 
 
 def test_plots_of_two_profiles_go_to_a_folder_each(tmp_path):

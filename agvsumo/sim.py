@@ -183,13 +183,7 @@ def run(config: RunConfig) -> RunResult:
     rec = Recorder()
     if config.trace is not None and config.trace not in {f"agv{i}" for i in range(n_agvs)}:
         raise AgvsumoError(f"--trace {config.trace!r}: no such AGV (agv0 .. agv{n_agvs - 1})")
-    fleet_settings = FleetSettings(
-        dwell=run_p["dwell"],
-        reserve_ahead=run_p["reserve_ahead"],
-        park_after=run_p["park_after"],
-        stall_timeout=run_p["stall_timeout"],
-        battery=battery_settings(run_p),
-    )
+    fleet_settings = _fleet_settings(run_p)
     wall0 = wallclock.perf_counter()
     with tempfile.TemporaryDirectory(prefix="agvsumo-run-") as tmp:
         routes = Path(tmp) / "fleet.rou.xml"
@@ -228,6 +222,16 @@ def run(config: RunConfig) -> RunResult:
     result.cost = {"startup_s": stepping - entered, "steps_s": stepped - stepping,
                    "finish_s": done - stepped, "routing_mb": distances.nbytes / 1e6}  # fmt: skip
     return result
+
+
+def _fleet_settings(run_p: dict) -> FleetSettings:
+    return FleetSettings(
+        dwell=run_p["dwell"],
+        reserve_ahead=run_p["reserve_ahead"],
+        park_after=run_p["park_after"],
+        stall_timeout=run_p["stall_timeout"],
+        battery=battery_settings(run_p),
+    )
 
 
 def _channel(run_p: dict, rng: np.random.Generator, dt: float) -> Channel:

@@ -120,9 +120,10 @@ def test_eight_hours_on_the_warehouse_and_nobody_runs_flat(controller):
     assert (charges.value < 60.0).all()
 
 
-def test_the_field_method_charges_on_the_plant_without_a_stall():
-    # queues for a charger wait as long as a charge lasts: no stall (it was one)
-    result = run(RunConfig(ROOT / "scenarios" / "plant.sumocfg", controller="field",
+@pytest.mark.parametrize("controller", ["cnet", "greedy", "central", "dyncnet", "field"])
+def test_eight_hours_on_the_plant_and_nobody_runs_flat(controller):
+    # field: queues for a charger wait as long as a charge lasts, no stall (it was one)
+    result = run(RunConfig(ROOT / "scenarios" / "plant.sumocfg", controller=controller,
                            duration=8 * 3600, settings=(("battery", "1"),)))  # fmt: skip
     assert result.status == "ok" and result.measures["stranded_agvs"] == 0
     assert result.measures["charging_pct"] > 0

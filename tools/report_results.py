@@ -20,6 +20,7 @@ from functools import partial
 from pathlib import Path
 
 import pandas as pd
+from battery_study import section as battery_section  # beside this file
 from channel_study import section as channel_section  # beside this file
 from report_studies import (  # beside this file
     FIGS,
@@ -125,6 +126,7 @@ def main(argv: list[str] | None = None) -> int:
         )
     channel = channel_section(args.workers, args.cluster)  # counted in its own text
     parts.append(channel.replace("## The channel", "## The channel (issue 13)", 1))
+    parts.append(battery_section(args.workers, args.cluster))  # counted in its own text
     wall = time.perf_counter() - t0
     head = HEAD.format(runs=runs, hours=sim / 3600, minutes=wall / 60, machine=platform.machine())
     (DOCS / "results.md").write_text(head + tally_text(tally) + "\n\n".join(parts) + "\n")

@@ -393,13 +393,16 @@ class FieldController:
         return self.charging.on(view) and agv.soc < view.battery.good_pct
 
     def _chargers_for(self, view: View, agv, agent: AgvAgent) -> list[str]:
-        """The charge stations whose fields this AGV counts (:func:`counted`): those it
-        heard of recently enough, in name order."""
-        if not self._below_good(view, agv) or not agent.chargers:
+        """The charge stations whose fields this AGV counts (:func:`counted`), in name
+        order: below the critical level all of them (it knows where they are, and queues
+        at an occupied one rather than run flat), else those it heard of recently (free)."""
+        if not self._below_good(view, agv):
             return []
+        if agv.soc < view.battery.critical_pct:
+            return self.charging.chargers
         oldest = view.time - self.lifetime
         knows = any(t >= oldest for _, _, t in agent.transports.values())
-        if not counted(agv.soc, view.battery, knows):
+        if not agent.chargers or not counted(agv.soc, view.battery, knows):
             return []
         return sorted(c for c, (t,) in agent.chargers.items() if t >= oldest)
 

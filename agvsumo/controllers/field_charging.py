@@ -8,7 +8,8 @@ layout each step (``charger-field``); an occupied one is silent, so its entry ag
 the AGVs' caches (the freshness rule of transports, 4.3.1). An AGV counts the charge
 stations in its cache
 
-* below the *critical* level, always: they then outweigh every transport;
+* below the *critical* level, all of them, heard or not (it knows where they are and
+  queues at an occupied one rather than run flat): they then outweigh every transport;
 * between *critical* and *good*, only while it knows no transport (it charges when idle,
   as openTCS recharges idle vehicles);
 * from *good* up, never.

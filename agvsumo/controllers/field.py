@@ -162,8 +162,10 @@ class FieldController:
     def decide(self, view: View, inbox: dict[str, list[Message]]) -> list[Decision]:
         out: list[Decision] = []
         self._transport_agents(view, inbox)
+        good = math.inf  # below it an AGV thinks of charging; none without batteries
         if self.charging.on(view):
             self._charger_agents(view)
+            good = view.battery.good_pct
         at: dict[str, list] = {}  # pick location -> its open transports, this step
         for t in view.transports.values():
             at.setdefault(t.pick, []).append(t)
@@ -181,7 +183,7 @@ class FieldController:
                     elif task == "drop":  # putting its packet down: it listens again
                         dropping.append(agv.id)
                 continue
-            low = self._below_good(view, agv)  # batteries
+            low = good < math.inf and agv.soc < good  # (one test per step without batteries)
             if agv.task is not None and not (agv.task == "charge" and not low):
                 if agv.task == "charge" and agv.id in agents:  # keeps others off its charger
                     senders.append(agv.id)

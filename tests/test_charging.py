@@ -8,19 +8,20 @@ from types import MappingProxyType
 import pytest
 
 from agvsumo.battery import BatterySettings
+from agvsumo.comms import Channel, Message
 from agvsumo.controllers.charging import DWELL_S, RESERVE_PCT, ChargeRules
+from agvsumo.controllers.field import FieldController
 from agvsumo.controllers.field_charging import (
     PREFIX,
     charger_fields,
     charger_weight,
-    counted,
     is_charger,
 )
 from agvsumo.controllers.field_steps import FieldParams, TransportField, calculated_field
 from agvsumo.distances import Distances
 from agvsumo.layout import parse_layout
 from agvsumo.sim import RunConfig, run
-from agvsumo.view import AgvView, Charge, Reroute, View
+from agvsumo.view import AgvView, Charge, Reroute, TransportView, View
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -43,10 +44,11 @@ def agv(i, station, soc, task=None, plan=()) -> AgvView:
                    station, "f", 0.0, tuple(plan), task, False, False, soc)  # fmt: skip
 
 
-def view(agvs, battery=BATTERY) -> View:
+def view(agvs, battery=BATTERY, transports=(), time=1.0) -> View:
     ready = tuple(a.index for a in agvs if a.station and not a.plan and a.task is None)
-    return View(1.0, 1, 1.0, tuple(agvs), MappingProxyType({}), RING, DIST, frozenset(), ready,
-                None, battery)  # fmt: skip
+    ts = MappingProxyType({t.id: t for t in transports})
+    return View(time, int(time), 1.0, tuple(agvs), ts, RING, DIST, frozenset(), ready, None,
+                battery)  # fmt: skip
 
 
 def test_a_trip_is_affordable_with_its_reserve_left():
@@ -83,9 +85,8 @@ def test_an_agv_at_work_is_not_sent_to_charge():
 
 def test_charge_station_fields_by_hand():
     b = BatterySettings(critical_pct=20, good_pct=60)
-    assert counted(10, b, knows_transports=True) and counted(30, b, knows_transports=False)
-    assert not counted(30, b, knows_transports=True) and not counted(70, b, False)
-    assert charger_weight(10, b, 1.0) == 0.5 and charger_weight(30, b, 2.0) == 2.0
+    assert charger_weight(10, b, 1.0, 20.0) == 0.5 and charger_weight(30, b, 2.0, 20.0) == 12.0
+    assert charger_weight(60, b, 1.0, 20.0) == 21.0 and charger_weight(0, b, 1.0, 20.0) == 1e-3
     # from a, by its only direction b: to c 20 m, to f 50 m; hold-position on f itself
     assert charger_fields("a", ["b"], ["c", "f"], 0.5, DIST) == {
         f"{PREFIX}c": {"b": 10.0}, f"{PREFIX}f": {"b": 25.0}}  # fmt: skip
@@ -95,7 +96,7 @@ def test_charge_station_fields_by_hand():
 
 def test_a_charge_station_in_the_calculated_field_beats_a_transport_when_low():
     t = TransportField("t1", "e", 10)  # the highest priority, 40 m on by b
-    w = charger_weight(5, BATTERY, 1.0)  # 5% of a critical 15%: a third
+    w = charger_weight(5, BATTERY, 1.0, 20.0)  # 5% of a critical 15%: a third
     extra = charger_fields("a", ["b"], ["c"], w, DIST)
     cf = calculated_field("a", None, [t], [], {"t1": 40.0, f"{PREFIX}c": 20.0}, DIST,
                           FieldParams(), extra)  # fmt: skip
@@ -104,6 +105,28 @@ def test_a_charge_station_in_the_calculated_field_beats_a_transport_when_low():
     # 40 m * (1 + 5 / 10) the rest
     fmin = 20.0 / 3
     assert cf.values["b"][0] == pytest.approx(fmin + fmin / (1 + fmin / 60.0))
+
+
+def test_a_field_agv_weighs_free_chargers_against_work_and_below_critical_only_charges():
+    # from a: the lowest-priority transport at d, 30 m (field 30 * (1 + 5 / 1) = 180), the
+    # free charger f 50 m (field 50 * w(soc)); c is occupied (silent)
+    t1 = TransportView("t1", "d", "e", 1, 1, 0.0, "waiting")
+    heard = Message("transport-field", "t1", ("t1", "d", 1))
+    free_f = Message("charger-field", f"{PREFIX}f", "f")
+
+    def mit(soc, messages):
+        fc = FieldController(RING, DIST, Channel(), {}, None)
+        fc.decide(view([agv(0, "a", soc)], transports=[t1]), {"agv0": messages})
+        return fc.agents["agv0"].mit
+
+    assert mit(70.0, [heard, free_f]) == "t1"  # above good: no charger counted
+    assert mit(40.0, [heard, free_f]) == "t1"  # w = 12.1: 605 against 180
+    assert mit(16.0, [heard, free_f]) == f"{PREFIX}f"  # w = 1.44: 72 against 180
+    assert mit(40.0, [free_f]) == f"{PREFIX}f"  # nothing else to do
+    assert mit(10.0, [heard, free_f]) == f"{PREFIX}f"  # below critical: charge
+    # below critical, no charger heard free: it neither works nor heads for an occupied
+    # charger (it waits: the fleet parks it)
+    assert mit(10.0, [heard]) is None
 
 
 @pytest.mark.parametrize("controller", ["cnet", "greedy", "central", "dyncnet", "field"])

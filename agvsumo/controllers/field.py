@@ -57,7 +57,6 @@ from agvsumo.controllers.field_charging import (
     PREFIX,
     charger_fields,
     charger_weight,
-    counted,
     is_charger,
 )
 from agvsumo.controllers.field_steps import (
@@ -113,6 +112,7 @@ class AgvAgent:
     plan_key: tuple | None = None  # (committed station, plan) of plan_m
     plan_m: float = 0.0  # metres along that plan, kept while it stays the same
     chargers: dict[str, tuple[float]] = field(default_factory=dict)  # station -> (time,)
+    urgent: bool = False  # its charge began below critical: no work until good
 
 
 class FieldController:
@@ -135,6 +135,8 @@ class FieldController:
         "freshThreshold": Param(0.1, "freshness below which a cache entry is removed", 0.0),
         "paramCharge": Param(1.0, "charge station field weight, batteries (field_charging.py)",
                              0.0),
+        "paramChargeSpan": Param(20.0, "growth of that weight from critical to good level",
+                                 0.0),
     }  # fmt: skip
 
     def __init__(self, layout: Layout, distances: Distances, channel: Channel, params: dict,
@@ -163,9 +165,10 @@ class FieldController:
         out: list[Decision] = []
         self._transport_agents(view, inbox)
         good = math.inf  # below it an AGV thinks of charging; none without batteries
+        critical = 0.0  # below it an AGV counts charge stations only, no transports
         if self.charging.on(view):
             self._charger_agents(view)
-            good = view.battery.good_pct
+            good, critical = view.battery.good_pct, view.battery.critical_pct
         at: dict[str, list] = {}  # pick location -> its open transports, this step
         for t in view.transports.values():
             at.setdefault(t.pick, []).append(t)
@@ -184,12 +187,13 @@ class FieldController:
                         dropping.append(agv.id)
                 continue
             low = good < math.inf and agv.soc < good  # (one test per step without batteries)
-            if agv.task is not None and not (agv.task == "charge" and not low):
-                if agv.task == "charge" and agv.id in agents:  # keeps others off its charger
+            task = agv.task
+            if task is not None and (task != "charge" or (low and agents[agv.id].urgent)):
+                if task == "charge":  # keeps others off its charger
                     senders.append(agv.id)
                     payloads.append((agents[agv.id].mit, 0.0))
                     rows.append(agv.index)
-                continue  # picking up, or charging below good: nothing to decide
+                continue  # picking up, or an urgent charge below good: nothing to decide
             agent = agents.get(agv.id)
             if agent is None:
                 agent = agents[agv.id] = AgvAgent(agv.id)
@@ -208,6 +212,8 @@ class FieldController:
                             ackers.append(agent.id)
                     elif kind == "charger-field":
                         agent.chargers[payload] = (now,)
+            if task == "charge":  # charging when idle, not urgent: its charger, heard or not
+                agent.chargers[station] = (now,)
             if now >= agent.next_sweep:  # stale entries are never read (see _fields_for)
                 agent.next_sweep = now + SWEEP_EVERY
                 oldest = now - lifetime
@@ -215,7 +221,8 @@ class FieldController:
                     for key in [k for k, v in cache.items() if v[-1] < oldest]:
                         del cache[key]  # its freshness fell below the threshold
             wants = low and bool(self._chargers_for(view, agv, agent))
-            if not agent.transports and agent.mit is None and not wants:
+            work = not low or agv.soc >= critical  # below critical: no work
+            if not (work and agent.transports) and agent.mit is None and not wants:
                 # no transport known or wanted (most idle AGVs): no buffer to fill (what
                 # _fill_buffer would find), a pick-up only if a packet is right here
                 if station is not None and station in at and not agv.plan:
@@ -244,9 +251,9 @@ class FieldController:
                 target, dist = plan[-1], agv.committed_distance + agent.plan_m
             filled = False  # the fill put a station into the buffer
             if dist <= look_ahead:
-                if agent.transports or wants:
+                if (work and agent.transports) or wants:
                     buffer = (target, came_from, dist)
-                    decided = self._fill_buffer(view, agv, agent, station, buffer)
+                    decided = self._fill_buffer(view, agv, agent, station, buffer, work)
                     filled = bool(decided) and isinstance(decided[-1], Append)
                     out.extend(decided)
                 else:  # an empty cache: nothing to decide for, idle (what _fill_buffer does)
@@ -259,6 +266,7 @@ class FieldController:
                     continue
                 if agv.task is None and agent.mit == PREFIX + station:  # held on its charger
                     out.append(Charge(agv.id))
+                    agent.urgent = agv.soc < critical
             # report 4.3.1: the AGV field: id, most important transport, distance to it
             pick = agent.mit_pick
             if pick:
@@ -310,10 +318,11 @@ class FieldController:
         self.channel.broadcast_each("transport-field", senders, payloads, "agv", xs, ys, ranges)
 
     def _fields_for(self, view: View, agent: AgvAgent, station: str | None,
-                    chargers: frozenset[str] = frozenset()):  # fmt: skip
+                    chargers: frozenset[str] = frozenset(), work: bool = True):  # fmt: skip
         """The transport and AGV fields in the cache, fresh enough; ``chargers``: the
-        charge stations' field ids this AGV counts too (AGVs heading there repel)."""
-        if not agent.transports and not chargers:
+        charge stations' field ids this AGV counts too (AGVs heading there repel); without
+        ``work`` (below the critical level) no transports."""
+        if not (work and agent.transports) and not chargers:
             return [], []
         now, half = view.time, self.params["freshHalfLife"]
         here = view.transports
@@ -324,7 +333,7 @@ class FieldController:
         oldest = now - self.lifetime  # older entries are below the freshness threshold
         new = tuple.__new__  # TransportField(...) without the Python-level __new__
         transports, ids = [], set()
-        for tid, (pick, prio, t) in cache.items():
+        for tid, (pick, prio, t) in cache.items() if work else ():
             if t >= oldest:
                 transports.append(new(TransportField, (tid, pick, prio, freshness(now - t, half))))
                 ids.add(tid)
@@ -336,7 +345,7 @@ class FieldController:
         return transports, agvs
 
     def _fill_buffer(self, view: View, agv, agent: AgvAgent, station: str | None,
-                     buffer: tuple[str, str | None, float]) -> list[Decision]:  # fmt: skip
+                     buffer: tuple[str, str | None, float], work: bool) -> list[Decision]:  # fmt: skip
         """Report 4.3.3: while the buffer's end lies within the look-ahead, decide for it."""
         out: list[Decision] = []
         target, came_from, dist = buffer
@@ -345,11 +354,12 @@ class FieldController:
         appended: list[str] = []
         chargers = self._chargers_for(view, agv, agent)
         ids = frozenset(PREFIX + c for c in chargers)
-        transports, agvs = self._fields_for(view, agent, station, ids)  # the same every pass
+        transports, agvs = self._fields_for(view, agent, station, ids, work)  # same every pass
         d = self.distances
         cols = d.columns([t.pick for t in transports])
         picks = {t.id: t.pick for t in transports} | {PREFIX + c: c for c in chargers}
-        weight = (charger_weight(agv.soc, view.battery, self.params["paramCharge"])
+        q = self.params
+        weight = (charger_weight(agv.soc, view.battery, q["paramCharge"], q["paramChargeSpan"])
                   if chargers else 0.0)  # fmt: skip
         for _ in range(64):  # each pass adds one station; the look-ahead bounds them
             if dist > self.params["lookAhead"]:
@@ -370,7 +380,8 @@ class FieldController:
                                   self.p, extra)  # fmt: skip
             direction, tid = cf.choice
             if self.trace == agv.id:
-                print(f"t={view.time:g} {agv.id} {cf.describe()}", file=sys.stderr)
+                soc = f" soc {agv.soc:.1f}%" if view.battery is not None else ""
+                print(f"t={view.time:g} {agv.id}{soc} {cf.describe()}", file=sys.stderr)
             self._set_mit(agent, tid, out, pick=picks[tid])
             if direction is HOLD:
                 break
@@ -395,17 +406,11 @@ class FieldController:
         return self.charging.on(view) and agv.soc < view.battery.good_pct
 
     def _chargers_for(self, view: View, agv, agent: AgvAgent) -> list[str]:
-        """The charge stations whose fields this AGV counts (:func:`counted`), in name
-        order: below the critical level all of them (it knows where they are, and queues
-        at an occupied one rather than run flat), else those it heard of recently (free)."""
-        if not self._below_good(view, agv):
+        """The charge stations whose fields this AGV counts: below the good level, those it
+        heard of recently (the free ones; a charging AGV its own), in name order."""
+        if not agent.chargers or not self._below_good(view, agv):
             return []
-        if agv.soc < view.battery.critical_pct:
-            return self.charging.chargers
         oldest = view.time - self.lifetime
-        knows = any(t >= oldest for _, _, t in agent.transports.values())
-        if not agent.chargers or not counted(agv.soc, view.battery, knows):
-            return []
         return sorted(c for c, (t,) in agent.chargers.items() if t >= oldest)
 
     def _charger_agents(self, view: View) -> None:

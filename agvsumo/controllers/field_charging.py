@@ -5,28 +5,44 @@ energy the AGV has left").
 Our formula, in the report's terms (lower is better, 4.4). A charge station is an agent
 like a transport: while no AGV stands on it, it broadcasts its field over the whole
 layout each step (``charger-field``); an occupied one is silent, so its entry ages out of
-the AGVs' caches (the freshness rule of transports, 4.3.1). An AGV counts the charge
-stations in its cache
+the AGVs' caches (the freshness rule of transports, 4.3.1). Below the *good* level an AGV
+counts the charge stations in its cache (the free ones), and a charging AGV its own:
 
-* below the *critical* level, all of them, heard or not (it knows where they are and
-  queues at an occupied one rather than run flat): they then outweigh every transport;
-* between *critical* and *good*, only while it knows no transport (it charges when idle,
-  as openTCS recharges idle vehicles);
-* from *good* up, never.
+* between *critical* and *good*, together with its transports: the charge stations pull
+  harder as the battery empties (the weight below), so AGVs charge before they must while
+  chargers are free (opportunity charging);
+* below *critical*, alone: it counts no transports (openTCS's critical level: no work,
+  charge). It heads for a free charge station, and with none free it waits idle (the
+  fleet parks it) until one is heard again.
 
 Each counted charge station ``c`` adds a partial field: step 1 as for a transport (the
 route distance from the station decided for to ``c`` by direction ``j``, hold-position 1
 on ``c`` itself), times a weight in place of step 2's priority and freshness factor:
 
-    w(soc) = paramCharge * soc / critical   below critical (at least 1e-3), else paramCharge
+    w(soc) = paramCharge * (1 + paramChargeSpan * (soc - critical) / (good - critical))
+                                           between critical and good
+    w(soc) = paramCharge * soc / critical  below critical (at least 1e-3)
 
-With the default ``paramCharge`` 1 a charge station at the critical level is as attractive
-as a transport of the highest priority with no priority factor at all, so it wins; lower,
-it wins by more. The repulsion of step 2 extra applies as to transports: an AGV heading
-for a charge station, or charging on it, announces it as its most important target in its
-AGV field (distance 0 while charging), so AGVs farther from it are pushed to another one.
-Steps 3 and 4 apply unchanged. A charging AGV decides again only from *good* up (it may
-leave for a transport); the fleet ends a charge at *full*.
+A transport's field is its distance times ``1 + paramPrior / priority + (1 - fresh) *
+paramFresh`` (step 2), 1.5 to 6 for fresh entries at the defaults. With the defaults (1 and
+20) a charge station near *good* weighs 21 times its distance, so it beats only transports
+several times farther away; at *critical* it weighs its distance alone and beats a
+transport as near.
+
+Why these rules (the study of issue 15: the warehouse, 14 AGVs, 5 chargers, half charged,
+4 h, 5 seeds, docs/results.md): counting charge stations only when an AGV knew no
+transport left them idle at the default and heavy loads until every AGV fell below
+critical at once; queueing in the aisle before an occupied charger, or following
+transports it could not afford, then drove AGVs round the loop until they ran flat (19
+stranded). With these rules none is stranded at any load.
+
+The repulsion of step 2 extra applies as to transports: an AGV heading for a charge
+station, or charging on it, announces it as its most important target in its AGV field
+(distance 0 while charging), so AGVs farther from it are pushed to another one. Steps 3
+and 4 apply unchanged. An AGV that began to charge below *critical* decides again only
+from *good* up (it may then leave for a transport); one that began above it decides each
+step and leaves when a transport's field beats its charger's. The fleet ends a charge at
+*full*.
 
 An AGV picks up only a transport whose trip it can afford (:mod:`.charging`'s test: it
 learns the drop location at the pick location); one it cannot afford is forgotten.
@@ -48,23 +64,17 @@ def is_charger(source: str | None) -> bool:
     return source is not None and source.startswith(PREFIX)
 
 
-def charger_weight(soc: float, battery: BatterySettings, param: float) -> float:
-    """``w(soc)`` of the module doc.
+def charger_weight(soc: float, battery: BatterySettings, param: float, span: float) -> float:
+    """``w(soc)`` of the module doc (``param``: paramCharge, ``span``: paramChargeSpan).
 
     >>> b = BatterySettings(critical_pct=15, good_pct=60)
-    >>> charger_weight(40, b, 1.0), charger_weight(7.5, b, 1.0), charger_weight(0, b, 1.0)
-    (1.0, 0.5, 0.001)
+    >>> [charger_weight(s, b, 1.0, 20.0) for s in (60, 37.5, 15, 7.5, 0)]
+    [21.0, 11.0, 1.0, 0.5, 0.001]
     """
-    if soc >= battery.critical_pct:
-        return param
-    return max(MIN_WEIGHT, param * soc / max(battery.critical_pct, 1e-9))
-
-
-def counted(soc: float, battery: BatterySettings, knows_transports: bool) -> bool:
-    """Whether an AGV counts the charge stations it knows of (module doc)."""
-    if soc < battery.critical_pct:
-        return True
-    return soc < battery.good_pct and not knows_transports
+    critical = battery.critical_pct
+    if soc >= critical:
+        return param * (1.0 + span * (soc - critical) / max(battery.good_pct - critical, 1e-9))
+    return max(MIN_WEIGHT, param * soc / max(critical, 1e-9))
 
 
 def charger_fields(target: str, directions: Sequence[str], chargers: Sequence[str],

@@ -31,6 +31,7 @@ class BatterySettings:
     critical_pct: float = 15.0  # below: go and charge (openTCS: critical)
     good_pct: float = 60.0  # above: may leave the charger for work (openTCS: good)
     full_pct: float = 95.0  # charging ends (openTCS: fully recharged)
+    chargers: int = 0  # charge stations in use: the layout's first N, in file order; 0: all
 
 
 #: each setting's name (``battery_`` + the field's name) and what it means
@@ -45,6 +46,7 @@ _HELP = {
     "critical_pct": "below this state of charge an AGV goes and charges, percent",
     "good_pct": "above this a charging AGV may leave for work, percent",
     "full_pct": "charging ends at this state of charge, percent",
+    "chargers": "charge stations in use: the layout's first N in file order (0: all)",
 }
 
 
@@ -76,3 +78,13 @@ def battery_settings(run: dict) -> BatterySettings | None:
     if s.capacity_kwh <= 0:
         raise AgvsumoError("battery_capacity_kwh must be above 0")
     return s
+
+
+def chargers_in_use(charges: list[str], battery: BatterySettings | None) -> list[str]:
+    """The charge stations in use: all of ``charges`` (the layout's, in file order), or its
+    first ``battery.chargers``; more than the layout has is a one-line error."""
+    n = 0 if battery is None else battery.chargers
+    if n != int(n) or n > len(charges):
+        raise AgvsumoError(f"battery_chargers = {n:g}: expected a whole number up to the "
+                           f"layout's {len(charges)} charge stations")  # fmt: skip
+    return list(charges[: int(n)] if n else charges)

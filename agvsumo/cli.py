@@ -229,8 +229,9 @@ def _result_commands(sub) -> None:
     p.add_argument("--measures", nargs="+", default=None, help="measures to show")
     p.add_argument("--out", type=Path, default=None, help="write the summary as CSV")
     p.set_defaults(func=commands.cmd_summarize)
-    p = sub.add_parser("plot", help="figures from batch results (PNG)")
-    p.add_argument("results", type=Path, help="a results CSV written by batch")
+    p = sub.add_parser("plot", help="figures from batch results or from one run (PNG)")
+    p.add_argument("results", type=Path, help="a results CSV written by batch, or a run's "
+                   "--out folder (transports waiting and state of charge over time)")  # fmt: skip
     p.add_argument("-o", "--out", type=Path, required=True, help="folder for the PNG files")
     p.set_defaults(func=commands.cmd_plot)
 

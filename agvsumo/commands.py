@@ -160,9 +160,17 @@ def cmd_summarize(args: argparse.Namespace) -> int:
 
 
 def cmd_plot(args: argparse.Namespace) -> int:
-    from agvsumo.plots import plot_all
+    import pandas as pd
+
+    from agvsumo.plots import plot_all, run_over_time
     from agvsumo.results import read_results
 
+    if args.results.is_dir():  # a run's --out folder
+        samples = args.results / "samples.csv"
+        if not samples.is_file():
+            raise AgvsumoError(f"{args.results}: no samples.csv (a folder written by run --out)")
+        print(f"wrote {run_over_time(pd.read_csv(samples), args.out / 'over-time.png')}")
+        return 0
     written = plot_all(read_results(args.results), args.out)
     for path in written:
         print(f"wrote {path}")

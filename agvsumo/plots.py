@@ -30,7 +30,14 @@ LABELS = {
     "throughput_per_hour": "throughput (per hour)",
     "transmissions_per_100_steps": "messages transmitted (per 100 steps)",
     "receptions_per_100_steps": "messages received (per 100 steps)",
+    "charging_pct": "AGV time charging (%)",
+    "min_soc_pct": "lowest state of charge (%)",
+    "stranded_agvs": "AGVs stranded (battery empty)",
+    "energy_kwh": "energy drawn, all AGVs (kWh)",
 }
+#: plotted against each varying parameter; the energy measures where runs had batteries
+SHOWN = ("wait_s", "wait_all_s", "distance_per_transport_m", "throughput_per_hour")
+ENERGY_SHOWN = ("charging_pct", "min_soc_pct", "stranded_agvs", "energy_kwh")
 
 
 def _ok(frame: pd.DataFrame) -> pd.DataFrame:
@@ -178,8 +185,8 @@ def plot_all(frame: pd.DataFrame, out: Path) -> list[Path]:
     varying = [c for c in config_columns(frame)
                if c not in ("scenario", "controller") and frame[c].nunique() > 1]  # fmt: skip
     for parameter in varying:
-        shown = ("wait_s", "wait_all_s", "distance_per_transport_m", "throughput_per_hour")
-        for measure in [m for m in shown if m in frame]:  # results before issue 13 lack some
+        energy = [m for m in ENERGY_SHOWN if m in frame and frame[m].notna().any()]
+        for measure in [m for m in SHOWN if m in frame] + energy:  # older results lack some
             written.append(
                 measure_vs_parameter(
                     frame, parameter, measure, out / f"{measure}-vs-{parameter}.png"
@@ -201,3 +208,27 @@ def plot_all(frame: pd.DataFrame, out: Path) -> list[Path]:
     if "paramPrior" in varying:
         written.append(wait_by_priority(frame, out / "wait-by-priority.png"))
     return written
+
+
+def run_over_time(samples: pd.DataFrame, path: Path) -> Path:
+    """One run's ``samples.csv`` (a ``run --out`` folder): transports waiting over time,
+    and with batteries the fleet's mean and lowest state of charge beneath."""
+    energy = "soc_mean_pct" in samples and samples.soc_mean_pct.notna().any()
+    fig, axes = plt.subplots(2 if energy else 1, 1, figsize=(7, 5.5 if energy else 3.2),
+                             sharex=True, squeeze=False)  # fmt: skip
+    hours = samples.time / 3600
+    top = axes[0][0]
+    top.plot(hours, samples.waiting, lw=0.8)
+    top.set_ylabel("transports waiting")
+    top.grid(alpha=0.3)
+    if energy:
+        ax = axes[1][0]
+        ax.plot(hours, samples.soc_mean_pct, label="mean")
+        ax.plot(hours, samples.soc_min_pct, ls=":", label="lowest")
+        ax.set_ylabel("state of charge (%)")
+        ax.set_ylim(0, 100)
+        ax.legend()
+        ax.grid(alpha=0.3)
+    axes[-1][0].set_xlabel("time (h)")
+    return _save(fig, path)
+

@@ -337,3 +337,33 @@ creation_rate = [0.0005, 0.001]
 
     written = {p.name for p in plot_all(read_results(one), tmp_path / "png2")}
     assert {"field-vs-cnet.png", "wait-by-pick.png", "waiting-over-time.png"} <= written
+
+
+def test_plots_show_the_energy_measures_only_of_runs_with_batteries(tmp_path):
+    from agvsumo.plots import plot_all
+
+    rows = read_results(Path(__file__).resolve().parent.parent / "results" / "batteries.csv")
+    rows = rows[rows.controller.isin(["field", "cnet"]) & (rows.seed.astype(int) < 2)]
+    names = {p.name for p in plot_all(rows, tmp_path / "with")}
+    assert {"stranded_agvs-vs-battery.png", "charging_pct-vs-creation_rate.png",
+            "min_soc_pct-vs-creation_rate.png", "energy_kwh-vs-battery.png"} <= names  # fmt: skip
+    without = rows[~rows.battery.astype(bool)]
+    names = {p.name for p in plot_all(without, tmp_path / "without")}
+    assert "wait_s-vs-creation_rate.png" in names
+    assert not any(n.startswith(("charging_pct", "stranded_agvs", "min_soc")) for n in names)
+
+
+def test_plot_of_a_run_folder_shows_waiting_and_the_state_of_charge(tmp_path):
+    root = Path(__file__).resolve().parent.parent
+    run_dir, png = tmp_path / "run", tmp_path / "png"
+    subprocess.run([sys.executable, "-m", "agvsumo", "run", str(root / "scenarios" /
+                    "warehouse.sumocfg"), "--duration", "120", "--set", "battery=1", "--out",
+                    str(run_dir), "-q"], check=True, capture_output=True)  # fmt: skip
+    proc = subprocess.run([sys.executable, "-m", "agvsumo", "plot", str(run_dir), "-o", str(png)],
+                          capture_output=True, text=True)  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    assert (png / "over-time.png").read_bytes()[:4] == b"\x89PNG"
+    proc = subprocess.run([sys.executable, "-m", "agvsumo", "plot", str(tmp_path), "-o", str(png)],
+                          capture_output=True, text=True)  # fmt: skip
+    assert proc.returncode == 1 and "no samples.csv" in proc.stderr
+    assert proc.stderr.strip().count("\n") == 0

@@ -7,7 +7,7 @@ from types import MappingProxyType
 
 import pytest
 
-from agvsumo.battery import BatterySettings
+from agvsumo.battery import BatterySettings, chargers_in_use
 from agvsumo.comms import Channel, Message
 from agvsumo.controllers.charging import DWELL_S, RESERVE_PCT, ChargeRules
 from agvsumo.controllers.field import FieldController
@@ -19,6 +19,7 @@ from agvsumo.controllers.field_charging import (
 )
 from agvsumo.controllers.field_steps import FieldParams, TransportField, calculated_field
 from agvsumo.distances import Distances
+from agvsumo.errors import AgvsumoError
 from agvsumo.layout import parse_layout
 from agvsumo.sim import RunConfig, run
 from agvsumo.view import AgvView, Charge, Reroute, TransportView, View
@@ -150,3 +151,48 @@ def test_eight_hours_on_the_plant_and_nobody_runs_flat(controller):
                            duration=8 * 3600, settings=(("battery", "1"),)))  # fmt: skip
     assert result.status == "ok" and result.measures["stranded_agvs"] == 0
     assert result.measures["charging_pct"] > 0
+
+
+def test_battery_chargers_puts_only_the_first_stations_to_use():
+    assert chargers_in_use(["c1", "c2", "c3"], BatterySettings(chargers=2)) == ["c1", "c2"]
+    assert chargers_in_use(["c1", "c2"], BatterySettings()) == ["c1", "c2"]  # 0: all
+    with pytest.raises(AgvsumoError, match="battery_chargers = 3: expected a whole number up"):
+        chargers_in_use(["c1", "c2"], BatterySettings(chargers=3))
+    for controller in ("cnet", "field"):
+        result = run(RunConfig(ROOT / "scenarios" / "warehouse.sumocfg", controller=controller,
+                               duration=3600, seed=1, settings=(
+                                   ("battery", "1"), ("battery_start_pct", "20"),
+                                   ("battery_chargers", "2"))))  # fmt: skip
+        charges = result.events[result.events.kind == "charge"]
+        assert len(charges) >= 2 and set(charges.station) == {"c1", "c2"}
+
+
+# a one-way ring whose charge stations c and f lie on the ring itself (AGVs drive through
+# them), with a drop siding g: a charging AGV must make way for those passing
+THROUGH = """<layout name="through">
+  <station id="a" x="0" y="0" type="park"/><station id="b" x="10" y="0" type="pick"/>
+  <station id="c" x="20" y="0" type="charge"/><station id="d" x="20" y="10" type="pick"/>
+  <station id="e" x="10" y="10" type="drop"/><station id="f" x="0" y="10" type="charge"/>
+  <station id="g" x="-10" y="5" type="drop"/>
+  <segment from="a" to="b"/><segment from="b" to="c"/><segment from="c" to="d"/>
+  <segment from="d" to="e"/><segment from="e" to="f"/><segment from="f" to="a"/>
+  <segment from="f" to="g"/><segment from="g" to="a"/>
+</layout>"""
+
+
+@pytest.mark.parametrize("controller", ["field", "cnet", "central"])
+def test_chargers_on_the_only_way_round_do_not_stop_the_fleet(controller, tmp_path):
+    from agvsumo.convert import convert_layout
+    from agvsumo.layout import read_layout
+
+    src = tmp_path / "through.xml"
+    src.write_text(THROUGH)
+    _, cfg = convert_layout(read_layout(src), tmp_path / "scenario", agvs=3)
+    result = run(RunConfig(cfg, controller=controller, duration=7200, settings=(
+        ("battery", "1"), ("battery_start_pct", "25"), ("creation_rate", "0.003"))))  # fmt: skip
+    m, events = result.measures, result.events
+    assert result.status == "ok" and m["stranded_agvs"] == 0 and m["teleports"] == 0
+    assert (events.kind == "charge").sum() >= 2
+    # each AGV falls below critical within the two hours and keeps working: the field
+    # method's AGVs stood queued behind charging ones before (2 transports in two hours)
+    assert m["transports_done"] >= 20

@@ -17,6 +17,7 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import pandas as pd
 
+from agvsumo.battery import BatterySettings
 from agvsumo.batch import read_spec, run_batch
 from agvsumo.results import read_results
 from agvsumo.sim import RunConfig, run
@@ -25,7 +26,8 @@ from agvsumo.summary import summarize
 ROOT = Path(__file__).resolve().parent.parent
 SPECS = ROOT / "specs"
 FIGS = ROOT / "docs" / "results"
-SHOWN = ["wait_all_s", "throughput_per_hour", "charging_pct", "min_soc_pct", "stranded_agvs"]
+SHOWN = ["wait_all_s", "throughput_per_hour", "charging_pct", "min_soc_pct", "end_soc_pct",
+         "stranded_agvs"]  # fmt: skip
 CONTROLLERS = ["field", "cnet", "central", "dyncnet"]
 
 
@@ -41,6 +43,15 @@ def _table(s: pd.DataFrame) -> str:
         cells = " | ".join(_cell(row, m) for m in SHOWN)
         lines.append(f"| {row['controller']} | {row['creation_rate']:g} | {on} | {cells} |")
     return "\n".join(lines)
+
+
+def with_end_soc(frame: pd.DataFrame) -> pd.DataFrame:
+    """``end_soc_pct``: the fleet's mean state of charge at the end, from the energy
+    accounts (start + charged - drawn, which they keep exactly: tests/test_energy.py)."""
+    capacity = BatterySettings().capacity_kwh  # the spec keeps the default
+    start = frame.battery_start_pct.astype(float)
+    net = (frame.charged_kwh - frame.energy_kwh) / (frame.agvs.astype(float) * capacity)
+    return frame.assign(end_soc_pct=start + 100 * net)
 
 
 def _costs(s: pd.DataFrame) -> list[str]:
@@ -97,7 +108,7 @@ def _soc_plot(path: Path) -> Path:
 
 def section(workers: int | None = None, cluster: str | None = None) -> str:
     spec = read_spec(SPECS / "batteries.toml")
-    frame = read_results(run_batch(spec, workers=workers, cluster=cluster))
+    frame = with_end_soc(read_results(run_batch(spec, workers=workers, cluster=cluster)))
     keys = ["controller", "creation_rate", "battery"]
     s = summarize(frame, SHOWN).sort_values(keys, key=lambda c: c.map(
         {n: i for i, n in enumerate(CONTROLLERS)}) if c.name == "controller" else c)  # fmt: skip

@@ -18,6 +18,7 @@ off and every transport is affordable.
 
 from __future__ import annotations
 
+from agvsumo.battery import chargers_in_use
 from agvsumo.distances import Distances
 from agvsumo.layout import Layout
 from agvsumo.view import AgvView, Charge, Decision, Reroute, View
@@ -30,12 +31,31 @@ DWELL_S = 10.0  # s: the default dwell (a run's own dwell is the fleet's; the es
 class ChargeRules:
     def __init__(self, layout: Layout, distances: Distances):
         self.distances = distances
-        self.chargers = list(layout.charges)
+        self._charges = list(layout.charges)
+        self.chargers = self._charges  # those in use (battery_chargers), known at the first view
+        self.charger_set = frozenset(self.chargers)
+        self._settings = None  # the battery settings they were chosen by
         self.bound: dict[str, str] = {}  # AGV -> the charge station it drives to or is on
         self._nearest: dict[str, float] = {}
+        # each charge station with the stations of the single-vehicle blocks it is in: an
+        # AGV on any of them keeps every other AGV off it
+        self.mates = {c: frozenset({c}).union(*(b.stations for b in layout.blocks
+                      if b.type == "single-vehicle" and c in b.stations)) for c in self._charges}  # fmt: skip
 
     def on(self, view: View | None) -> bool:
-        return view is not None and view.battery is not None and bool(self.chargers)
+        if view is None or view.battery is None:
+            return False
+        if view.battery is not self._settings:
+            self._settings, self._nearest = view.battery, {}
+            self.chargers = chargers_in_use(self._charges, view.battery)
+            self.charger_set = frozenset(self.chargers)
+        return bool(self.chargers)
+
+    def free(self, taken: set[str], agv: AgvView | None = None) -> list[str]:
+        """The charge stations in use that no station of ``taken`` keeps others off (the
+        one ``agv`` stands on is free for it)."""
+        here = agv.station if agv is not None else None
+        return [c for c in self.chargers if c == here or not (self.mates[c] & taken)]
 
     def busy(self, view: View, agv: AgvView) -> bool:
         """Not free for work: bound for a charger, and not yet charged up to *good*."""
@@ -82,7 +102,7 @@ class ChargeRules:
                 continue
             if agv.soc >= view.battery.critical_pct:
                 continue
-            free = [c for c in self.chargers if c not in taken or c == agv.station]
+            free = self.free(taken, agv)
             if not free:
                 continue  # all taken: it asks again next step
             c = min(free, key=lambda c: (self.distances(agv.committed, c), c))

@@ -78,6 +78,7 @@ from agvsumo.view import (
     Drop,
     PickUp,
     Reroute,
+    Stay,
     View,
 )
 
@@ -155,6 +156,8 @@ class FieldController:
         self.agents: dict[str, AgvAgent] = {}
         self.trace = trace
         self.charging = ChargeRules(layout, distances)
+        self._free: frozenset[str] = frozenset()  # charge stations no AGV keeps others off
+        self._taken: frozenset[str] = frozenset()  # the others (none without batteries)
         # age at which freshness = 0.5 ** (age / half-life) drops below the threshold
         floor = q["freshThreshold"]
         self.lifetime = (q["freshHalfLife"] * math.log2(1.0 / floor)) if floor > 0 else math.inf
@@ -212,7 +215,7 @@ class FieldController:
                             ackers.append(agent.id)
                     elif kind == "charger-field":
                         agent.chargers[payload] = (now,)
-            if task == "charge":  # charging when idle, not urgent: its charger, heard or not
+            if low and station in self.charging.charger_set:  # its own charger, silent for it
                 agent.chargers[station] = (now,)
             if now >= agent.next_sweep:  # stale entries are never read (see _fields_for)
                 agent.next_sweep = now + SWEEP_EVERY
@@ -220,6 +223,10 @@ class FieldController:
                 for cache in (agent.transports, agent.agvs, agent.chargers):
                     for key in [k for k, v in cache.items() if v[-1] < oldest]:
                         del cache[key]  # its freshness fell below the threshold
+            if low and agv.plan and self._bound_for_taken_charger(agv, agent):
+                out.append(Stay(agv.id))  # it stops at its next station and decides anew
+                self._set_mit(agent, None, out)
+                continue
             wants = low and bool(self._chargers_for(view, agv, agent))
             work = not low or agv.soc >= critical  # below critical: no work
             if not (work and agent.transports) and agent.mit is None and not wants:
@@ -250,10 +257,13 @@ class FieldController:
                     )
                 target, dist = plan[-1], agv.committed_distance + agent.plan_m
             filled = False  # the fill put a station into the buffer
-            if dist <= look_ahead:
+            reach = look_ahead
+            if target in self._taken and agent.mit != PREFIX + target:
+                reach = max(dist, reach)  # decide past a charger another AGV charges on
+            if dist <= reach:
                 if (work and agent.transports) or wants:
                     buffer = (target, came_from, dist)
-                    decided = self._fill_buffer(view, agv, agent, station, buffer, work)
+                    decided = self._fill_buffer(view, agv, agent, station, buffer, work, reach)
                     filled = bool(decided) and isinstance(decided[-1], Append)
                     out.extend(decided)
                 else:  # an empty cache: nothing to decide for, idle (what _fill_buffer does)
@@ -345,11 +355,13 @@ class FieldController:
         return transports, agvs
 
     def _fill_buffer(self, view: View, agv, agent: AgvAgent, station: str | None,
-                     buffer: tuple[str, str | None, float], work: bool) -> list[Decision]:  # fmt: skip
-        """Report 4.3.3: while the buffer's end lies within the look-ahead, decide for it."""
+                     buffer: tuple[str, str | None, float], work: bool,
+                     reach: float) -> list[Decision]:  # fmt: skip
+        """Report 4.3.3: while the buffer's end lies within the look-ahead (``reach``: past
+        a charge station another AGV charges on, the buffer's end), decide for it."""
         out: list[Decision] = []
         target, came_from, dist = buffer
-        if dist > self.params["lookAhead"]:
+        if dist > reach:
             return out
         appended: list[str] = []
         chargers = self._chargers_for(view, agv, agent)
@@ -362,7 +374,7 @@ class FieldController:
         weight = (charger_weight(agv.soc, view.battery, q["paramCharge"], q["paramChargeSpan"])
                   if chargers else 0.0)  # fmt: skip
         for _ in range(64):  # each pass adds one station; the look-ahead bounds them
-            if dist > self.params["lookAhead"]:
+            if dist > reach:
                 break
             if not transports and not chargers:
                 self._set_mit(agent, None, out)
@@ -411,13 +423,34 @@ class FieldController:
         if not agent.chargers or not self._below_good(view, agv):
             return []
         oldest = view.time - self.lifetime
-        return sorted(c for c, (t,) in agent.chargers.items() if t >= oldest)
+        heard = sorted(c for c, (t,) in agent.chargers.items() if t >= oldest)
+        if agv.soc < view.battery.critical_pct or not heard:
+            return heard
+        # charging by choice: not at a charger a nearer AGV heads for (its AGV field says)
+        claims: dict[str, float] = {}
+        for (mit, d), t in agent.agvs.values():
+            if t >= oldest and is_charger(mit):
+                claims[mit] = min(d, claims.get(mit, math.inf))
+        if not claims:
+            return heard
+        here = agv.committed_distance
+        return [c for c in heard if claims.get(PREFIX + c, math.inf) >= here +
+                self.distances(agv.committed, c)]  # fmt: skip
+
+    def _bound_for_taken_charger(self, agv, agent: AgvAgent) -> bool:
+        """Its plan ends at the charge station it heads for, and another AGV now stands
+        there: it would queue in the aisle for hours (a field AGV keeps its plan)."""
+        mit = agent.mit
+        return is_charger(mit) and agv.plan[-1] == mit[len(PREFIX):] and \
+            agv.plan[-1] not in self._free  # fmt: skip
 
     def _charger_agents(self, view: View) -> None:
         """Each free charge station broadcasts its field over the layout (module doc of
         :mod:`.field_charging`)."""
         taken = {a.station for a in view.agvs if a.station is not None}
-        free = [c for c in self.charging.chargers if c not in taken]
+        free = self.charging.free(taken)
+        self._free = frozenset(free)
+        self._taken = self.charging.charger_set - self._free
         stations = self.layout.stations
         self.channel.broadcast_each("charger-field", [PREFIX + c for c in free], free, "agv",
                                     [stations[c].x for c in free], [stations[c].y for c in free],

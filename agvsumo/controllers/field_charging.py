@@ -44,6 +44,13 @@ from *good* up (it may then leave for a transport); one that began above it deci
 step and leaves when a transport's field beats its charger's. The fleet ends a charge at
 *full*.
 
+Two rules keep charging AGVs and queues out of the way (docs/batteries.md): an AGV whose
+plan ends at the charge station it heads for stops at its next station when another AGV
+takes that station first; and one whose buffer ends at a charge station another AGV
+charges on, not heading for it, decides past it at once (the fleet then has the charging
+AGV make way). Charging by choice (above *critical*), an AGV leaves a charge station to a
+nearer AGV whose AGV field names it.
+
 An AGV picks up only a transport whose trip it can afford (:mod:`.charging`'s test: it
 learns the drop location at the pick location); one it cannot afford is forgotten.
 """

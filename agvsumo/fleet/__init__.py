@@ -21,6 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from agvsumo.distances import Distances
+from agvsumo.battery import chargers_in_use
 from agvsumo.errors import AgvsumoError
 from agvsumo.fleet.agv import Agv, ControllerError, FleetSettings, is_idle
 from agvsumo.fleet.deadlock import Escapes
@@ -87,8 +88,9 @@ class Fleet:
         self.motion = Motion(topo, self.length, self.res, sumo, settings, self.monitor.coverage,
                              self.agvs, row_of)  # fmt: skip
         self.energy = Energy(settings.battery, len(self.agvs)) if settings.battery else None
+        chargers = chargers_in_use(layout.charges, settings.battery)
         self.tasks = Tasks(book, recorder, sumo.odometer, settings.dwell, self.energy,
-                           frozenset(layout.charges))  # fmt: skip
+                           frozenset(chargers))  # fmt: skip
         succ = distances.successors
         self.parking = Parking(distances, self.res, recorder, settings, topo.enters, succ)
         escapes = Escapes(self.agvs, self.res, topo, succ)

@@ -8,7 +8,9 @@ In order (``docs/running.md`` states what they guarantee):
    AGVs one station on where needed), its plan dropped; its controller plans again from
    there. (An AGV that knows its plan waits before the mouth instead: the mouth, the
    region and its first station are reserved together, see :mod:`~agvsumo.fleet.motion`.)
-2. **Idle AGVs make way** for an AGV waiting for them (:mod:`~agvsumo.fleet.parking`).
+2. **Idle AGVs make way** for an AGV waiting for them (:mod:`~agvsumo.fleet.parking`), and
+   so does a charging AGV (it ends its charge) for one that plans to drive on through its
+   charge station; one whose plan ends there queues for it.
 3. **Cycles are broken.** A cycle of standing AGVs waiting on each other is recorded as a
    ``deadlock`` event (time, AGVs, stations), except the pair of an AGV waiting at a zone's
    entrance for it and the zone's holder waiting for that entrance, which is a ``yield``
@@ -88,9 +90,12 @@ class Traffic:
             if agv.blocked_by is None:
                 continue
             other = agvs[agv.blocked_by]
-            if not is_idle(other) or other.load or other.assigned or other.blocked_by:
+            charging = other.task == "charge" and _passes(agv, other.at)
+            if not (is_idle(other) or charging) or other.load or other.assigned or other.blocked_by:
                 continue
             avoid = frozenset(agv.blocked_at)
+            if charging:  # it gives its charge up to let agv by; its controller brings it back
+                self.tasks.end_charge(other, now)
             if parking.send(other, agvs, now, avoid) or parking.step_aside(other, agvs, avoid):
                 self.rec.event(now, "make_way", other.id, None, other.path[0][1])
                 self.motion.authorise(other, now)
@@ -193,3 +198,10 @@ class Traffic:
                         if ":" not in s})  # fmt: skip
         self.rec.event(now, "deadlock", " ".join(a.id for a in culprits), None, " ".join(where))
         self.stalled = True
+
+
+def _passes(waiter: Agv, station: str) -> bool:
+    """Whether ``waiter`` plans to drive on through ``station``, not to stop there: a
+    charging AGV there then makes way; one that waits to charge there queues."""
+    plan = waiter.plan
+    return bool(plan) and plan[-1] != station and station in plan

@@ -231,4 +231,3 @@ def run_over_time(samples: pd.DataFrame, path: Path) -> Path:
         ax.grid(alpha=0.3)
     axes[-1][0].set_xlabel("time (h)")
     return _save(fig, path)
-

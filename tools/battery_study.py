@@ -17,8 +17,8 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from agvsumo.battery import BatterySettings
 from agvsumo.batch import read_spec, run_batch
+from agvsumo.battery import BatterySettings
 from agvsumo.results import read_results
 from agvsumo.sim import RunConfig, run
 from agvsumo.summary import summarize

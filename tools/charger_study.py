@@ -85,10 +85,10 @@ def _needed(rows: pd.DataFrame, base: pd.DataFrame) -> pd.DataFrame:
     whose throughput is within :data:`WITHIN` of the runs without batteries."""
     ref = base.groupby(["controller", "creation_rate"]).throughput_per_hour.mean()
     g = rows.groupby(["controller", "creation_rate", "battery_chargers"])
-    means = g.agg(throughput=("throughput_per_hour", "mean"),
-                  stranded=("stranded_agvs", "sum"), wait=("wait_all_s", "mean")).reset_index()  # fmt: skip
-    means["share"] = [t / ref[(c, r)] for t, c, r in zip(means.throughput, means.controller,
-                                                          means.creation_rate, strict=True)]  # fmt: skip
+    means = g.agg(throughput=("throughput_per_hour", "mean"), stranded=("stranded_agvs", "sum"),
+                  wait=("wait_all_s", "mean")).reset_index()  # fmt: skip
+    keys = zip(means.controller, means.creation_rate, strict=True)
+    means["share"] = means.throughput / [ref[k] for k in keys]
     return means
 
 
@@ -140,7 +140,8 @@ def section(workers: int | None = None, cluster: str | None = None) -> str:
         "",
         "The fewest charge stations at which throughput is within "
         f"{100 - 100 * WITHIN:.0f}% of the runs without batteries and no AGV is stranded: "
-        + "; ".join(_findings(means)) + ".",
+        + "; ".join(_findings(means))
+        + ".",
         "",
         "![throughput against the number of charge stations](results/battery-chargers.png)",
     ]

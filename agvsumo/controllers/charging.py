@@ -39,8 +39,9 @@ class ChargeRules:
         self._nearest: dict[str, float] = {}
         # each charge station with the stations of the single-vehicle blocks it is in: an
         # AGV on any of them keeps every other AGV off it
-        self.mates = {c: frozenset({c}).union(*(b.stations for b in layout.blocks
-                      if b.type == "single-vehicle" and c in b.stations)) for c in self._charges}  # fmt: skip
+        single = [b.stations for b in layout.blocks if b.type == "single-vehicle"]
+        self.mates = {c: frozenset({c}).union(*(m for m in single if c in m))
+                      for c in self._charges}  # fmt: skip
 
     def on(self, view: View | None) -> bool:
         if view is None or view.battery is None:

@@ -45,16 +45,16 @@ from __future__ import annotations
 
 import math
 import sys
-from dataclasses import dataclass, field
 from typing import ClassVar
 
 import numpy as np
 
 from agvsumo.comms import Channel, Message
 from agvsumo.controllers import Param
-from agvsumo.controllers.charging import ChargeRules
+from agvsumo.controllers.field_agents import AgvAgent, TransportAgent, transport_agents
 from agvsumo.controllers.field_charging import (
     PREFIX,
+    ChargerAgents,
     charger_fields,
     charger_weight,
     is_charger,
@@ -84,36 +84,6 @@ from agvsumo.view import (
 
 SWEEP_EVERY = 5.0  # s between removals of stale cache entries (stale ones are never read)
 NO_TRANSPORT = (None, math.inf)  # the AGV field of an AGV with no most important transport
-
-
-# ------------------------------------------------------------------ agents
-
-
-@dataclass
-class TransportAgent:
-    id: str
-    pick: str
-    x: float
-    y: float
-    range: float
-    interested: int = 0
-
-
-@dataclass
-class AgvAgent:
-    id: str
-    transports: dict[str, tuple[str, int, float]] = field(default_factory=dict)  # pick, prio, t
-    agvs: dict[str, tuple[tuple[str | None, float], float]] = field(default_factory=dict)
-    # the AGV fields heard: sender -> ((its most important transport, distance to it), time)
-    mit: str | None = None  # most important transport
-    mit_pick: str | None = None
-    next_sweep: float = 0.0
-    route_key: tuple[str, str] | None = None  # (station, pick) of route_m
-    route_m: float = 0.0  # the route distance between them, kept for the next step
-    plan_key: tuple | None = None  # (committed station, plan) of plan_m
-    plan_m: float = 0.0  # metres along that plan, kept while it stays the same
-    chargers: dict[str, tuple[float]] = field(default_factory=dict)  # station -> (time,)
-    urgent: bool = False  # its charge began below critical: no work until good
 
 
 class FieldController:
@@ -155,22 +125,29 @@ class FieldController:
         self.transports: dict[str, TransportAgent] = {}
         self.agents: dict[str, AgvAgent] = {}
         self.trace = trace
-        self.charging = ChargeRules(layout, distances)
-        self._free: frozenset[str] = frozenset()  # charge stations no AGV keeps others off
-        self._taken: frozenset[str] = frozenset()  # the others (none without batteries)
         # age at which freshness = 0.5 ** (age / half-life) drops below the threshold
         floor = q["freshThreshold"]
         self.lifetime = (q["freshHalfLife"] * math.log2(1.0 / floor)) if floor > 0 else math.inf
+        self.chargers = ChargerAgents(layout, distances, channel, self.lifetime, self.max_range)
+        self.charging = self.chargers.rules
 
     # -------------------------------------------------------------- one step
 
     def decide(self, view: View, inbox: dict[str, list[Message]]) -> list[Decision]:
         out: list[Decision] = []
-        self._transport_agents(view, inbox)
+        transport_agents(
+            self.transports,
+            view,
+            inbox,
+            self.params,
+            self.max_range,
+            self.layout.stations,
+            self.channel,
+        )
         good = math.inf  # below it an AGV thinks of charging; none without batteries
         critical = 0.0  # below it an AGV counts charge stations only, no transports
         if self.charging.on(view):
-            self._charger_agents(view)
+            self.chargers.broadcast(view)
             good, critical = view.battery.good_pct, view.battery.critical_pct
         at: dict[str, list] = {}  # pick location -> its open transports, this step
         for t in view.transports.values():
@@ -223,11 +200,11 @@ class FieldController:
                 for cache in (agent.transports, agent.agvs, agent.chargers):
                     for key in [k for k, v in cache.items() if v[-1] < oldest]:
                         del cache[key]  # its freshness fell below the threshold
-            if low and agv.plan and self._bound_for_taken_charger(agv, agent):
+            if low and agv.plan and self.chargers.bound_for_taken(agv, agent):
                 out.append(Stay(agv.id))  # it stops at its next station and decides anew
                 self._set_mit(agent, None, out)
                 continue
-            wants = low and bool(self._chargers_for(view, agv, agent))
+            wants = low and bool(self.chargers.counted(view, agv, agent))
             work = not low or agv.soc >= critical  # below critical: no work
             if not (work and agent.transports) and agent.mit is None and not wants:
                 # no transport known or wanted (most idle AGVs): no buffer to fill (what
@@ -258,7 +235,7 @@ class FieldController:
                 target, dist = plan[-1], agv.committed_distance + agent.plan_m
             filled = False  # the fill put a station into the buffer
             reach = look_ahead
-            if target in self._taken and agent.mit != PREFIX + target:
+            if target in self.chargers.taken and agent.mit != PREFIX + target:
                 reach = max(dist, reach)  # decide past a charger another AGV charges on
             if dist <= reach:
                 if (work and agent.transports) or wants:
@@ -295,37 +272,6 @@ class FieldController:
         self.channel.broadcast_each("agv-field", senders, payloads, "agv", xy[:, 0], xy[:, 1],
                                     self.params["agvRange"])  # fmt: skip
         return out
-
-    def _transport_agents(self, view: View, inbox: dict[str, list[Message]]) -> None:
-        """Report 4.3.1-4.3.2: one agent per unassigned transport, ending at pick-up."""
-        open_now = view.transports
-        for tid in [t for t in self.transports if t not in open_now]:
-            del self.transports[tid]
-        stations, agents, q = self.layout.stations, self.transports, self.params
-        alone, shared = q["rangeGrowth"], q["rangeGrowthInterested"]  # m/s; shared: over n
-        top, dt = self.max_range, view.step_length
-        senders = list(open_now)
-        payloads, xs, ys, ranges = [], [], [], []
-        for tid, t in open_now.items():
-            agent = agents.get(tid)
-            if agent is None:
-                s = stations[t.pick]
-                agent = agents[tid] = TransportAgent(tid, t.pick, s.x, s.y, q["transportRange"])
-            else:
-                msgs, n = inbox.get(tid), 0
-                if msgs:  # the interested AGVs: those that acknowledged
-                    ackers = set()
-                    for kind, sender, _, _ in msgs:
-                        if kind == "ack":
-                            ackers.add(sender)
-                    n = len(ackers)
-                agent.interested = n
-                agent.range = min(top, agent.range + (shared / n if n else alone) * dt)
-            payloads.append((tid, t.pick, t.priority))
-            xs.append(agent.x)
-            ys.append(agent.y)
-            ranges.append(agent.range)
-        self.channel.broadcast_each("transport-field", senders, payloads, "agv", xs, ys, ranges)
 
     def _fields_for(self, view: View, agent: AgvAgent, station: str | None,
                     chargers: frozenset[str] = frozenset(), work: bool = True):  # fmt: skip
@@ -364,7 +310,7 @@ class FieldController:
         if dist > reach:
             return out
         appended: list[str] = []
-        chargers = self._chargers_for(view, agv, agent)
+        chargers = self.chargers.counted(view, agv, agent)
         ids = frozenset(PREFIX + c for c in chargers)
         transports, agvs = self._fields_for(view, agent, station, ids, work)  # same every pass
         d = self.distances
@@ -412,49 +358,6 @@ class FieldController:
             shown = None if is_charger(tid) else tid
             if shown != before:
                 out.append(Consider(agent.id, shown))
-
-    def _below_good(self, view: View, agv) -> bool:
-        """Batteries on, charge stations in the layout, and below the good level."""
-        return self.charging.on(view) and agv.soc < view.battery.good_pct
-
-    def _chargers_for(self, view: View, agv, agent: AgvAgent) -> list[str]:
-        """The charge stations whose fields this AGV counts: below the good level, those it
-        heard of recently (the free ones; a charging AGV its own), in name order."""
-        if not agent.chargers or not self._below_good(view, agv):
-            return []
-        oldest = view.time - self.lifetime
-        heard = sorted(c for c, (t,) in agent.chargers.items() if t >= oldest)
-        if agv.soc < view.battery.critical_pct or not heard:
-            return heard
-        # charging by choice: not at a charger a nearer AGV heads for (its AGV field says)
-        claims: dict[str, float] = {}
-        for (mit, d), t in agent.agvs.values():
-            if t >= oldest and is_charger(mit):
-                claims[mit] = min(d, claims.get(mit, math.inf))
-        if not claims:
-            return heard
-        here = agv.committed_distance
-        return [c for c in heard if claims.get(PREFIX + c, math.inf) >= here +
-                self.distances(agv.committed, c)]  # fmt: skip
-
-    def _bound_for_taken_charger(self, agv, agent: AgvAgent) -> bool:
-        """Its plan ends at the charge station it heads for, and another AGV now stands
-        there: it would queue in the aisle for hours (a field AGV keeps its plan)."""
-        mit = agent.mit
-        return is_charger(mit) and agv.plan[-1] == mit[len(PREFIX):] and \
-            agv.plan[-1] not in self._free  # fmt: skip
-
-    def _charger_agents(self, view: View) -> None:
-        """Each free charge station broadcasts its field over the layout (module doc of
-        :mod:`.field_charging`)."""
-        taken = {a.station for a in view.agvs if a.station is not None}
-        free = self.charging.free(taken)
-        self._free = frozenset(free)
-        self._taken = self.charging.charger_set - self._free
-        stations = self.layout.stations
-        self.channel.broadcast_each("charger-field", [PREFIX + c for c in free], free, "agv",
-                                    [stations[c].x for c in free], [stations[c].y for c in free],
-                                    self.max_range)  # fmt: skip
 
     def _pick_up(self, view: View, agent: AgvAgent, agv, here: list) -> list[Decision]:
         """Report 4.3.4: with an empty buffer on a station holding a transport, pick up

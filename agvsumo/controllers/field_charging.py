@@ -57,11 +57,16 @@ learns the drop location at the pick location); one it cannot afford is forgotte
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 from agvsumo.battery import BatterySettings
+from agvsumo.comms import Channel
+from agvsumo.controllers.charging import ChargeRules
 from agvsumo.controllers.field_steps import HOLD
 from agvsumo.distances import Distances
+from agvsumo.layout import Layout
+from agvsumo.view import View
 
 PREFIX = "charge:"  # the id of a charge station's field: PREFIX + station
 MIN_WEIGHT = 1e-3
@@ -99,3 +104,53 @@ def charger_fields(target: str, directions: Sequence[str], chargers: Sequence[st
         out[PREFIX + c] = {j: (length[target, j] + float(to_c[index[j]])) * weight
                            for j in directions}  # fmt: skip
     return out
+
+
+class ChargerAgents:
+    """The charge stations as agents (the module doc), and which of them an AGV counts."""
+
+    def __init__(self, layout: Layout, distances: Distances, channel: Channel,
+                 lifetime: float, max_range: float):  # fmt: skip
+        self.rules = ChargeRules(layout, distances)
+        self.layout, self.distances, self.channel = layout, distances, channel
+        self.lifetime, self.max_range = lifetime, max_range
+        self.free: frozenset[str] = frozenset()  # charge stations no AGV keeps others off
+        self.taken: frozenset[str] = frozenset()  # the others (none without batteries)
+
+    def broadcast(self, view: View) -> None:
+        """Each free charge station broadcasts its field over the layout."""
+        there = {a.station for a in view.agvs if a.station is not None}
+        free = self.rules.free(there)
+        self.free = frozenset(free)
+        self.taken = self.rules.charger_set - self.free
+        stations = self.layout.stations
+        self.channel.broadcast_each("charger-field", [PREFIX + c for c in free], free, "agv",
+                                    [stations[c].x for c in free], [stations[c].y for c in free],
+                                    self.max_range)  # fmt: skip
+
+    def counted(self, view: View, agv, agent) -> list[str]:
+        """The charge stations whose fields the AGV (``agent`` its field agent) counts:
+        below the good level, those it heard of recently (the free ones; a charging AGV its
+        own), in name order; charging by choice, not one a nearer AGV heads for."""
+        if not agent.chargers or not self.rules.on(view) or agv.soc >= view.battery.good_pct:
+            return []
+        oldest = view.time - self.lifetime
+        heard = sorted(c for c, (t,) in agent.chargers.items() if t >= oldest)
+        if agv.soc < view.battery.critical_pct or not heard:
+            return heard
+        claims: dict[str, float] = {}  # from the AGV fields heard: charger -> distance
+        for (mit, d), t in agent.agvs.values():
+            if t >= oldest and is_charger(mit):
+                claims[mit] = min(d, claims.get(mit, math.inf))
+        if not claims:
+            return heard
+        here = agv.committed_distance
+        return [c for c in heard if claims.get(PREFIX + c, math.inf) >= here +
+                self.distances(agv.committed, c)]  # fmt: skip
+
+    def bound_for_taken(self, agv, agent) -> bool:
+        """Its plan ends at the charge station it heads for, and another AGV now keeps it
+        off: it would queue in the aisle for hours (a field AGV keeps its plan)."""
+        mit = agent.mit
+        return is_charger(mit) and agv.plan[-1] == mit[len(PREFIX):] and \
+            agv.plan[-1] not in self.free  # fmt: skip

@@ -20,8 +20,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from agvsumo.distances import Distances
 from agvsumo.battery import chargers_in_use
+from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
 from agvsumo.fleet.agv import Agv, ControllerError, FleetSettings, is_idle
 from agvsumo.fleet.deadlock import Escapes

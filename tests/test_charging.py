@@ -78,6 +78,14 @@ def test_low_agvs_go_to_the_nearest_free_charger_and_charge_there():
     assert rules.bound == {}  # agv0 full, agv1 given work
 
 
+def test_an_agv_moved_off_its_charger_goes_back_to_it():
+    rules = ChargeRules(RING, DIST)
+    assert rules.decide(view([agv(0, "b", 10.0)]), working=set()) == [Reroute("agv0", ("c",))]
+    # it made way for another AGV and stands on d, nothing planned: back round to c
+    out = rules.decide(view([agv(0, "d", 10.5)]), working=set())
+    assert out == [Reroute("agv0", ("e", "f", "a", "b", "c"))]
+
+
 def test_an_agv_at_work_is_not_sent_to_charge():
     rules = ChargeRules(RING, DIST)
     assert rules.decide(view([agv(0, "b", 5.0)]), working={"agv0"}) == []

@@ -94,8 +94,12 @@ class ChargeRules:
             agv = view.agv(agv_id)
             if agv_id in working or (agv.task is None and agv.soc >= view.battery.full_pct):
                 del self.bound[agv_id]  # off to work, or charged
-            elif agv.station == station and agv.task is None and not agv.plan:
-                out.append(Charge(agv_id))
+            elif agv.task is None and not agv.plan and agv.station is not None:
+                if agv.station == station:
+                    out.append(Charge(agv_id))
+                else:  # moved off its way or its charger to let another AGV by: back
+                    back = self.distances.path(agv.committed, station)[1:]
+                    out.append(Reroute(agv_id, tuple(back)))
         taken = set(self.bound.values()) | {a.station for a in view.agvs if a.station}
         for i in view.ready:
             agv = view.agvs[i]

@@ -95,8 +95,9 @@ class Traffic:
                 continue
             avoid = frozenset(agv.blocked_at)
             if charging:  # it gives its charge up to let agv by; its controller brings it back
-                self.tasks.end_charge(other, now)
+                other.task = None  # (as idle for the moves below; ended if one is found)
             if parking.send(other, agvs, now, avoid) or parking.step_aside(other, agvs, avoid):
+                self._end_charge(other, charging, now)
                 self.rec.event(now, "make_way", other.id, None, other.path[0][1])
                 self.motion.authorise(other, now)
                 continue
@@ -105,7 +106,15 @@ class Traffic:
                 route = self.escapes.route_out(other, avoid)
                 moves = [(other, route)] if route else None
             if moves:
+                self._end_charge(other, charging, now)
                 self._move(moves, "make_way", now)
+            elif charging:
+                other.task = "charge"  # nowhere to go: it charges on
+
+    def _end_charge(self, agv: Agv, charging: bool, now: float) -> None:
+        if charging:
+            agv.task = "charge"
+            self.tasks.end_charge(agv, now)
 
     # ------------------------------------------------------------ 3. cycles
 

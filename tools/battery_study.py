@@ -69,6 +69,29 @@ def _costs(s: pd.DataFrame) -> list[str]:
     return out
 
 
+def _per_controller(frame: pd.DataFrame, measure: str) -> str:
+    on = frame[frame.battery.astype(bool) & (frame.status == "ok")]
+    means = on.groupby("controller")[measure].mean()
+    return ", ".join(f"{c} {means[c]:.0f}%" for c in CONTROLLERS if c in means)
+
+
+def _throughput_line(s: pd.DataFrame) -> str:
+    """Per load, each method's throughput with batteries, best first."""
+    on = s[s.battery.astype(bool)]
+    parts = []
+    for rate, g in on.groupby("creation_rate"):
+        g = g.sort_values("throughput_per_hour", ascending=False)
+        runs = ", ".join(f"{r.controller} {r.throughput_per_hour:.1f}/h" for r in g.itertuples())
+        parts.append(f"at {rate:g}: {runs}")
+    return "; ".join(parts)
+
+
+def _chargers_section(workers: int | None, cluster: str | None) -> str:
+    from charger_study import section  # tools/charger_study.py, beside this file
+
+    return section(workers, cluster)
+
+
 def _failures(frame: pd.DataFrame) -> str:
     """The runs with batteries that did not end ok, and the AGVs stranded in them, by
     controller and load."""
@@ -131,14 +154,21 @@ def section(workers: int | None = None, cluster: str | None = None) -> str:
         "",
         "The fleet's state of charge over eight hours from full, one run per method (seed 0, "
         "default load): the peers drive down to the critical level (dashed) before they "
-        "charge; the field method's idle AGVs charge below the good level.",
+        "charge; the field method's AGVs charge earlier, at free chargers they pass, so its "
+        "fleet stays fuller.",
         "",
-        "Where the field method fails: from a half-charged start the whole fleet reaches the "
-        "critical level within the same hour, and its AGVs below it head for the nearest "
-        "chargers, occupied or not, and run flat queueing for five chargers; the peers send "
-        "an AGV only to a free charger and end within a few per cent of empty at the heavy "
-        "load (`min_soc_pct`). Still to study: the number of chargers at which charging "
-        "stops limiting throughput.",
+        "Reading the table: `end_soc_pct` is the fleet's mean state of charge at the end, "
+        "from the energy accounts (start + charged - drawn); a method that ends emptier has "
+        "borrowed from its batteries what it must charge later, which four hours from half "
+        "charged do not show. Means over the loads with batteries, end state of charge: "
+        + _per_controller(frame, "end_soc_pct")
+        + "; time charging: "
+        + _per_controller(frame, "charging_pct")
+        + ". Throughput with batteries: "
+        + _throughput_line(s)
+        + ".",
+        "",
+        _chargers_section(workers, cluster),
     ]
     return "\n".join(lines) + "\n"
 

@@ -7,13 +7,15 @@ spine). Its variant ``networks/warehouse-chargers.xml`` makes the twelve parking
 k1-k12 charge stations too, listed after c1-c5, so that ``battery_chargers = N`` (the
 first N in file order) uses c1-c5 first; the network, the start stations and so the runs
 without batteries are the warehouse's own. ``specs/battery-chargers.toml`` runs the
-field method, CNET and central at the default and heavy loads from a half-charged start
-for N = 1 to 17; the runs without batteries come from ``specs/batteries.toml``.
+field method, CNET and central for a day at the default load from 40% for N = 2 to 17;
+``specs/battery-chargers-reference.toml`` the same without batteries. A day, because in
+a short run a fleet lives off its batteries: in four hours from half charged, more
+chargers meant less throughput for every method (AGVs charged what the run never needed).
 
 ``python tools/charger_study.py [--workers N]`` (re)writes the variant when it is missing,
-runs the spec (finished runs are reused) and prints the section;
-``tools/report_results.py`` puts it into ``docs/results.md``. Every figure is computed
-from the rows.
+runs both specs (finished runs are reused) and prints the section;
+``tools/report_results.py`` puts it into ``docs/results.md`` (through
+``tools/battery_study.py``). Every figure is computed from the rows.
 """
 
 from __future__ import annotations
@@ -28,6 +30,7 @@ import matplotlib.pyplot as plt
 import pandas as pd
 
 from agvsumo.batch import read_spec, run_batch
+from agvsumo.battery import BatterySettings
 from agvsumo.convert import convert_layout
 from agvsumo.layout import Layout, read_layout, write_layout
 from agvsumo.results import read_results
@@ -35,7 +38,7 @@ from agvsumo.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parent.parent
 SPEC = ROOT / "specs" / "battery-chargers.toml"
-BASE = ROOT / "specs" / "batteries.toml"
+BASE = ROOT / "specs" / "battery-chargers-reference.toml"
 LAYOUT = ROOT / "networks" / "warehouse-chargers.xml"
 FIG = ROOT / "docs" / "results" / "battery-chargers.png"
 CONTROLLERS = ["field", "cnet", "central"]
@@ -72,39 +75,42 @@ def write_variant() -> Path:
 
 
 def _frames(workers: int | None, cluster: str | None) -> tuple[pd.DataFrame, pd.DataFrame]:
-    spec = read_spec(SPEC)
-    rows = read_results(run_batch(spec, workers=workers, cluster=cluster))
-    base = read_results(Path(read_spec(BASE).results))
-    base = base[~base.battery.astype(bool) & base.controller.isin(CONTROLLERS)
-                & base.creation_rate.isin(rows.creation_rate.unique())]  # fmt: skip
+    rows = read_results(run_batch(read_spec(SPEC), workers=workers, cluster=cluster))
+    base = read_results(run_batch(read_spec(BASE), workers=workers, cluster=cluster))
     return rows, base
 
 
-def _needed(rows: pd.DataFrame, base: pd.DataFrame) -> pd.DataFrame:
-    """Per controller and load: mean throughput and stranded AGVs by N, and the least N
-    whose throughput is within :data:`WITHIN` of the runs without batteries."""
-    ref = base.groupby(["controller", "creation_rate"]).throughput_per_hour.mean()
-    g = rows.groupby(["controller", "creation_rate", "battery_chargers"])
+def _means(rows: pd.DataFrame, base: pd.DataFrame) -> pd.DataFrame:
+    """Per controller and N: throughput (and its share of the runs without batteries),
+    AGVs stranded, wait, time charging and the fleet's state of charge at the end (from
+    the energy accounts: start + charged - drawn)."""
+    ref = base.groupby("controller").throughput_per_hour.mean()
+    capacity = BatterySettings().capacity_kwh  # the spec keeps the default
+    start = rows.battery_start_pct.astype(float)
+    rows = rows.assign(end_soc=start + 100 * (rows.charged_kwh - rows.energy_kwh)
+                       / (rows.agvs.astype(float) * capacity))  # fmt: skip
+    g = rows.groupby(["controller", "battery_chargers"])
     means = g.agg(throughput=("throughput_per_hour", "mean"), stranded=("stranded_agvs", "sum"),
-                  wait=("wait_all_s", "mean")).reset_index()  # fmt: skip
-    keys = zip(means.controller, means.creation_rate, strict=True)
-    means["share"] = means.throughput / [ref[k] for k in keys]
+                  wait=("wait_all_s", "mean"), charging=("charging_pct", "mean"),
+                  end_soc=("end_soc", "mean")).reset_index()  # fmt: skip
+    means["share"] = means.throughput / means.controller.map(ref)
     return means
 
 
 def _plot(means: pd.DataFrame) -> None:
-    loads = sorted(means.creation_rate.unique())
-    fig, axes = plt.subplots(1, len(loads), figsize=(5 * len(loads), 3.6), sharey=True)
-    for ax, load in zip(axes, loads, strict=True):
-        for c in CONTROLLERS:
-            m = means[(means.controller == c) & (means.creation_rate == load)]
-            ax.plot(m.battery_chargers, 100 * m.share, marker="o", label=c)
-        ax.axhline(100 * WITHIN, ls="--", c="grey", lw=0.8)
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(6.5, 6), sharex=True)
+    for c in CONTROLLERS:
+        m = means[means.controller == c]
+        top.plot(m.battery_chargers, 100 * m.share, marker="o", label=c)
+        bottom.plot(m.battery_chargers, m.end_soc, marker="o", label=c)
+    top.axhline(100 * WITHIN, ls="--", c="grey", lw=0.8)
+    for ax in (top, bottom):
         ax.axvline(5, ls=":", c="grey", lw=0.8)
-        ax.set_title(f"creation rate {load:g}")
-        ax.set_xlabel("charge stations in use")
-    axes[0].set_ylabel("throughput, % of no batteries")
-    axes[0].legend()
+        ax.grid(alpha=0.3)
+    top.set_ylabel("throughput, % of no batteries")
+    bottom.set_ylabel("state of charge at the end (%)")
+    bottom.set_xlabel("charge stations in use (dotted: the shipped five)")
+    top.legend()
     fig.tight_layout()
     FIG.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(FIG, dpi=110)
@@ -113,12 +119,13 @@ def _plot(means: pd.DataFrame) -> None:
 
 def _findings(means: pd.DataFrame) -> list[str]:
     out = []
-    for (c, load), m in means.groupby(["controller", "creation_rate"]):
+    for c in CONTROLLERS:
+        m = means[means.controller == c]
         ok = m[(m.share >= WITHIN) & (m.stranded == 0)].battery_chargers
         n = f"{int(ok.min())}" if len(ok) else f"more than {int(m.battery_chargers.max())}"
-        at5 = m[m.battery_chargers == 5]
-        five = f"{100 * at5.share.iloc[0]:.0f}%" if len(at5) else "n/a"
-        out.append(f"{c} at {load:g}: {n} (with the shipped five: {five})")
+        cells = ", ".join(f"{int(r.battery_chargers)}: {100 * r.share:.0f}%"
+                          for r in m.itertuples())  # fmt: skip
+        out.append(f"{c} {n} ({cells})")
     return out
 
 
@@ -126,24 +133,26 @@ def section(workers: int | None = None, cluster: str | None = None) -> str:
     if not LAYOUT.exists():
         write_variant()
     rows, base = _frames(workers, cluster)
-    means = _needed(rows, base)
+    means = _means(rows, base)
     _plot(means)
-    stranded = int(rows.stranded_agvs.sum())
     lines = [
         "### How many chargers (fleet sizing with energy)",
         "",
-        f"`specs/battery-chargers.toml`: {len(rows)} runs on the warehouse variant whose "
-        "twelve parking sidings are charge stations too (`networks/warehouse-chargers.xml`, "
-        "`battery_chargers = N` uses c1-c5 first), the default and heavy loads, from half "
-        "charged, 4 h, replayed demand, against the same runs without batteries. AGVs "
-        f"stranded over all runs: {stranded}.",
+        f"`specs/battery-chargers.toml`: {len(rows)} runs of a day (24 h) at the default "
+        "load, from 40% charged, on the warehouse variant whose twelve parking sidings are "
+        "charge stations too (`networks/warehouse-chargers.xml`; `battery_chargers = N` "
+        "uses c1-c5 first), against the same runs without batteries "
+        f"(`specs/battery-chargers-reference.toml`, {len(base)} runs). AGVs stranded over "
+        f"all runs: {int(rows.stranded_agvs.sum())}.",
         "",
         "The fewest charge stations at which throughput is within "
-        f"{100 - 100 * WITHIN:.0f}% of the runs without batteries and no AGV is stranded: "
+        f"{100 - 100 * WITHIN:.0f}% of the runs without batteries and no AGV is stranded "
+        "(in brackets: throughput as a share of no batteries, by N): "
         + "; ".join(_findings(means))
         + ".",
         "",
-        "![throughput against the number of charge stations](results/battery-chargers.png)",
+        "![throughput and the state of charge at the end against the number of charge "
+        "stations](results/battery-chargers.png)",
     ]
     return "\n".join(lines) + "\n"
 

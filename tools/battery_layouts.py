@@ -33,8 +33,7 @@ def with_chargers(text: str) -> str:
     """The layout's first half of its park stations (at least one) as charge stations."""
     parks = re.findall(r'<station id="([^"]+)"[^>]*type="park"', text)
     for p in parks[: max(1, len(parks) // 2)]:
-        text = re.sub(rf'(<station id="{re.escape(p)}"[^>]*)type="park"', r"\1type=\"charge\"",
-                      text)  # fmt: skip
+        text = re.sub(rf'(<station id="{re.escape(p)}"[^>]*)type="park"', r'\1type="charge"', text)
     return text
 
 

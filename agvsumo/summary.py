@@ -46,7 +46,7 @@ def summarize(frame: pd.DataFrame, measures: list[str] | None = None) -> pd.Data
     missing = [m for m in measures if m not in frame]
     if missing:
         raise AgvsumoError(f"no measure {missing[0]!r} in the results")
-    keys = config_columns(frame)
+    keys = [c for c in config_columns(frame) if c not in measures]  # a derived one is asked
     ok = frame[frame.status == "ok"]  # a run cut short by a deadlock is counted, not averaged
     rows = []
     for config, group in frame.groupby(keys, dropna=False, sort=True):

@@ -90,7 +90,7 @@ def _means(rows: pd.DataFrame, base: pd.DataFrame) -> pd.DataFrame:
     rows = rows.assign(end_soc=start + 100 * (rows.charged_kwh - rows.energy_kwh)
                        / (rows.agvs.astype(float) * capacity))  # fmt: skip
     g = rows.groupby(["controller", "battery_chargers"])
-    means = g.agg(throughput=("throughput_per_hour", "mean"), stranded=("stranded_agvs", "sum"),
+    means = g.agg(throughput=("throughput_per_hour", "mean"), stranded=("stranded_agvs", "mean"),
                   wait=("wait_all_s", "mean"), charging=("charging_pct", "mean"),
                   end_soc=("end_soc", "mean")).reset_index()  # fmt: skip
     means["share"] = means.throughput / means.controller.map(ref)
@@ -124,9 +124,26 @@ def _findings(means: pd.DataFrame) -> list[str]:
         ok = m[(m.share >= WITHIN) & (m.stranded == 0)].battery_chargers
         n = f"{int(ok.min())}" if len(ok) else f"more than {int(m.battery_chargers.max())}"
         cells = ", ".join(f"{int(r.battery_chargers)}: {100 * r.share:.0f}%"
+                          + (f" and {r.stranded:g} stranded" if r.stranded else "")
                           for r in m.itertuples())  # fmt: skip
         out.append(f"{c} {n} ({cells})")
     return out
+
+
+def _supply(rows: pd.DataFrame) -> str:
+    """The fleet's mean draw over the day against what N chargers can deliver."""
+    b = BatterySettings()
+    hours = rows.duration.astype(float).iloc[0] / 3600
+    draw = rows.groupby("controller").energy_kwh.mean() / hours
+    net = b.charge_kw - b.base_w / 1000  # a charging AGV still draws its base load
+    per = ", ".join(f"{c} {draw[c]:.2f} kW" for c in CONTROLLERS if c in draw)
+    return (
+        f"The fleet's mean draw over the day: {per} (energy drawn over the run). A charge "
+        f"station delivers at most {net:.2f} kW net of a charging AGV's base load, so "
+        f"{int(-(-draw.max() // net))} chargers at the very least, kept busy without a gap, "
+        "cover the largest draw; AGVs that wait for a charger draw their base load "
+        "meanwhile."
+    )
 
 
 def section(workers: int | None = None, cluster: str | None = None) -> str:
@@ -147,9 +164,10 @@ def section(workers: int | None = None, cluster: str | None = None) -> str:
         "",
         "The fewest charge stations at which throughput is within "
         f"{100 - 100 * WITHIN:.0f}% of the runs without batteries and no AGV is stranded "
-        "(in brackets: throughput as a share of no batteries, by N): "
-        + "; ".join(_findings(means))
-        + ".",
+        "(in brackets, by N: throughput as a share of no batteries, and AGVs stranded per "
+        "run): " + "; ".join(_findings(means)) + ".",
+        "",
+        _supply(rows),
         "",
         "![throughput and the state of charge at the end against the number of charge "
         "stations](results/battery-chargers.png)",

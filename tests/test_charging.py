@@ -65,7 +65,7 @@ def test_a_trip_is_affordable_with_its_reserve_left():
 
 def test_low_agvs_go_to_the_nearest_free_charger_and_charge_there():
     rules = ChargeRules(RING, DIST)
-    low = [agv(0, "b", 10.0), agv(1, "a", 12.0), agv(2, "d", 14.0), agv(3, "e", 50.0)]
+    low = [agv(0, "b", 10.0), agv(1, "a", 12.0), agv(2, "d", 14.0), agv(3, "e", 70.0)]
     out = rules.decide(view(low), working=set())
     assert out == [Reroute("agv0", ("c",)), Reroute("agv1", ("b", "c", "d", "e", "f"))]
     assert rules.bound == {"agv0": "c", "agv1": "f"}  # agv2: both chargers taken; agv3 ok
@@ -76,6 +76,16 @@ def test_low_agvs_go_to_the_nearest_free_charger_and_charge_there():
     assert not rules.busy(view(charged), charged[1])  # above good: may take work
     assert rules.decide(view(charged), working={"agv1"}) == []
     assert rules.bound == {}  # agv0 full, agv1 given work
+
+
+def test_idle_below_good_charges_the_emptiest_first_and_a_flat_one_frees_its_charger():
+    rules = ChargeRules(RING, DIST)
+    # f is taken (an AGV stands there): one free charger, c, for two idle AGVs below good
+    out = rules.decide(view([agv(0, "a", 50.0), agv(1, "d", 30.0), agv(2, "f", 80.0)]),
+                       working=set())  # fmt: skip
+    assert out == [Reroute("agv1", ("e", "f", "a", "b", "c"))] and rules.bound == {"agv1": "c"}
+    rules.decide(view([agv(0, "a", 50.0), agv(1, "e", 0.0, plan=("f",))]), working=set())
+    assert rules.bound == {"agv0": "c"}  # agv1 ran flat on its way: c goes to agv0
 
 
 def test_an_agv_moved_off_its_charger_goes_back_to_it():

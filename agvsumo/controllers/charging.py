@@ -1,8 +1,10 @@
 """Charging rules for the controllers that assign transports for good (CNET, greedy,
 central, dyncnet), after openTCS's energy levels (issue 15; :mod:`agvsumo.battery`).
 
-* An AGV with nothing to do whose state of charge is below *critical* drives to the nearest
-  charge station that no other AGV stands on or drives to, and charges there.
+* An AGV with nothing to do whose state of charge is below *good* drives to the nearest
+  charge station that no other AGV stands on or drives to, and charges there (openTCS
+  recharges idle vehicles below its "good" level); the emptiest AGV first. An AGV works
+  on below *critical* only while the trips it takes are affordable (below).
 * While it charges it is not free for work below *good*; above *good* it may take a
   transport, which ends the charge (the fleet: a new plan ends it). At *full* the fleet
   ends the charge and the AGV is free.
@@ -85,8 +87,9 @@ class ChargeRules:
         return metres
 
     def decide(self, view: View, working: set[str]) -> list[Decision]:
-        """Send AGVs below *critical* with nothing to do (not in ``working``) to charge,
-        start charges on arrival and forget AGVs that charged or were given work."""
+        """Send AGVs below *good* with nothing to do (not in ``working``) to charge, the
+        emptiest first, start charges on arrival and forget AGVs that charged, were given
+        work or ran flat on the way (module doc)."""
         if not self.on(view):
             return []
         out: list[Decision] = []
@@ -94,6 +97,8 @@ class ChargeRules:
             agv = view.agv(agv_id)
             if agv_id in working or (agv.task is None and agv.soc >= view.battery.full_pct):
                 del self.bound[agv_id]  # off to work, or charged
+            elif agv.soc <= 0.0:
+                del self.bound[agv_id]  # stranded on its way: the charger is free for others
             elif agv.task is None and not agv.plan and agv.station is not None:
                 if agv.station == station:
                     out.append(Charge(agv_id))
@@ -101,12 +106,10 @@ class ChargeRules:
                     back = self.distances.path(agv.committed, station)[1:]
                     out.append(Reroute(agv_id, tuple(back)))
         taken = set(self.bound.values()) | {a.station for a in view.agvs if a.station}
-        for i in view.ready:
-            agv = view.agvs[i]
-            if agv.id in self.bound or agv.id in working or agv.load is not None:
-                continue
-            if agv.soc >= view.battery.critical_pct:
-                continue
+        want = [view.agvs[i] for i in view.ready]
+        want = [a for a in want if a.id not in self.bound and a.id not in working
+                and a.load is None and 0.0 < a.soc < view.battery.good_pct]  # fmt: skip
+        for agv in sorted(want, key=lambda a: (a.soc, a.index)):  # the emptiest first
             free = self.free(taken, agv)
             if not free:
                 continue  # all taken: it asks again next step

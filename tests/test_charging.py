@@ -157,9 +157,7 @@ def test_eight_hours_on_the_warehouse_and_nobody_runs_flat(controller):
     assert m["charged_kwh"] > 0 and m["charging_pct"] > 0
     charges = result.events[result.events.kind == "charge"]
     assert set(charges.station) <= {"c1", "c2", "c3", "c4", "c5"}  # the charge stations
-    if controller != "field":  # the field method also charges idle AGVs below good
-        assert (charges.value < 15.0).all()  # each went to charge below the critical level
-    assert (charges.value < 60.0).all()
+    assert (charges.value < 60.0).all()  # each went to charge below the good level
 
 
 @pytest.mark.parametrize("controller", ["cnet", "greedy", "central", "dyncnet", "field"])

@@ -112,8 +112,7 @@ class Traffic:
                 other.task = "charge"  # nowhere to go: it charges on
 
     def _end_charge(self, agv: Agv, charging: bool, now: float) -> None:
-        if charging:
-            agv.task = "charge"
+        if charging:  # (its task is already cleared: the charge's end is recorded)
             self.tasks.end_charge(agv, now)
 
     # ------------------------------------------------------------ 3. cycles

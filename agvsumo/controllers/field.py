@@ -154,7 +154,7 @@ class FieldController:
             at.setdefault(t.pick, []).append(t)
         agents, look_ahead, now = self.agents, self.params["lookAhead"], view.time
         senders, payloads, rows = [], [], []  # the AGV fields, sent at once
-        lifetime, length = self.lifetime, self.distances.length
+        length = self.distances.length
         ackers, acked = [], []  # the acknowledgements, sent at once
         dropping = []  # they listen as well as those that send their field
         for agv in view.agvs:
@@ -179,27 +179,10 @@ class FieldController:
                 agent = agents[agv.id] = AgvAgent(agv.id)
             station = agv.station
             messages = inbox.get(agv.id)
-            if messages:  # read the inbox into the cache
-                transports, agvs, mit = agent.transports, agent.agvs, agent.mit
-                for kind, sender, payload, _ in messages:
-                    if kind == "agv-field":
-                        agvs[sender] = (payload, now)
-                    elif kind == "transport-field":
-                        tid, pick, prio = payload
-                        transports[tid] = (pick, prio, now)
-                        if tid == mit:
-                            acked.append(tid)  # an ack from this AGV to the transport
-                            ackers.append(agent.id)
-                    elif kind == "charger-field":
-                        agent.chargers[payload] = (now,)
+            if messages or now >= agent.next_sweep:
+                self._listen(agent, messages, now, acked, ackers)
             if low and station in self.charging.charger_set:  # its own charger, silent for it
                 agent.chargers[station] = (now,)
-            if now >= agent.next_sweep:  # stale entries are never read (see _fields_for)
-                agent.next_sweep = now + SWEEP_EVERY
-                oldest = now - lifetime
-                for cache in (agent.transports, agent.agvs, agent.chargers):
-                    for key in [k for k, v in cache.items() if v[-1] < oldest]:
-                        del cache[key]  # its freshness fell below the threshold
             if low and agv.plan and self.chargers.bound_for_taken(agv, agent):
                 out.append(Stay(agv.id))  # it stops at its next station and decides anew
                 self._set_mit(agent, None, out)
@@ -218,21 +201,8 @@ class FieldController:
                 payloads.append(NO_TRANSPORT)
                 rows.append(agv.index)
                 continue
+            target, came_from, dist = self._buffer_end(agv, agent, length)
             plan = agv.plan
-            # the end of the look-ahead buffer: the last station planned (else the last
-            # committed), the one before it, and the metres to it (those along a plan kept
-            # while it stays the same)
-            if not plan or agv.parking:
-                target, came_from, dist = agv.committed, agv.committed_from, agv.committed_distance
-            else:
-                committed = agv.committed
-                came_from = plan[-2] if len(plan) > 1 else committed
-                if agent.plan_key != (committed, plan):
-                    agent.plan_key = (committed, plan)
-                    agent.plan_m = sum(
-                        length[a, b] for a, b in zip((committed, *plan[:-1]), plan, strict=True)
-                    )
-                target, dist = plan[-1], agv.committed_distance + agent.plan_m
             filled = False  # the fill put a station into the buffer
             reach = look_ahead
             if target in self.chargers.taken and agent.mit != PREFIX + target:
@@ -272,6 +242,47 @@ class FieldController:
         self.channel.broadcast_each("agv-field", senders, payloads, "agv", xy[:, 0], xy[:, 1],
                                     self.params["agvRange"])  # fmt: skip
         return out
+
+    def _listen(self, agent: AgvAgent, messages, now: float, acked: list, ackers: list):
+        """Read the inbox into the cache (an ack for the most important transport heard
+        again), and every SWEEP_EVERY seconds remove stale entries (never read: see
+        :meth:`_fields_for`)."""
+        if messages:
+            transports, agvs, mit = agent.transports, agent.agvs, agent.mit
+            for kind, sender, payload, _ in messages:
+                if kind == "agv-field":
+                    agvs[sender] = (payload, now)
+                elif kind == "transport-field":
+                    tid, pick, prio = payload
+                    transports[tid] = (pick, prio, now)
+                    if tid == mit:
+                        acked.append(tid)  # an ack from this AGV to the transport
+                        ackers.append(agent.id)
+                elif kind == "charger-field":
+                    agent.chargers[payload] = (now,)
+        if now >= agent.next_sweep:
+            agent.next_sweep = now + SWEEP_EVERY
+            oldest = now - self.lifetime
+            for cache in (agent.transports, agent.agvs, agent.chargers):
+                for key in [k for k, v in cache.items() if v[-1] < oldest]:
+                    del cache[key]  # its freshness fell below the threshold
+
+    @staticmethod
+    def _buffer_end(agv, agent: AgvAgent, length) -> tuple[str, str | None, float]:
+        """The end of the look-ahead buffer: the last station planned (else the last
+        committed), the one before it, and the metres to it (those along a plan kept while
+        it stays the same)."""
+        plan = agv.plan
+        if not plan or agv.parking:
+            return agv.committed, agv.committed_from, agv.committed_distance
+        committed = agv.committed
+        came_from = plan[-2] if len(plan) > 1 else committed
+        if agent.plan_key != (committed, plan):
+            agent.plan_key = (committed, plan)
+            agent.plan_m = sum(
+                length[a, b] for a, b in zip((committed, *plan[:-1]), plan, strict=True)
+            )
+        return plan[-1], came_from, agv.committed_distance + agent.plan_m
 
     def _fields_for(self, view: View, agent: AgvAgent, station: str | None,
                     chargers: frozenset[str] = frozenset(), work: bool = True):  # fmt: skip

@@ -16,9 +16,10 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import pandas as pd
+from charger_study import section as chargers_section  # beside this file
+from charger_study import with_end_soc
 
 from agvsumo.batch import read_spec, run_batch
-from agvsumo.battery import BatterySettings
 from agvsumo.results import read_results
 from agvsumo.sim import RunConfig, run
 from agvsumo.summary import summarize
@@ -43,15 +44,6 @@ def _table(s: pd.DataFrame) -> str:
         cells = " | ".join(_cell(row, m) for m in SHOWN)
         lines.append(f"| {row['controller']} | {row['creation_rate']:g} | {on} | {cells} |")
     return "\n".join(lines)
-
-
-def with_end_soc(frame: pd.DataFrame) -> pd.DataFrame:
-    """``end_soc_pct``: the fleet's mean state of charge at the end, from the energy
-    accounts (start + charged - drawn, which they keep exactly: tests/test_energy.py)."""
-    capacity = BatterySettings().capacity_kwh  # the spec keeps the default
-    start = frame.battery_start_pct.astype(float)
-    net = (frame.charged_kwh - frame.energy_kwh) / (frame.agvs.astype(float) * capacity)
-    return frame.assign(end_soc_pct=start + 100 * net)
 
 
 def _costs(s: pd.DataFrame) -> list[str]:
@@ -84,12 +76,6 @@ def _throughput_line(s: pd.DataFrame) -> str:
         runs = ", ".join(f"{r.controller} {r.throughput_per_hour:.1f}/h" for r in g.itertuples())
         parts.append(f"at {rate:g}: {runs}")
     return "; ".join(parts)
-
-
-def _chargers_section(workers: int | None, cluster: str | None) -> str:
-    from charger_study import section  # tools/charger_study.py, beside this file
-
-    return section(workers, cluster)
 
 
 def _failures(frame: pd.DataFrame) -> str:
@@ -168,7 +154,7 @@ def section(workers: int | None = None, cluster: str | None = None) -> str:
         + _throughput_line(s)
         + ".",
         "",
-        _chargers_section(workers, cluster),
+        chargers_section(workers, cluster),
     ]
     return "\n".join(lines) + "\n"
 

@@ -74,6 +74,15 @@ def write_variant() -> Path:
     return cfg
 
 
+def with_end_soc(frame: pd.DataFrame) -> pd.DataFrame:
+    """``end_soc_pct``: the fleet's mean state of charge at the end, from the energy
+    accounts (start + charged - drawn, which they keep exactly: tests/test_energy.py)."""
+    capacity = BatterySettings().capacity_kwh  # the spec keeps the default
+    start = frame.battery_start_pct.astype(float)
+    net = (frame.charged_kwh - frame.energy_kwh) / (frame.agvs.astype(float) * capacity)
+    return frame.assign(end_soc_pct=start + 100 * net)
+
+
 def _frames(workers: int | None, cluster: str | None) -> tuple[pd.DataFrame, pd.DataFrame]:
     rows = read_results(run_batch(read_spec(SPEC), workers=workers, cluster=cluster))
     base = read_results(run_batch(read_spec(BASE), workers=workers, cluster=cluster))
@@ -85,14 +94,11 @@ def _means(rows: pd.DataFrame, base: pd.DataFrame) -> pd.DataFrame:
     AGVs stranded, wait, time charging and the fleet's state of charge at the end (from
     the energy accounts: start + charged - drawn)."""
     ref = base.groupby("controller").throughput_per_hour.mean()
-    capacity = BatterySettings().capacity_kwh  # the spec keeps the default
-    start = rows.battery_start_pct.astype(float)
-    rows = rows.assign(end_soc=start + 100 * (rows.charged_kwh - rows.energy_kwh)
-                       / (rows.agvs.astype(float) * capacity))  # fmt: skip
+    rows = with_end_soc(rows)
     g = rows.groupby(["controller", "battery_chargers"])
     means = g.agg(throughput=("throughput_per_hour", "mean"), stranded=("stranded_agvs", "mean"),
                   wait=("wait_all_s", "mean"), charging=("charging_pct", "mean"),
-                  end_soc=("end_soc", "mean")).reset_index()  # fmt: skip
+                  end_soc=("end_soc_pct", "mean")).reset_index()  # fmt: skip
     means["share"] = means.throughput / means.controller.map(ref)
     return means
 

@@ -285,3 +285,28 @@ def test_following_a_cruising_agv_is_what_progress_does():
         cruise(b, st, 5.0)
         assert dataclasses.asdict(a) == dataclasses.asdict(b)
     assert seen > 50
+
+
+# a one-way ring with a three-station dead-end spur r1 <-> s1 <-> s2 <-> s3, parks on it
+SPUR3 = ring("spur3", 6, types={"r4": 'type="park"'}, extra=(
+    '<station id="s1" x="8" y="-6" type="park"/><station id="s2" x="8" y="-12" type="park"/>'
+    '<station id="s3" x="8" y="-18" type="pick drop"/>'
+    '<segment from="r1" to="s1" bidirectional="true"/>'
+    '<segment from="s1" to="s2" bidirectional="true"/>'
+    '<segment from="s2" to="s3" bidirectional="true"/>'))  # fmt: skip
+
+
+def test_an_idle_agv_in_a_region_another_needs_leaves_it():
+    """agv0 stands parked deep in the spur; agv1 must get to s3 at its end. Stepping aside
+    inside the spur (to s1 or s3) helps nobody, and the parks s1 and s2 are not free while
+    agv1 is in the spur: agv0 leaves the spur and parks on the ring, agv1 gets to s3."""
+    run = FakeRun(SPUR3, ["s2", "r5"], park_after=5.0)
+    run.step([Reroute("agv1", ("r0", "r1", "s1", "s2", "s3"))])
+    arrived = None
+    for k in range(150):
+        run.step()
+        assert len(set(inside(run, {"s1", "s2", "s3"}))) <= 1
+        if arrived is None and run.at()[1] == "s3":
+            arrived = k
+    assert arrived is not None and arrived < 100 and run.at()[0] == "r4"
+    assert run.fleet.status == "ok" and not run.events("deadlock")

@@ -92,7 +92,7 @@ class Fleet:
         self.tasks = Tasks(book, recorder, sumo.odometer, settings.dwell, self.energy,
                            frozenset(chargers))  # fmt: skip
         succ = distances.successors
-        self.parking = Parking(distances, self.res, recorder, settings, topo.enters, succ)
+        self.parking = Parking(distances, self.res, recorder, settings, topo, succ)
         escapes = Escapes(self.agvs, self.res, topo, succ)
         self.traffic = Traffic(self, escapes)
         self._views = tuple(LiveAgvView(self, a) for a in self.agvs)

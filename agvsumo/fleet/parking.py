@@ -1,11 +1,14 @@
 """Idle AGVs: parking after ``park_after`` seconds, and making way for those they block.
 
 An AGV standing with nothing to do for ``park_after`` seconds off a park station drives to
-the nearest free park station (by route distance; one AGV per park; if another AGV takes
-that station meanwhile, it picks the next free one). An idle AGV that another AGV waits
-for makes way at once: to a free park station whose route uses nothing the other needs,
-else to a free next station, else to a next station held by another idle AGV (which then
-makes way in turn), else along the shortest way out (:meth:`Escapes.escape`).
+the nearest free park station (by route distance; one AGV per park, and none in a zone
+holding one AGV that another AGV is inside, such as a dead-end region; if another AGV
+takes that station meanwhile, it picks the next free one). An idle AGV that another AGV
+waits for makes way at once: to a free park station whose route uses nothing the other
+needs, else to a free next station outside what the other needs (stations and zones: not
+deeper into a region the other waits for), else to such a station held by another idle
+AGV (which then makes way in turn), else along the shortest way out
+(:meth:`Escapes.escape`).
 """
 
 from __future__ import annotations
@@ -16,18 +19,22 @@ from agvsumo.distances import Distances
 from agvsumo.fleet.agv import Agv, FleetSettings, is_idle
 from agvsumo.fleet.reservations import Reservations
 from agvsumo.metrics import Recorder
+from agvsumo.topology import Topology
 
 
 class Parking:
     def __init__(self, distances: Distances, res: Reservations, rec: Recorder,
-                 settings: FleetSettings, enters, successors):  # fmt: skip
+                 settings: FleetSettings, topology: Topology, successors):  # fmt: skip
         self.distances = distances
         self.res = res
         self.rec = rec
         self.settings = settings
-        self.enters = enters
+        self.enters = topology.enters
         self.successors = successors
         self.parks = distances.layout.parks
+        # the zones holding one AGV that each park station is in: taken while another
+        # AGV is inside (a park in a dead-end region another AGV stands in is not free)
+        self.park_zones = {p: topology.exclusive_zones(p) for p in self.parks}
         self.park_cols = distances.columns(self.parks)
         self.park_set = frozenset(self.parks)
 
@@ -59,11 +66,14 @@ class Parking:
         here = agv.path[-1][1]
         taken = {a.park_target for a in agvs if a.parking and a is not agv}
         row = self.distances.row(here, self.park_cols)
-        owner = self.res.owner
+        owner, mine, zones = self.res.owner, agv.index, self.park_zones
         free = sorted(
             (row[k], k, p)
             for k, p in enumerate(self.parks)
-            if p != here and p not in taken and owner.get(p, agv.index) == agv.index
+            if p != here
+            and p not in taken
+            and owner.get(p, mine) == mine
+            and all(owner.get(z, mine) == mine for z in zones[p])
         )
         target = route = None
         for _, _, p in free:  # nearest first; a route is built only for the candidates
@@ -93,12 +103,13 @@ class Parking:
     def step_aside(self, agv: Agv, agvs: list[Agv], avoid: frozenset[str]) -> bool:
         """Plan a move to a next station outside ``avoid``: a free one if there is one, else
         one whose holders are idle and will make way in turn."""
-        here, owner = agv.at, self.res.owner
+        here, owner, shared = agv.at, self.res.owner, self.res.shared
         options = []
         for nxt in self.successors[here]:
-            if nxt in avoid:
-                continue
-            need = [nxt, *self.enters.get((here, nxt), ())]
+            zones = self.enters.get((here, nxt), ())
+            if nxt in avoid or any(z in avoid and z not in shared for z in zones):
+                continue  # it would stand in what the waiter needs (a region it is in, say)
+            need = [nxt, *zones]
             holders = {owner[r] for r in need if r in owner} - {agv.index}
             if not holders:
                 options.append((0, nxt))

@@ -66,6 +66,8 @@ import pandas as pd
 
 from agvsumo.distances import Distances
 
+#: a deadlock met this many times in a row with no work done by its AGVs is a live-lock
+LIVELOCK_REPEATS = 10
 EVENT_COLUMNS = ["time", "kind", "agv", "transport", "station", "value"]
 
 
@@ -142,6 +144,7 @@ def measures(
         "throughput_per_hour": 3600.0 * n_done / info.duration if info.duration else math.nan,
         "deadlocks": float((ev.kind == "deadlock").sum()),
         "detours": float((ev.kind == "detour").sum()),
+        "livelocks": float(livelocks(ev)),
     }
     steps = info.duration / info.step_length if info.step_length else math.nan
     out["wait_steps"] = out["wait_s"] / info.step_length
@@ -153,6 +156,32 @@ def measures(
         out[f"{name}_per_100s"] = _pct(total, info.duration)
         out[f"{name}_per_100_steps"] = _pct(total, steps)
     return out
+
+
+def livelocks(ev: pd.DataFrame, repeats: int = LIVELOCK_REPEATS) -> int:
+    """Deadlocks that keep coming back: the same AGVs in a cycle at the same stations met
+    ``repeats`` times in a row with no pick-up or drop by any of them in between. Each
+    break moved them, but nothing got done: a live-lock, counted once per such cycle."""
+    cycles = ev[(ev.kind == "deadlock") & ev.agv.notna()]
+    if len(cycles) < repeats:
+        return 0
+    work = ev[ev.kind.isin(("picked", "dropped"))]
+    done = {agv: times.to_numpy() for agv, times in work.groupby("agv").time}
+    found = 0
+    for (agvs, _), times in cycles.groupby(["agv", "station"], sort=False).time:
+        if len(times) < repeats:
+            continue
+        members = [done.get(a, np.empty(0)) for a in agvs.split()]
+        streak, last = 1, None
+        for t in times:
+            if last is not None:
+                worked = any(((d > last) & (d <= t)).any() for d in members)
+                streak = 1 if worked else streak + 1
+            last = t
+            if streak >= repeats:
+                found += 1
+                break
+    return found
 
 
 def _waits_all(created: pd.DataFrame, pickups: pd.DataFrame, end: float) -> np.ndarray:

@@ -38,6 +38,7 @@ ROWS = [
     ("distance_m", "distance driven, all AGVs", "m", "{:.0f}"),
     ("deadlocks", "deadlocks", "", "{:.0f}"),
     ("detours", "deadlock detours", "", "{:.0f}"),
+    ("livelocks", "live-locks (a deadlock back 10 times, no work between)", "", "{:.0f}"),
     ("collisions", "collisions", "", "{:.0f}"),
     ("shared_station_steps", "steps with a shared station", "", "{:.0f}"),
     ("head_on_steps", "steps with AGVs head-on", "", "{:.0f}"),

@@ -127,3 +127,26 @@ def test_empty_run_gives_nan_not_errors():
     assert math.isnan(out["wait_all_s"]) and out["transports_open_at_end"] == 0
     assert out["transmissions"] == 0 and out["receptions"] == 0
     assert math.isnan(out["distance_per_transport_m"])
+
+
+def _cycles(times, agvs="agv0 agv1", stations="a b", work=()):
+    rows = [(t, "deadlock", agvs, None, stations, N) for t in times]
+    rows += [(t, kind, agv, "t9", "a", N) for t, kind, agv in work]
+    rows.append((0.0, "deadlock", None, None, "teleport", N))  # not a cycle
+    return pd.DataFrame(sorted(rows, key=lambda r: r[0]), columns=EVENT_COLUMNS)
+
+
+def test_a_deadlock_back_ten_times_with_no_work_between_is_a_livelock():
+    from agvsumo.metrics import livelocks
+
+    ten = [100.0 + 20 * k for k in range(10)]
+    assert livelocks(_cycles(ten)) == 1
+    assert livelocks(_cycles(ten[:9])) == 0
+    # a member's drop between the 5th and the 6th: five and five in a row, no live-lock
+    assert livelocks(_cycles(ten, work=[(185.0, "dropped", "agv1")])) == 0
+    # work by an AGV outside the cycle does not count; work at the 10th counts as before it
+    assert livelocks(_cycles(ten, work=[(185.0, "dropped", "agv7")])) == 1
+    assert livelocks(_cycles(ten, work=[(280.0, "picked", "agv0")])) == 0
+    # the same AGVs at other stations are another cycle
+    other = _cycles(ten[:5], stations="c d")
+    assert livelocks(pd.concat([_cycles(ten[:5]), other])) == 0

@@ -7,9 +7,11 @@ Each layout comes from :func:`agvsumo.generate.random_layout` with the seed ``K,
 (or is one of the named test layouts), is converted once, and is run with every controller
 for ``--duration`` simulated seconds at a fleet of ``--agvs`` AGVs, or of ``--fill`` times
 the largest fleet the traffic rules admit (default 1: the capacity itself). Printed: one
-line per run that stalled or broke an invariant, then totals per controller: runs, stalls,
-deadlocks recorded per simulated hour, transports done, and the worst invariant counts. The
-exit status is 1 if any run stalled or broke an invariant.
+line per run that stalled, live-locked (the ``livelocks`` measure) or broke an invariant,
+then totals per controller: runs, stalls, runs with a live-lock, deadlocks recorded per
+simulated hour, transports done of those created, and the worst invariant counts. The exit
+status is 1 if any run stalled or broke an invariant (live-locks are reported, not failed:
+some layouts at high fleet densities still have them, see docs/running.md).
 """
 
 from __future__ import annotations
@@ -67,7 +69,8 @@ def one_layout(job) -> list[dict]:
                 continue
             m = result.measures
             rows.append({**row, "status": result.status, "simulated_s": m["simulated_s"],
-                         "deadlocks": m["deadlocks"], "done": m["transports_done"],
+                         "deadlocks": m["deadlocks"], "livelocks": m["livelocks"],
+                         "created": m["transports_created"], "done": m["transports_done"],
                          **{k: m.get(k, 0.0) for k in BAD}})  # fmt: skip
     return rows
 
@@ -90,7 +93,7 @@ def main(argv: list[str] | None = None) -> int:
         for found in pool.map(one_layout, jobs):
             for r in found:
                 bad = r["status"] != "ok" or any(r.get(k, 0) for k in BAD)
-                if bad:
+                if bad or r.get("livelocks"):
                     print(" ".join(f"{k}={v}" for k, v in r.items()), flush=True)
             rows.extend(found)
     failed = False
@@ -101,9 +104,11 @@ def main(argv: list[str] | None = None) -> int:
         stalls = sum(r["status"] != "ok" for r in mine)
         worst = {k: max((r.get(k, 0) for r in ran), default=0) for k in BAD}
         failed |= stalls > 0 or any(worst.values())
-        print(f"{c:8s} runs {len(mine):4d}  stalls {stalls:3d}  deadlocks/h "
+        print(f"{c:8s} runs {len(mine):4d}  stalls {stalls:3d}  live-locked "
+              f"{sum(r['livelocks'] > 0 for r in ran):3d}  deadlocks/h "
               f"{sum(r['deadlocks'] for r in ran) / hours:6.2f}  done "
-              f"{sum(r['done'] for r in ran):7.0f}  worst "
+              f"{sum(r['done'] for r in ran):7.0f} of {sum(r['created'] for r in ran):7.0f}"
+              "  worst "
               + " ".join(f"{k}={v:g}" for k, v in worst.items()))  # fmt: skip
     return 1 if failed else 0
 

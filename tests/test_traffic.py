@@ -125,6 +125,29 @@ def test_first_come_first_served_but_not_behind_a_waiter_that_cannot_go():
     assert res.blocker(b, ("r3",), 2.0, {}) == a.index
 
 
+def test_an_agv_moved_aside_for_a_waiter_lets_it_go_first():
+    """A deadlock's mover is moved off what the waiter needs; its body still holds some of
+    that while it leaves, and its controller may send it straight back: it must not take
+    it again before the waiter has it (else the same deadlock comes back, again and
+    again). Its move aside itself is not held up."""
+    t = Topology(AISLE)
+    fleet = agvs(2)
+    res = Reservations(t, fleet)
+    mover, waiter = fleet
+    res.acquire(mover, ["r3"])  # its body, leaving
+    mover.gave_way = (waiter.index, frozenset({"r3"}), frozenset({"r4", "r5"}))
+    res.enqueue(waiter, ("r3",), 1.0, {})
+    assert res.blocker(mover, ("r4",), 2.0, {}) is None  # the way aside
+    assert res.blocker(mover, ("r3",), 2.0, {}) == waiter.index  # back: after the waiter
+    assert res.blocker(waiter, ("r3",), 2.0, {}) == mover.index  # (held by its body)
+    res.release(mover, "r3")
+    res.enqueue(mover, ("r3",), 0.5, {})  # even queued before it, the mover lets it go
+    assert res.blocker(waiter, ("r3",), 2.0, {}) is None
+    res.dequeue(mover)
+    res.dequeue(waiter)  # the waiter got it (or wants it no more): the mover asks as usual
+    assert res.blocker(mover, ("r3",), 3.0, {}) is None and mover.gave_way is None
+
+
 def test_same_direction_block_admits_one_way_only():
     lay = parse_layout(lay_xml(ring("sd", 6, bidi=(1, 2))).replace(
         "</layout>", '<block id="S" type="same-direction"><member from="r1" to="r2"/>'

@@ -62,6 +62,9 @@ class Agv:
     blocked_at: tuple[str, ...] = ()  # that request
     waiting_since: float | None = None  # standing, its request refused since
     detoured: bool = False  # moved aside by the fleet this step
+    #: (waiter index, resources, stations): moved off these along those stations to let
+    #: the waiter have them; it lets the waiter go first (Reservations.blocker)
+    gave_way: tuple[int, frozenset[str], frozenset[str]] | None = None
     stranded: bool = False  # its battery ran empty: it stands where it is for good
     prev: Direction | None = None  # the direction it drove before path[0]
     tail: list[str] = field(default_factory=list)  # stations its body may still cover

@@ -8,7 +8,9 @@ direction only if no other inside drives another way.
 Requests are granted whole or not at all, first come, first served: an AGV waits behind
 an earlier waiter for a resource, unless that waiter cannot go anyway because another
 resource it needs is held (by this AGV or any other): a queue never holds up an AGV for
-one that is itself held up, so queues alone make no deadlock.
+one that is itself held up, so queues alone make no deadlock. An AGV moved aside to break
+a deadlock (:mod:`~agvsumo.fleet.traffic`) waits for the AGV it was moved for, for what
+that one still waits for, except along its way aside; and that one does not queue behind it.
 """
 
 from __future__ import annotations
@@ -70,6 +72,10 @@ class Reservations:
         holder = self._holder(index, need, ways)
         if holder is not None:
             return holder
+        if agv.gave_way is not None:
+            waiter = self._gave_way_to(agv, need)
+            if waiter is not None:
+                return waiter
         mine = agv.request[1] if agv.request and agv.request[0] == need else now
         for r in need:
             if r in agv.held:
@@ -77,10 +83,26 @@ class Reservations:
             for other, key in self.queue.get(r, {}).items():
                 if other == index or key >= (mine, index):
                     continue
-                theirs = self.agvs[other].request
+                waiter = self.agvs[other]
+                theirs = waiter.request
                 if theirs and self._holder(other, theirs[0], self.ways.get(other, {})) is not None:
                     continue  # it waits for a holder (maybe this AGV): it would not go first
+                if waiter.gave_way is not None and waiter.gave_way[0] == index:
+                    continue  # it lets this AGV go first
                 return other
+        return None
+
+    def _gave_way_to(self, agv: Agv, need: tuple[str, ...]) -> int | None:
+        """The AGV that ``agv`` was moved aside for, if that one still waits for some of
+        what ``agv`` needs now: it goes first (else the move could be undone at once, its
+        body still holding what it left, and the deadlock come back)."""
+        w, given, aside = agv.gave_way
+        if aside.intersection(need):
+            return None  # its move aside itself goes first
+        theirs = self.agvs[w].request
+        if theirs is not None and given.intersection(theirs[0]):
+            return w if given.intersection(need) else None
+        agv.gave_way = None  # the waiter has what it needed, or wants it no more
         return None
 
     def _holder(self, index: int, need: tuple[str, ...], ways: dict[str, int]):

@@ -16,7 +16,11 @@ In order (``docs/running.md`` states what they guarantee):
    entrance for it and the zone's holder waiting for that entrance, which is a ``yield``
    as in 1. Either is broken by moving one member off what its predecessor in the cycle
    needs, the one that moves the fewest AGVs (:meth:`Escapes.escape`); failing that, a
-   member only driving to a park station gives that trip up.
+   member only driving to a park station gives that trip up. The member moved lets that
+   predecessor have what it needs first (``Agv.gave_way``): its body still holds some of
+   it as it leaves and its controller may send it straight back, which undid the break
+   and brought the same deadlock back, hundreds of times in a run. A cycle closed only by
+   such deferring is no deadlock: the deferring ends.
 4. **Stalls end the run**: AGVs want to move and none has moved for ``stall_timeout``
    seconds, or one that SUMO should drive has not moved for that long: the run ends with
    status ``deadlock``.
@@ -121,6 +125,8 @@ class Traffic:
         agvs = self.agvs
         active = set()
         for cycle in deadlock.cycles(agvs):
+            if self._defer_ends(cycle):
+                continue  # someone only let another go first: it goes on asking instead
             key = frozenset(cycle)
             active.add(key)
             kind = "yield" if self._zone_entrance(cycle) else "detour"
@@ -131,6 +137,17 @@ class Traffic:
                                " ".join(stations))  # fmt: skip
             self._break(cycle, kind, now)
         self._cycles = active
+
+    def _defer_ends(self, cycle: list[int]) -> bool:
+        """Members that wait only because they let the AGV they wait for go first (see
+        :meth:`_break`) stop deferring; True if there were any."""
+        found = False
+        for i in cycle:
+            m = self.agvs[i]
+            if m.gave_way is not None and m.blocked_by == m.gave_way[0]:
+                m.gave_way = None
+                found = True
+        return found
 
     def _zone_entrance(self, cycle: list[int]) -> bool:
         """A pair: one waits for a zone the other holds, the other for the first's station."""
@@ -157,7 +174,11 @@ class Traffic:
                 if best is None or cost < best[0]:
                     best = (cost, moves)
         if best is not None:
-            self._move(best[1], kind, now)
+            (_, _, m), moves = best
+            waiter = agvs[cycle[cycle.index(m) - 1]]
+            given = (waiter.index, frozenset(waiter.blocked_at), frozenset(moves[0][1]))
+            self._move(moves, kind, now)
+            agvs[m].gave_way = given  # it lets the waiter go first
             return
         for i in sorted(cycle):
             m = agvs[i]

@@ -234,6 +234,12 @@ def _result_commands(sub) -> None:
                    "--out folder (transports waiting and state of charge over time)")  # fmt: skip
     p.add_argument("-o", "--out", type=Path, required=True, help="folder for the PNG files")
     p.set_defaults(func=commands.cmd_plot)
+    p = sub.add_parser("heatmap", help="where one run's AGVs stood, waited and drove (PNG)")
+    p.add_argument("run", type=Path, help="a run's --out folder")
+    p.add_argument("-o", "--out", type=Path, required=True, help="the PNG file to write")
+    p.add_argument("--layout", type=Path, default=None,
+                   help="the layout file (default: the one of the run's scenario)")  # fmt: skip
+    p.set_defaults(func=commands.cmd_heatmap)
 
 
 def _demand_commands(sub) -> None:

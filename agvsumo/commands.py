@@ -179,6 +179,21 @@ def cmd_plot(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_heatmap(args: argparse.Namespace) -> int:
+    from agvsumo.heatmap import draw_heatmap, read_usage
+
+    if not args.run.is_dir():
+        raise AgvsumoError(f"{args.run}: no such folder (a folder written by run --out)")
+    layout, stations, segments, duration = read_usage(args.run, args.layout)
+    title = f"{layout.name}: {args.run.name}, {duration:g} s simulated"
+    print(f"wrote {draw_heatmap(layout, stations, segments, args.out, title)}")
+    worst = stations[stations.waited_for_s > 0].nlargest(5, "waited_for_s")
+    if len(worst):
+        print("waited for most: " + ", ".join(
+            f"{r.station} {r.waited_for_s:.0f} s" for r in worst.itertuples()))  # fmt: skip
+    return 0
+
+
 def cmd_demand(args: argparse.Namespace) -> int:
     import numpy as np
 

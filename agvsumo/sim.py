@@ -96,6 +96,8 @@ class RunResult:
     # where the wall time went (start-up: from the call to the first step; steps; the
     # measures) and the memory the distance columns took: what the benchmark prints
     cost: dict[str, float] = field(default_factory=dict)
+    #: ``stations`` and ``segments``: time and passes per place (:mod:`agvsumo.fleet.usage`)
+    usage: dict[str, pd.DataFrame] = field(default_factory=dict)
 
     def tables(self) -> dict[str, pd.DataFrame]:
         return {
@@ -104,6 +106,7 @@ class RunResult:
             "wait_by_pick": wait_by_pick(self.events),
             "wait_by_priority": wait_by_priority(self.events),
             "measures": pd.DataFrame([self.measures]),
+            **self.usage,
         }
 
 
@@ -217,6 +220,7 @@ def run(config: RunConfig) -> RunResult:
         samples,
         list(book.all.values()),
         wallclock.perf_counter() - wall0,
+        usage=fleet.usage.tables(fleet.time),
     )
     done = wallclock.perf_counter()
     result.cost = {"startup_s": stepping - entered, "steps_s": stepped - stepping,

@@ -32,6 +32,7 @@ from agvsumo.fleet.parking import Parking
 from agvsumo.fleet.reservations import Reservations
 from agvsumo.fleet.tasks import Tasks
 from agvsumo.fleet.traffic import Traffic
+from agvsumo.fleet.usage import Usage
 from agvsumo.fleet.views import LiveAgvView, TransportViews
 from agvsumo.layout import Layout
 from agvsumo.metrics import Recorder
@@ -85,8 +86,11 @@ class Fleet:
         ).reshape(-1, 4)
         self._lengths = np.array([self.length[d] for d in directions], float)
         row_of = {d: k for k, d in enumerate(directions)}
+        #: time per station and passes per direction (heatmaps), from time 0 on
+        self.usage = Usage(layout.stations, frozenset(topo.zones))
+        self.usage.start(self.agvs)
         self.motion = Motion(topo, self.length, self.res, sumo, settings, self.monitor.coverage,
-                             self.agvs, row_of)  # fmt: skip
+                             self.agvs, row_of, self.usage)  # fmt: skip
         self.energy = Energy(settings.battery, len(self.agvs)) if settings.battery else None
         chargers = chargers_in_use(layout.charges, settings.battery)
         self.tasks = Tasks(book, recorder, sumo.odometer, settings.dwell, self.energy,
@@ -252,6 +256,8 @@ class Fleet:
             if (agv.parking and agv.plan) or (agv.standing and agv.at not in parks):
                 tick(agv, agvs, now)
             if agv.request is None and len(agv.path) - agv.standing >= horizon:
+                if agv.waiting_since is not None:  # (a moving AGV: not often)
+                    self.usage.wait_ends(agv, now)
                 agv.blocked_by = agv.waiting_since = None  # full horizon: nothing to reserve
             elif agv.plan or agv.request is not None or agv.blocked_by is not None:
                 authorise(agv, now)

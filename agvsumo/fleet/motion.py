@@ -21,6 +21,7 @@ from typing import Protocol
 from agvsumo.fleet.agv import HOLD, HOLD_SLACK, Agv, Direction, FleetSettings
 from agvsumo.fleet.monitor import Coverage
 from agvsumo.fleet.reservations import Reservations
+from agvsumo.fleet.usage import Usage
 from agvsumo.layout import edge_id
 from agvsumo.sumo import VehicleState
 from agvsumo.topology import Topology
@@ -68,7 +69,8 @@ def cruise(agv: Agv, st: VehicleState, now: float) -> None:
 class Motion:
     def __init__(self, topology: Topology, length: dict[Direction, float],
                  reservations: Reservations, driver: Driver, settings: FleetSettings,
-                 coverage: Coverage, agvs: list[Agv], row_of: dict[Direction, int]):  # fmt: skip
+                 coverage: Coverage, agvs: list[Agv], row_of: dict[Direction, int],
+                 usage: Usage):  # fmt: skip
         self.enters = topology.enters
         self.station_zones = topology.station_zones
         self.senses = reservations.senses
@@ -77,6 +79,7 @@ class Motion:
         self.driver = driver
         self.settings = settings
         self.coverage = coverage
+        self.usage = usage
         self.edge_dir = {edge_id(u, v): (u, v) for u, v in length}
         self.edge_name = {d: e for e, d in self.edge_dir.items()}
         # each AGV's front as SUMO last reported it: the row (in ``row_of``) of path[0] and
@@ -118,6 +121,8 @@ class Motion:
         ``reserve_ahead`` ahead; an AGV refused waits for the holder (``blocked_by``)."""
         horizon = self.settings.reserve_ahead
         if agv.request is None and not agv.task and len(agv.path) - agv.standing >= horizon:
+            if agv.waiting_since is not None:
+                self.usage.wait_ends(agv, now)
             agv.blocked_by, agv.waiting_since = None, None
             return  # cruising with a full horizon: nothing to reserve yet
         agv.blocked_by, agv.blocked_at = None, ()
@@ -149,12 +154,15 @@ class Motion:
         if agv.blocked_by is not None and agv.standing and not changed:
             if agv.waiting_since is None:
                 agv.waiting_since = now
-        else:
+                self.usage.wait_starts(agv, agv.blocked_at, now)
+        elif agv.waiting_since is not None:
+            self.usage.wait_ends(agv, now)
             agv.waiting_since = None
 
     def send_route(self, agv: Agv, now: float) -> None:
         if agv.standing:  # what sync leaves on a standing AGV, one at rest included
             agv.still_since = now
+            self.usage.go(agv, now)
         last = agv.path[-1]
         name = self.edge_name
         self.driver.drive(agv.id, [name[d] for d in agv.path], name[last],
@@ -207,11 +215,13 @@ class Motion:
             if len(agv.path) == 1:
                 break  # never skip past the authorised path
             agv.pass_front()
+            self.usage.passed(agv)
         # arrival at the end of the authorised path (before releasing: standing matters)
         last = agv.path[0]
         at_end = len(agv.path) == 1 and st.offset >= self.length[last] - 10 * HOLD_SLACK
         if at_end and (st.stopped or st.speed < 1e-3) and not agv.standing:
             agv.stand()
+            self.usage.stand(agv, now)
             agv.idle_since = now
             if self.senses:
                 self.res.stand(agv)

@@ -96,10 +96,12 @@ def cmd_import(args: argparse.Namespace) -> int:
 
 def cmd_show(args: argparse.Namespace) -> int:
     from agvsumo.draw import draw_layout
+    from agvsumo.topology import Topology
 
     layout = _load(args).layout
     out = draw_layout(layout, args.out, labels=not args.no_labels)
     print(f"wrote {out}")
+    print(f"{layout.name}: {Topology(layout).describe()}")
     return 0
 
 

@@ -3,6 +3,10 @@
 Stations are drawn by type, one-way segments as grey lines with an arrow head along them,
 bidirectional segments as thicker orange lines with a head each way, and segments longer
 than their straight line (curves) dashed. Station ids are written beside the stations.
+What the traffic rules make of the layout (:mod:`agvsumo.topology`) is drawn under it, so
+layout problems show before a run: dead-end regions (one AGV at a time inside) as a violet
+halo round their stations with their mouth marked, single-vehicle blocks in red and
+same-direction blocks in teal over their stations and directions.
 """
 
 from __future__ import annotations
@@ -18,6 +22,7 @@ import numpy as np
 from matplotlib.collections import LineCollection
 
 from agvsumo.layout import Layout
+from agvsumo.topology import Topology
 
 #: type -> (marker, colour, size, label), drawn in this order (later on top)
 STYLES = {
@@ -38,6 +43,7 @@ def draw_layout(layout: Layout, path: str | Path, labels: bool = True) -> Path:
     width = min(max(6.0, np.ptp(xs) / span * 16), 40)
     height = min(max(4.0, np.ptp(ys) / span * 16), 40)
     fig, ax = plt.subplots(figsize=(width, height), dpi=110)
+    _draw_zones(ax, layout, Topology(layout))
     _draw_segments(ax, layout)
     for kind, (marker, colour, size, label) in STYLES.items():
         pts = [s for s in layout if (kind in s.types if kind else not s.types)]
@@ -119,6 +125,38 @@ def _draw_segments(ax, layout: Layout) -> None:
                     },
                     zorder=2,
                 )
+
+
+#: zone kind -> (colour, label); drawn translucent, under the segments and stations
+ZONE_STYLES = {
+    "region": ("#7e57c2", "dead-end region"),
+    "single-vehicle": ("#e53935", "single-vehicle block"),
+    "same-direction": ("#00897b", "same-direction block"),
+}
+
+
+def _draw_zones(ax, layout: Layout, topology: Topology) -> None:
+    st = layout.stations
+    groups: dict[str, list] = {k: [] for k in ZONE_STYLES}
+    for z in topology.zones.values():
+        if z.kind == "region":
+            groups["region"].append(z)
+        elif z.kind == "block":
+            groups["same-direction" if z.shared else "single-vehicle"].append(z)
+    for kind, zones in groups.items():
+        if not zones:
+            continue
+        colour, label = ZONE_STYLES[kind]
+        members = sorted({s for z in zones for s in z.stations})
+        ax.scatter([st[s].x for s in members], [st[s].y for s in members], s=260, c=colour,
+                   alpha=0.22, linewidths=0, zorder=0, label=f"{label} ({len(zones)})")  # fmt: skip
+        lines = [[(st[u].x, st[u].y), (st[v].x, st[v].y)] for z in zones for u, v in z.directions]
+        ax.add_collection(LineCollection(lines, colors=colour, linewidths=7, alpha=0.22, zorder=0))
+    mouths = sorted({z.mouth for z in groups["region"]})
+    if mouths:
+        ax.scatter([st[m].x for m in mouths], [st[m].y for m in mouths], s=110, marker="s",
+                   facecolors="none", edgecolors=ZONE_STYLES["region"][0], linewidths=1.4,
+                   zorder=3, label=f"region mouth ({len(mouths)})")  # fmt: skip
 
 
 def _ends(layout: Layout, seg) -> list[tuple[float, float]]:

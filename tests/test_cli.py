@@ -24,6 +24,29 @@ def test_show_draws_the_warehouse(tmp_path):
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and out.stat().st_size > 20_000
 
 
+def test_show_marks_dead_end_regions_and_blocks(tmp_path):
+    """random12 has two dead-end regions (mouths a1_0, a2_0), a single-vehicle block and a
+    same-direction block: the picture has their colours there, and show says what the
+    traffic rules make of the layout (its capacity)."""
+    import matplotlib.image as mpimg
+
+    out = tmp_path / "r.png"
+    proc = run("show", "tests/data/traffic/random12.xml", "-o", out, "--no-labels")
+    assert proc.returncode == 0, proc.stderr
+    assert "2 dead-end regions" in proc.stdout and "capacity 15 AGVs" in proc.stdout
+    rgb = mpimg.imread(out)[..., :3]
+    r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+    violet = (abs(r - 0.49) < 0.08) & (abs(g - 0.34) < 0.08) & (abs(b - 0.76) < 0.08)
+    halo = (b > 0.85) & (r > 0.8) & (g > 0.78) & (g < 0.9) & (b - g > 0.04)  # pale violet
+    pink = (r > 0.95) & (g > 0.75) & (g < 0.9) & (b > 0.75) & (b < 0.9) & (r - b > 0.08)
+    assert violet.sum() > 30 and halo.sum() > 100 and pink.sum() > 100
+    plain = tmp_path / "plain.png"
+    run("show", "networks/warehouse.xml", "-o", plain, "--no-labels")
+    rgb = mpimg.imread(plain)[..., :3]
+    r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+    assert ((abs(r - 0.49) < 0.08) & (abs(g - 0.34) < 0.08) & (abs(b - 0.76) < 0.08)).sum() > 0
+
+
 @pytest.mark.parametrize(
     "args, needle",
     [

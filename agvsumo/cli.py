@@ -181,6 +181,13 @@ def _run_command(sub) -> None:
         default=None,
         help="folder for events, samples, tables, transports.csv and summary.json",
     )
+    p.add_argument(
+        "--positions-every",
+        type=float,
+        default=1.0,
+        metavar="S",
+        help="with --out: seconds between samples of positions.csv, for animate (0: none)",
+    )
     p.add_argument("--gui", action="store_true", help="watch the run in sumo-gui")
     p.add_argument(
         "--trace",
@@ -240,6 +247,17 @@ def _result_commands(sub) -> None:
     p.add_argument("--layout", type=Path, default=None,
                    help="the layout file (default: the one of the run's scenario)")  # fmt: skip
     p.set_defaults(func=commands.cmd_heatmap)
+    p = sub.add_parser("animate", help="an animation of one run (GIF, or MP4 with ffmpeg)")
+    p.add_argument("run", type=Path, help="a run's --out folder (with positions.csv)")
+    p.add_argument("-o", "--out", type=Path, required=True, help="run.gif or run.mp4")
+    p.add_argument("--from", dest="start", type=float, default=None, help="first second")
+    p.add_argument("--to", dest="end", type=float, default=None, help="last second")
+    p.add_argument("--every", type=float, default=None,
+                   help="simulated seconds between frames (default: 300 at most)")  # fmt: skip
+    p.add_argument("--fps", type=int, default=10, help="frames per second of the animation")
+    p.add_argument("--layout", type=Path, default=None,
+                   help="the layout file (default: the one of the run's scenario)")  # fmt: skip
+    p.set_defaults(func=commands.cmd_animate)
 
 
 def _demand_commands(sub) -> None:

@@ -122,7 +122,10 @@ def cmd_run(args: argparse.Namespace) -> int:
         gui=args.gui,
         progress=not args.quiet,
         trace=args.trace,
+        positions_every=args.positions_every if args.out is not None else 0.0,
     )
+    if args.positions_every < 0:
+        raise AgvsumoError(f"--positions-every {args.positions_every:g}: must be 0 or more")
     result = run(config)
     print_summary(result)
     if args.out is not None:
@@ -184,8 +187,6 @@ def cmd_plot(args: argparse.Namespace) -> int:
 def cmd_heatmap(args: argparse.Namespace) -> int:
     from agvsumo.heatmap import draw_heatmap, read_usage
 
-    if not args.run.is_dir():
-        raise AgvsumoError(f"{args.run}: no such folder (a folder written by run --out)")
     layout, stations, segments, duration = read_usage(args.run, args.layout)
     title = f"{layout.name}: {args.run.name}, {duration:g} s simulated"
     print(f"wrote {draw_heatmap(layout, stations, segments, args.out, title)}")
@@ -193,6 +194,14 @@ def cmd_heatmap(args: argparse.Namespace) -> int:
     if len(worst):
         print("waited for most: " + ", ".join(
             f"{r.station} {r.waited_for_s:.0f} s" for r in worst.itertuples()))  # fmt: skip
+    return 0
+
+
+def cmd_animate(args: argparse.Namespace) -> int:
+    from agvsumo.animate import animate_run
+
+    n = animate_run(args.run, args.out, args.layout, args.start, args.end, args.every, args.fps)
+    print(f"wrote {args.out} ({n} frames)")
     return 0
 
 

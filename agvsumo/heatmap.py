@@ -34,27 +34,37 @@ PANELS = (
 )
 
 
-def read_usage(run_dir: Path, layout_file: Path | None = None):
-    """``(layout, stations, segments, duration)`` of a run folder; the layout from the
-    scenario the run names, unless ``layout_file`` is given."""
-    need = [run_dir / n for n in ("stations.csv", "segments.csv", "summary.json")]
-    missing = [p.name for p in need if not p.is_file()]
+def run_files(run_dir: Path, names: tuple[str, ...], layout_file: Path | None = None):
+    """``(summary, layout)`` of a run folder that has the files ``names``: the layout of
+    the scenario the run names, unless ``layout_file`` is given. One-line errors for a
+    missing folder or file."""
+    if not run_dir.is_dir():
+        raise AgvsumoError(f"{run_dir}: no such folder (a folder written by run --out)")
+    missing = [n for n in (*names, "summary.json") if not (run_dir / n).is_file()]
     if missing:
         raise AgvsumoError(f"{run_dir}: no {missing[0]} (a folder written by run --out)")
-    summary = json.loads(need[2].read_text())
+    summary = json.loads((run_dir / "summary.json").read_text())
     if layout_file is None:
         from agvsumo.scenario import load_scenario
 
-        layout = load_scenario(summary["config"]["scenario"]).layout
-    else:
-        layout = read_layout(layout_file)
-    stations = pd.read_csv(need[0])
-    unknown = sorted(set(stations.station) - set(layout.stations))
+        return summary, load_scenario(summary["config"]["scenario"]).layout
+    return summary, read_layout(layout_file)
+
+
+def check_stations(run_dir: Path, ids, layout: Layout) -> None:
+    unknown = sorted(set(ids) - set(layout.stations))
     if unknown:
         raise AgvsumoError(f"{run_dir}: station {unknown[0]!r} is not in layout {layout.name}")
+
+
+def read_usage(run_dir: Path, layout_file: Path | None = None):
+    """``(layout, stations, segments, duration)`` of a run folder (:func:`run_files`)."""
+    summary, layout = run_files(run_dir, ("stations.csv", "segments.csv"), layout_file)
+    stations = pd.read_csv(run_dir / "stations.csv")
+    check_stations(run_dir, stations.station, layout)
     duration = float(summary["measures"]["simulated_s"]) or 1.0
     stations["occupied_pct"] = 100.0 * stations.occupied_s / duration
-    return layout, stations, pd.read_csv(need[1]), duration
+    return layout, stations, pd.read_csv(run_dir / "segments.csv"), duration
 
 
 def draw_heatmap(layout: Layout, stations: pd.DataFrame, segments: pd.DataFrame,
@@ -91,9 +101,14 @@ def _passes_by_segment(layout: Layout, segments: pd.DataFrame) -> list[float]:
             if s.bidirectional else 0) for s in layout.segments]  # fmt: skip
 
 
-def _draw_segments(ax, layout: Layout, values, cmap, label, fig) -> None:
+def layout_lines(layout: Layout) -> list[list[tuple[float, float]]]:
+    """Each segment's two ends, in the layout's order (for a LineCollection)."""
     st = layout.stations
-    lines = [[(st[s.start].x, st[s.start].y), (st[s.end].x, st[s.end].y)] for s in layout.segments]
+    return [[(st[s.start].x, st[s.start].y), (st[s.end].x, st[s.end].y)] for s in layout.segments]
+
+
+def _draw_segments(ax, layout: Layout, values, cmap, label, fig) -> None:
+    lines = layout_lines(layout)
     if values is None:
         ax.add_collection(LineCollection(lines, colors=EMPTY, linewidths=1.0, zorder=1))
         ax.autoscale()

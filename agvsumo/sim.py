@@ -36,6 +36,7 @@ from agvsumo.profiles import DEFAULT_PROFILE, profile_settings
 from agvsumo.scenario import AGV_VTYPE, load_scenario, routes_xml
 from agvsumo.sumo import Sumo, SumoError
 from agvsumo.topology import Topology
+from agvsumo.track import Track
 from agvsumo.transports import RandomDemand, ReplayDemand, TransportBook, write_demand
 
 #: Creation rate per simulated second of one empty pick location; see docs/transports.md
@@ -81,6 +82,7 @@ class RunConfig:
     progress: bool = False
     traci: bool = False  # drive SUMO over traci without the GUI (tests of that path)
     trace: str | None = None  # an AGV whose controller decisions are printed on stderr
+    positions_every: float = 0.0  # s between samples of positions.csv (0: none)
 
 
 @dataclass
@@ -202,7 +204,9 @@ def run(config: RunConfig) -> RunResult:
             channel.locate = _Locator(fleet, book, layout)
             try:
                 stepping = wallclock.perf_counter()
-                status = _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt)
+                track = Track(config.positions_every, fleet.ids) if config.positions_every else None
+                status = _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt,
+                               track)  # fmt: skip
                 stepped = wallclock.perf_counter()
                 for agv_id, odo in fleet.odometers().items():
                     rec.event(fleet.time, "odometer", agv_id, None, None, odo)
@@ -222,6 +226,8 @@ def run(config: RunConfig) -> RunResult:
         wallclock.perf_counter() - wall0,
         usage=fleet.usage.tables(fleet.time),
     )
+    if track is not None:
+        result.usage["positions"] = track.frame()
     done = wallclock.perf_counter()
     result.cost = {"startup_s": stepping - entered, "steps_s": stepped - stepping,
                    "finish_s": done - stepped, "routing_mb": distances.nbytes / 1e6}  # fmt: skip
@@ -295,7 +301,7 @@ def _measures(events: pd.DataFrame, samples: pd.DataFrame, fleet: Fleet, dt: flo
     return out
 
 
-def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt) -> str:
+def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt, track) -> str:
     n_steps = round(config.duration / dt)
     inbox: dict = {}
     for agv in fleet.agvs:
@@ -326,6 +332,8 @@ def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt) -> st
             rec.sample(now, len(book.open), channel.total_transmitted, channel.total_delivered)
             if fleet.energy is not None:
                 rec.sample_soc(now, fleet.energy.soc_pct())
+            if track is not None:
+                track.sample(now, fleet.positions(), fleet.agvs)
             if step % 100 == 0:
                 bar.update(100)
             if fleet.status != "ok":

@@ -1,16 +1,18 @@
-"""Heatmaps of a run: the files ``run --out`` writes for them and the picture, as a user
-gets them: ``python -m agvsumo heatmap RUN_DIR -o PNG``."""
+"""Pictures of a finished run, as a user gets them: the files ``run --out`` writes for them,
+``python -m agvsumo heatmap RUN_DIR -o PNG`` and ``animate RUN_DIR -o GIF``."""
 
 import matplotlib.image as mpimg
 import numpy as np
 import pandas as pd
 import pytest
 
+from agvsumo.animate import COLOURS
 from agvsumo.cli import main
 from agvsumo.convert import convert_layout
 from agvsumo.generate import loops_and_corridor
 from agvsumo.layout import read_layout, write_layout
 from agvsumo.sim import RunConfig, run, write_outputs
+from agvsumo.track import ACTIVITIES
 
 
 @pytest.fixture(scope="module")
@@ -20,8 +22,9 @@ def run_dir(tmp_path_factory):
     src = tmp / "loops.xml"
     write_layout(loops_and_corridor(), src)
     _, cfg = convert_layout(read_layout(src), tmp / "scenario", agvs=8)
+    rate = (("creation_rate", "0.002"),)
     result = run(RunConfig(cfg, controller="cnet", agvs=8, duration=1200, seed=1,
-                           settings=(("creation_rate", "0.002"),)))  # fmt: skip
+                           settings=rate, positions_every=1.0))  # fmt: skip
     write_outputs(result, tmp / "run")
     return tmp / "run", src, result
 
@@ -70,3 +73,64 @@ def test_heatmap_errors_are_one_line(run_dir, tmp_path, capsys):
     assert "is not in layout o" in err and err.strip().count("\n") == 0
     assert not (tmp_path / "x.png").exists()
     assert np.isfinite(pd.read_csv(folder / "stations.csv").occupied_s).all()
+
+
+def test_positions_follow_what_the_events_say(run_dir):
+    folder, src, _ = run_dir
+    pos = pd.read_csv(folder / "positions.csv")
+    events = pd.read_csv(folder / "events.csv")
+    assert len(pos) == 8 * 1200 and set(pos.activity) <= set(ACTIVITIES)
+    assert {"idle", "to pick", "loaded", "dwelling", "waiting"} <= set(pos.activity)
+    layout = read_layout(src)
+    at = pos.set_index(["time", "agv"])
+    for e in events[events.kind == "pickup"].head(10).itertuples():
+        row = at.loc[(e.time + 2.0, e.agv)]  # picking up: 10 s at the pick station
+        assert row.activity == "dwelling"
+        st = layout.stations[e.station]
+        assert abs(row.x - st.x) + abs(row.y - st.y) < 0.01  # (its hold stop: 1 mm short)
+    for e in events[events.kind == "picked"].head(10).itertuples():
+        later = pos[(pos.agv == e.agv) & (pos.time > e.time) & (pos.time <= e.time + 30)]
+        assert "loaded" in set(later.activity) or "waiting" in set(later.activity)
+
+
+def test_animate_writes_the_frames_asked_for(run_dir, tmp_path, capsys):
+    from PIL import Image
+
+    folder, _, _ = run_dir
+    gif = tmp_path / "run.gif"
+    assert main(["animate", str(folder), "-o", str(gif), "--from", "601", "--every", "60"]) == 0
+    assert "(10 frames)" in capsys.readouterr().out
+    im = Image.open(gif)
+    assert im.n_frames == 10
+    colours = set()
+    for k in range(im.n_frames):
+        im.seek(k)
+        colours |= {c for _, c in im.convert("RGB").getcolors(1 << 20)}
+    wanted = [COLOURS[a] for a in ("to pick", "loaded", "idle")]
+    near = [min(sum(abs(a - b) for a, b in zip(c, _rgb(w), strict=True)) for c in colours)
+            for w in wanted]  # fmt: skip
+    assert max(near) < 30, near
+
+
+def _rgb(hex_colour):
+    return tuple(int(hex_colour[k : k + 2], 16) for k in (1, 3, 5))
+
+
+@pytest.mark.parametrize(("args", "needle"), [
+    (["--fps", "0"], "--fps 0"),
+    (["--from", "5000"], "no positions between 5000"),
+])  # fmt: skip
+def test_animate_errors_are_one_line(run_dir, tmp_path, capsys, args, needle):
+    folder, _, _ = run_dir
+    assert main(["animate", str(folder), "-o", str(tmp_path / "a.gif"), *args]) == 1
+    err = capsys.readouterr().err
+    assert needle in err and err.strip().count("\n") == 0
+    assert not (tmp_path / "a.gif").exists()
+
+
+def test_animate_needs_positions_and_a_known_format(run_dir, tmp_path, capsys):
+    folder, _, _ = run_dir
+    assert main(["animate", str(tmp_path), "-o", str(tmp_path / "a.gif")]) == 1
+    assert "no positions.csv" in capsys.readouterr().err
+    assert main(["animate", str(folder), "-o", str(tmp_path / "a.avi")]) == 1
+    assert "write a .gif or an .mp4" in capsys.readouterr().err

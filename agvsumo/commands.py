@@ -123,7 +123,12 @@ def cmd_run(args: argparse.Namespace) -> int:
         progress=not args.quiet,
         trace=args.trace,
         positions_every=args.positions_every if args.out is not None else 0.0,
+        gui_delay=args.gui_delay,
+        gui_paused=args.gui_paused,
+        gui_screenshots=tuple(_screenshot(v) for v in args.gui_screenshot),
     )
+    if args.gui_delay < 0:
+        raise AgvsumoError(f"--gui-delay {args.gui_delay:g}: must be 0 or more")
     if args.positions_every < 0:
         raise AgvsumoError(f"--positions-every {args.positions_every:g}: must be 0 or more")
     result = run(config)
@@ -132,6 +137,17 @@ def cmd_run(args: argparse.Namespace) -> int:
         written = write_outputs(result, args.out)
         print(f"wrote {len(written)} files to {args.out}")
     return 0 if result.status == "ok" else 3
+
+
+def _screenshot(value: str) -> tuple[float, str]:
+    when, sep, file = value.partition(":")
+    try:
+        t = float(when)
+    except ValueError:
+        t = -1.0
+    if not sep or not file.lower().endswith(".png") or t < 0 or t != round(t):
+        raise AgvsumoError(f"--gui-screenshot {value!r}: give SECOND:FILE.png (whole seconds)")
+    return t, file
 
 
 def cmd_batch(args: argparse.Namespace) -> int:

@@ -83,6 +83,9 @@ class RunConfig:
     traci: bool = False  # drive SUMO over traci without the GUI (tests of that path)
     trace: str | None = None  # an AGV whose controller decisions are printed on stderr
     positions_every: float = 0.0  # s between samples of positions.csv (0: none)
+    gui_delay: float = 0.0  # ms sumo-gui waits between steps
+    gui_paused: bool = False  # sumo-gui waits for its play button
+    gui_screenshots: tuple[tuple[float, str], ...] = ()  # (time, PNG file) of sumo-gui's view
 
 
 @dataclass
@@ -205,8 +208,9 @@ def run(config: RunConfig) -> RunResult:
             try:
                 stepping = wallclock.perf_counter()
                 track = Track(config.positions_every, fleet.ids) if config.positions_every else None
+                observers = _observers(config, sumo, layout, fleet, controller, rec, track)
                 status = _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt,
-                               track)  # fmt: skip
+                               observers)  # fmt: skip
                 stepped = wallclock.perf_counter()
                 for agv_id, odo in fleet.odometers().items():
                     rec.event(fleet.time, "odometer", agv_id, None, None, odo)
@@ -277,7 +281,13 @@ def _start_sumo(config: RunConfig, sumocfg: Path, routes: Path) -> Sumo:
     args = ["--route-files", str(routes), "--seed", str(config.seed),
             "--end", str(config.duration + 60), "--no-warnings", "--no-step-log",
             "--time-to-teleport", "-1"]  # fmt: skip
-    return Sumo(sumocfg, args, gui=config.gui)
+    if config.gui:
+        from agvsumo.gui import write_view_settings
+
+        layout = load_scenario(sumocfg).layout
+        view = write_view_settings(layout, routes.parent, config.gui_delay)
+        args += ["--gui-settings-file", str(view)]
+    return Sumo(sumocfg, args, gui=config.gui, paused=config.gui_paused)
 
 
 def _measures(events: pd.DataFrame, samples: pd.DataFrame, fleet: Fleet, dt: float,
@@ -301,7 +311,20 @@ def _measures(events: pd.DataFrame, samples: pd.DataFrame, fleet: Fleet, dt: flo
     return out
 
 
-def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt, track) -> str:
+def _observers(config, sumo, layout, fleet, controller, rec, track) -> list:
+    """What watches each step without changing it: the positions track, the GUI overlay."""
+    out = []
+    if track is not None:
+        out.append(lambda now, view: track.sample(now, fleet.positions(), fleet.agvs))
+    if config.gui:
+        from agvsumo.gui import Overlay
+
+        overlay = Overlay(sumo.api, layout, config.gui_screenshots)
+        out.append(lambda now, view: overlay.update(now, fleet, view, controller, rec.events))
+    return out
+
+
+def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt, observers) -> str:
     n_steps = round(config.duration / dt)
     inbox: dict = {}
     for agv in fleet.agvs:
@@ -332,8 +355,8 @@ def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt, track
             rec.sample(now, len(book.open), channel.total_transmitted, channel.total_delivered)
             if fleet.energy is not None:
                 rec.sample_soc(now, fleet.energy.soc_pct())
-            if track is not None:
-                track.sample(now, fleet.positions(), fleet.agvs)
+            for observe in observers:
+                observe(now, view)
             if step % 100 == 0:
                 bar.update(100)
             if fleet.status != "ok":

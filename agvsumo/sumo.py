@@ -51,11 +51,11 @@ class SumoError(AgvsumoError):
 class Sumo:
     """One SUMO simulation (one per process: libsumo is global state)."""
 
-    def __init__(
-        self, sumocfg: Path, extra_args: list[str], gui: bool = False, traci: bool = False
-    ):
-        """Start SUMO on ``sumocfg``: libsumo, or traci with sumo-gui (``gui``) or, for
-        tests of the traci path, with plain sumo (``traci``)."""
+    def __init__(self, sumocfg: Path, extra_args: list[str], gui: bool = False,
+                 traci: bool = False, paused: bool = False):  # fmt: skip
+        """Start SUMO on ``sumocfg``: libsumo, or traci with sumo-gui (``gui``; waiting
+        for its play button if ``paused``) or, for tests of the traci path, with plain
+        sumo (``traci``)."""
         if gui or traci:
             import traci as api
         else:
@@ -67,7 +67,7 @@ class Sumo:
         self.error = (api.TraCIException,) + ((api.FatalTraCIError,) if gui or traci else ())
         cmd = [str(binary), "-c", str(sumocfg), *extra_args]
         if gui:
-            cmd += ["--start", "--quit-on-end"]
+            cmd += ["--quit-on-end", *([] if paused else ["--start"])]
         try:
             api.start(cmd)
         except Exception as exc:  # libsumo and traci raise their own exception types

@@ -131,6 +131,12 @@ class FieldController:
         self.chargers = ChargerAgents(layout, distances, channel, self.lifetime, self.max_range)
         self.charging = self.chargers.rules
 
+    def gui_fields(self) -> tuple[dict[str, float], dict[str, str]]:
+        """For ``run --gui``: each waiting transport's field range, and each AGV's most
+        important transport."""
+        ranges = {tid: a.range for tid, a in self.transports.items()}
+        return ranges, {aid: a.mit for aid, a in self.agents.items() if a.mit}
+
     # -------------------------------------------------------------- one step
 
     def decide(self, view: View, inbox: dict[str, list[Message]]) -> list[Decision]:

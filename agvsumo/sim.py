@@ -24,7 +24,8 @@ import pandas as pd
 from tqdm import tqdm
 
 from agvsumo.battery import battery_params, battery_settings
-from agvsumo.comms import Airtime, Channel, Receivers, channel_measures
+from agvsumo.comms import Airtime, Channel, channel_measures
+from agvsumo.comms.where import Locator, StepReceivers
 from agvsumo.controllers import Param, registry
 from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
@@ -204,7 +205,7 @@ def run(config: RunConfig) -> RunResult:
                 layout, distances, channel, ctrl_p, ctrl_rng, trace=config.trace
             )
             fleet = Fleet(layout, distances, sumo, starts, book, rec, fleet_settings, topology)
-            channel.locate = _Locator(fleet, book, layout)
+            channel.locate = Locator(fleet, book, layout)
             try:
                 stepping = wallclock.perf_counter()
                 track = Track(config.positions_every, fleet.ids) if config.positions_every else None
@@ -254,25 +255,6 @@ def _channel(run_p: dict, rng: np.random.Generator, dt: float) -> Channel:
     if run_p["msg_bandwidth"] > 0:
         airtime = Airtime(run_p["msg_bandwidth"], dt, run_p["msg_cell"], run_p["msg_queue"])
     return Channel(rng, run_p["msg_loss"], run_p["msg_delay"], airtime)
-
-
-class _Locator:
-    """Where an agent sends from: an AGV where it is, a transport at its pick location,
-    the server nowhere (wired)."""
-
-    def __init__(self, fleet, book, layout):
-        self.fleet, self.book, self.stations = fleet, book, layout.stations
-        self.index = {agv.id: agv.index for agv in fleet.agvs}
-
-    def __call__(self, name: str) -> tuple[float, float] | None:
-        if name in self.index:
-            x, y = self.fleet.positions()[self.index[name]].tolist()
-            return x, y
-        t = self.book.all.get(name)
-        if t is None:
-            return None
-        s = self.stations[t.pick]
-        return s.x, s.y
 
 
 def _start_sumo(config: RunConfig, sumocfg: Path, routes: Path) -> Sumo:
@@ -351,7 +333,7 @@ def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt, obser
             view = fleet.view(step, dt)
             fleet.apply(controller.decide(view, inbox))
             fleet.advance()
-            inbox = channel.end_step(lambda v=view: _Receivers(fleet, v, layout))
+            inbox = channel.end_step(lambda v=view: StepReceivers(fleet, v, layout))
             rec.sample(now, len(book.open), channel.total_transmitted, channel.total_delivered)
             if fleet.energy is not None:
                 rec.sample_soc(now, fleet.energy.soc_pct())
@@ -364,25 +346,6 @@ def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt, obser
     finally:
         bar.close()
     return "ok"
-
-
-class _Receivers:
-    """The receivers of a step by kind, each built only when a broadcast is for it."""
-
-    def __init__(self, fleet, view, layout):
-        self.fleet, self.view, self.layout = fleet, view, layout
-
-    def get(self, kind: str, default=None) -> Receivers | None:
-        if kind == "agv":
-            return Receivers(self.fleet.ids, self.fleet.positions())
-        if kind == "transport":
-            ts = list(self.view.transports.values())
-            st = self.layout.stations
-            return Receivers(
-                tuple(t.id for t in ts),
-                np.array([(st[t.pick].x, st[t.pick].y) for t in ts], dtype=float).reshape(-1, 2),
-            )
-        return default
 
 
 def write_outputs(result: RunResult, out: Path) -> list[Path]:

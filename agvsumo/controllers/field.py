@@ -132,8 +132,7 @@ class FieldController:
         self.charging = self.chargers.rules
 
     def gui_fields(self) -> tuple[dict[str, float], dict[str, str]]:
-        """For ``run --gui``: each waiting transport's field range, and each AGV's most
-        important transport."""
+        """``run --gui``: transport field ranges; AGVs' most important transports."""
         ranges = {tid: a.range for tid, a in self.transports.items()}
         return ranges, {aid: a.mit for aid, a in self.agents.items() if a.mit}
 

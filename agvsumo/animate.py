@@ -4,7 +4,8 @@ From the ``positions.csv`` of ``run --out`` (:mod:`agvsumo.track`) and its event
 layout in light grey, each AGV as a dot coloured by what it does (:data:`COLOURS`, the
 same names as the heatmap's and the GUI's legend), each transport waiting at its pick
 station as a ring coloured by its initial priority (dark: low, yellow: high). GIF through
-Pillow (a matplotlib dependency); MP4 where ffmpeg is installed.
+Pillow (a matplotlib dependency); MP4 through ffmpeg, on the PATH or from the
+imageio-ffmpeg wheel (``pip install -e '.[video]'``).
 """
 
 from __future__ import annotations
@@ -78,8 +79,9 @@ def animate_run(run_dir: Path, out: Path, layout_file: Path | None = None, start
     suffix = out.suffix.lower()
     if suffix not in (".gif", ".mp4"):
         raise AgvsumoError(f"{out}: write a .gif or an .mp4")
-    if suffix == ".mp4" and not animation.writers.is_available("ffmpeg"):
-        raise AgvsumoError(f"{out}: an MP4 needs ffmpeg on the PATH; write a .gif instead")
+    if suffix == ".mp4" and not _ffmpeg():
+        raise AgvsumoError(f"{out}: an MP4 needs ffmpeg (pip install -e '.[video]', or one on "
+                           "the PATH); or write a .gif")  # fmt: skip
     if fps < 1:
         raise AgvsumoError(f"--fps {fps}: must be 1 or more")
     _, layout = run_files(run_dir, ("positions.csv", "events.csv"), layout_file)
@@ -101,6 +103,19 @@ def animate_run(run_dir: Path, out: Path, layout_file: Path | None = None, start
     plt.close(fig)
     tmp.replace(out)  # a broken-off write leaves no half file under the name asked for
     return len(times)
+
+
+def _ffmpeg() -> bool:
+    """Whether matplotlib can write an MP4: ffmpeg on the PATH, else the one the
+    imageio-ffmpeg wheel brings (the ``video`` extra)."""
+    if animation.writers.is_available("ffmpeg"):
+        return True
+    try:
+        import imageio_ffmpeg
+    except ImportError:
+        return False
+    matplotlib.rcParams["animation.ffmpeg_path"] = imageio_ffmpeg.get_ffmpeg_exe()
+    return animation.writers.is_available("ffmpeg")
 
 
 def _figure(layout: Layout, positions: pd.DataFrame, transports: pd.DataFrame):

@@ -134,3 +134,12 @@ def test_animate_needs_positions_and_a_known_format(run_dir, tmp_path, capsys):
     assert "no positions.csv" in capsys.readouterr().err
     assert main(["animate", str(folder), "-o", str(tmp_path / "a.avi")]) == 1
     assert "write a .gif or an .mp4" in capsys.readouterr().err
+
+
+def test_animate_writes_an_mp4_through_ffmpeg(run_dir, tmp_path, capsys):
+    imageio_ffmpeg = pytest.importorskip("imageio_ffmpeg", reason="the video extra is missing")
+    folder, _, _ = run_dir
+    mp4 = tmp_path / "run.mp4"
+    assert main(["animate", str(folder), "-o", str(mp4), "--every", "100", "--fps", "5"]) == 0
+    frames, _ = imageio_ffmpeg.count_frames_and_secs(str(mp4))
+    assert frames == 12 and "(12 frames)" in capsys.readouterr().out

@@ -184,11 +184,7 @@ def run(config: RunConfig) -> RunResult:
     demand_rng, packet_rng, ctrl_rng, comm_rng = (np.random.default_rng(s) for s in seeds)
     period = distances.diameter / float(AGV_VTYPE["maxSpeed"])
     book = TransportBook(layout, period, run_p["deletion"], packet_rng)
-    demand = (
-        ReplayDemand(layout, config.demand)
-        if config.demand is not None
-        else RandomDemand(layout, run_p["creation_rate"], demand_rng)
-    )
+    demand = _demand(config, layout, run_p, demand_rng)
     rec = Recorder()
     if config.trace is not None and config.trace not in {f"agv{i}" for i in range(n_agvs)}:
         raise AgvsumoError(f"--trace {config.trace!r}: no such AGV (agv0 .. agv{n_agvs - 1})")
@@ -208,8 +204,7 @@ def run(config: RunConfig) -> RunResult:
             channel.locate = Locator(fleet, book, layout)
             try:
                 stepping = wallclock.perf_counter()
-                track = Track(config.positions_every, fleet.ids) if config.positions_every else None
-                observers = _observers(config, sumo, layout, fleet, controller, rec, track)
+                observers, track = _observers(config, sumo, layout, fleet, controller, rec)
                 status = _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt,
                                observers)  # fmt: skip
                 stepped = wallclock.perf_counter()
@@ -229,10 +224,8 @@ def run(config: RunConfig) -> RunResult:
         samples,
         list(book.all.values()),
         wallclock.perf_counter() - wall0,
-        usage=fleet.usage.tables(fleet.time),
+        usage=fleet.usage.tables(fleet.time) | ({"positions": track.frame()} if track else {}),
     )
-    if track is not None:
-        result.usage["positions"] = track.frame()
     done = wallclock.perf_counter()
     result.cost = {"startup_s": stepping - entered, "steps_s": stepped - stepping,
                    "finish_s": done - stepped, "routing_mb": distances.nbytes / 1e6}  # fmt: skip
@@ -293,9 +286,17 @@ def _measures(events: pd.DataFrame, samples: pd.DataFrame, fleet: Fleet, dt: flo
     return out
 
 
-def _observers(config, sumo, layout, fleet, controller, rec, track) -> list:
-    """What watches each step without changing it: the positions track, the GUI overlay."""
+def _demand(config: RunConfig, layout, run_p: dict, rng: np.random.Generator):
+    if config.demand is not None:
+        return ReplayDemand(layout, config.demand)
+    return RandomDemand(layout, run_p["creation_rate"], rng)
+
+
+def _observers(config, sumo, layout, fleet, controller, rec) -> tuple[list, Track | None]:
+    """What watches each step without changing it: the positions track (returned too,
+    for its table), the GUI overlay."""
     out = []
+    track = Track(config.positions_every, fleet.ids) if config.positions_every else None
     if track is not None:
         out.append(lambda now, view: track.sample(now, fleet.positions(), fleet.agvs))
     if config.gui:
@@ -303,7 +304,7 @@ def _observers(config, sumo, layout, fleet, controller, rec, track) -> list:
 
         overlay = Overlay(sumo.api, layout, config.gui_screenshots)
         out.append(lambda now, view: overlay.update(now, fleet, view, controller, rec.events))
-    return out
+    return out, track
 
 
 def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt, observers) -> str:

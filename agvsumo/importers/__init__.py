@@ -27,6 +27,7 @@ from agvsumo.importers.draft import (
 )
 from agvsumo.importers.lif import parse_lif
 from agvsumo.importers.opentcs import parse_plant_model
+from agvsumo.importers.sumonet import parse_sumo
 from agvsumo.layout import parse_layout, parse_xml, read_bytes, write_layout
 
 __all__ = [
@@ -39,7 +40,10 @@ __all__ = [
     "write_import",
 ]
 
-KNOWN = "an agvsumo layout, an openTCS plant model (XML) or a LIF file (JSON)"
+KNOWN = (
+    "an agvsumo layout, an openTCS plant model (XML), a SUMO network or configuration "
+    "(XML) or a LIF file (JSON)"
+)
 
 
 def load_any(
@@ -74,6 +78,9 @@ def parse_any(
         root = parse_xml(data, source)
         if root.tag == "model":
             result = parse_plant_model(root, source, mapping).build()
+        elif root.tag in ("net", "configuration"):
+            result = parse_sumo(root, data, source).build()
+            unused += ["--map"] if mapping else []
         elif root.tag == "layout":
             result = ImportResult(parse_layout(data, source), AGVSUMO_FORMAT)
             unused += ["--map"] if mapping else []

@@ -189,8 +189,11 @@ class Draft:
     ``"openTCS plant model 7.0.0"``).
     """
 
-    def __init__(self, name: str, source: str, fmt: str):
+    def __init__(self, name: str, source: str, fmt: str, join_opposite: bool = True):
         self.name = name
+        # opposite one-way tracks are one bidirectional segment (sources that say so
+        # themselves, SUMO's bidi edges, keep two one-way tracks where they are two)
+        self.join_opposite = join_opposite
         self.source = source
         self.format = fmt
         self.points: dict[str, _Point] = {}
@@ -266,7 +269,7 @@ class Draft:
                 line,
             )
             return False
-        rev = self.directions.get((end, start))  # one-way, or it would drive start -> end
+        rev = self.directions.get((end, start)) if self.join_opposite else None
         if rev is not None:  # the opposite of a one-way track: one bidirectional segment
             if abs(rev.length - length) > TOLERANCE or (
                 rev.speed is not None and speed is not None and abs(rev.speed - speed) > TOLERANCE

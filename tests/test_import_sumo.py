@@ -1,0 +1,103 @@
+"""SUMO networks as layouts: nets from netgenerate and by hand, with and without bidi edges
+and additionals, imported, converted and run (issue 19)."""
+
+import subprocess
+from pathlib import Path
+
+import pytest
+import sumo
+
+from agvsumo.cli import main
+from agvsumo.controllers import registry
+from agvsumo.convert import convert_layout
+from agvsumo.errors import LayoutError
+from agvsumo.importers import load_any
+from agvsumo.layout import read_layout, write_layout
+from agvsumo.sim import RunConfig, run
+
+DATA = Path(__file__).resolve().parent / "data" / "sumo"
+NETGENERATE = Path(sumo.SUMO_HOME) / "bin" / "netgenerate"
+STOPS = """<additional>
+  <containerStop id="cs1" lane="A0A1_0" startPos="2" endPos="8" lines="pick"/>
+  <containerStop id="cs2" lane="C1C2_0" startPos="2" endPos="8">
+    <param key="agv.type" value="drop"/>
+  </containerStop>
+  <containerStop id="cs3" lane="B1B2_0" startPos="2" endPos="8" lines="pick drop"/>
+  <parkingArea id="pa1" lane="A1A2_0" startPos="2" endPos="8"/>
+  <chargingStation id="ch1" lane="C0C1_0" startPos="2" endPos="8"/>
+</additional>
+"""
+
+
+def grid(tmp: Path, lanes: int = 1, stops: str = STOPS) -> Path:
+    """A 3 x 3 netgenerate grid (20 m), its stops and a configuration naming both."""
+    subprocess.run([str(NETGENERATE), "--grid", "--grid.number", "3", "--grid.length", "20",
+                    "--default.lanenumber", str(lanes), "--no-internal-links", "-o",
+                    str(tmp / "grid.net.xml")], check=True, capture_output=True)  # fmt: skip
+    (tmp / "stops.add.xml").write_text(stops)
+    cfg = tmp / "grid.sumocfg"
+    cfg.write_text('<configuration><input><net-file value="grid.net.xml"/>'
+                   '<additional-files value="stops.add.xml"/></input></configuration>')  # fmt: skip
+    return cfg
+
+
+def runs_everywhere(layout, tmp: Path, agvs: int) -> None:
+    src = tmp / "imported.xml"
+    write_layout(layout, src)
+    _, cfg = convert_layout(read_layout(src), tmp / "scenario", agvs=agvs)
+    for k, controller in enumerate(sorted(registry())):
+        result = run(RunConfig(cfg, controller=controller, agvs=agvs, duration=3600, seed=k))
+        assert result.status == "ok", controller
+        assert result.measures["collisions"] == result.measures["teleports"] == 0
+
+
+def test_a_netgenerate_grid_with_its_stops(tmp_path):
+    result = load_any(grid(tmp_path))
+    lay = result.layout
+    types = {s.id: set(s.types) for s in lay if s.types}
+    assert types == {"A1": {"pick"}, "C2": {"drop"}, "B2": {"pick", "drop"}, "A2": {"park"},
+                     "C1": {"charge"}}  # fmt: skip
+    # two opposite edges without bidi are two tracks: 24 one-way segments of 20 m
+    assert len(lay.segments) == 24 and not any(s.bidirectional for s in lay.segments)
+    assert {(s.start, s.end) for s in lay.segments} >= {("A0", "A1"), ("A1", "A0")}
+    assert all(abs(s.length - 20.0) < 1e-6 for s in lay.segments)
+    runs_everywhere(lay, tmp_path, 3)
+
+
+def test_bidi_edges_are_one_track_and_junction_params_give_types(tmp_path):
+    lay = load_any(DATA / "bidi.net.xml").layout
+    segs = {(s.start, s.end): s for s in lay.segments}
+    assert segs[("a", "b")].bidirectional and segs[("b", "c")].bidirectional
+    assert not segs[("b", "d")].bidirectional and ("d", "b") in segs and ("b", "a") not in segs
+    assert segs[("b", "d")].length == 12.0
+    assert {s.id: set(s.types) for s in lay if s.types} == {"a": {"pick"}, "c": {"drop"},
+                                                            "d": {"park"}}  # fmt: skip
+    runs_everywhere(lay, tmp_path, 1)
+
+
+def test_what_is_not_used_is_a_notice(tmp_path):
+    result = load_any(grid(tmp_path, lanes=2))
+    notes = [str(n) for n in result.notices]
+    assert any("edges with several lanes: one track each (24)" in n for n in notes), notes
+
+
+@pytest.mark.parametrize(("stops", "needle"), [
+    (STOPS.replace("A0A1_0", "XX_0"), "no lane 'XX_0' in the network"),
+    (STOPS.replace('value="drop"', 'value="dock"'), "agv.type 'dock' is none of"),
+    ("<additional/>", "has no pick station"),
+])  # fmt: skip
+def test_bad_sumo_input_is_a_one_line_error(tmp_path, capsys, stops, needle):
+    cfg = grid(tmp_path, stops=stops)
+    with pytest.raises(LayoutError, match=needle):
+        load_any(cfg)
+    assert main(["import", str(cfg), "-o", str(tmp_path / "x.xml")]) == 1
+    err = capsys.readouterr().err
+    assert needle in err and err.strip().count("\n") == 0
+    assert not (tmp_path / "x.xml").exists()
+
+
+def test_a_configuration_without_a_net_is_an_error(tmp_path):
+    cfg = tmp_path / "empty.sumocfg"
+    cfg.write_text("<configuration><input/></configuration>")
+    with pytest.raises(LayoutError, match="without a net-file"):
+        load_any(cfg)

@@ -109,9 +109,10 @@ def cmd_run(args: argparse.Namespace) -> int:
     from agvsumo.profiles import DEFAULT_PROFILE
     from agvsumo.report import print_summary
     from agvsumo.sim import RunConfig, run, write_outputs
+    from agvsumo.sumo_scenario import runnable
 
     config = RunConfig(
-        scenario=args.scenario,
+        scenario=runnable(args.scenario),
         controller=args.controller,
         agvs=args.agvs,
         duration=args.duration,

@@ -101,3 +101,28 @@ def test_a_configuration_without_a_net_is_an_error(tmp_path):
     cfg.write_text("<configuration><input/></configuration>")
     with pytest.raises(LayoutError, match="without a net-file"):
         load_any(cfg)
+
+
+def test_run_takes_a_sumo_configuration_drawn_elsewhere(tmp_path, capsys):
+    import os
+
+    cfg = grid(tmp_path)
+    assert main(["run", str(cfg), "--duration", "300", "-q"]) == 0
+    out = capsys.readouterr().out
+    assert "no grid.agvsumo.toml; converted its network into" in out
+    assert (tmp_path / "grid.agvsumo" / "grid.agvsumo.toml").is_file()
+    assert main(["run", str(cfg), "--duration", "300", "-q"]) == 0
+    assert "converted" not in capsys.readouterr().out  # up to date: reused
+    stops = tmp_path / "stops.add.xml"
+    stops.write_text(STOPS.replace('lines="pick drop"', 'lines="drop"'))
+    later = (tmp_path / "grid.agvsumo" / "grid.sumocfg").stat().st_mtime + 5
+    os.utime(stops, (later, later))
+    assert main(["run", str(cfg), "--duration", "300", "-q"]) == 0
+    assert "converted" in capsys.readouterr().out
+    b2 = read_layout(tmp_path / "grid.agvsumo" / "grid.xml").stations["B2"]
+    assert set(b2.types) == {"drop"}
+    stops.write_text("<additional/>")
+    os.utime(stops, (later + 5, later + 5))
+    assert main(["run", str(cfg), "--duration", "300", "-q"]) == 1
+    err = capsys.readouterr().err
+    assert "has no pick station" in err and err.strip().count("\n") == 0

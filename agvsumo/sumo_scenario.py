@@ -1,0 +1,55 @@
+"""``run`` on a SUMO configuration that ``convert`` did not write (one drawn in netedit).
+
+Such a ``NAME.sumocfg`` has no ``NAME.agvsumo.toml`` beside it: its network (and the
+stops of its additional files) is imported as a layout (:mod:`agvsumo.importers.sumonet`)
+and converted once into the folder ``NAME.agvsumo/`` beside it, which later runs reuse
+while it is newer than the configuration, its network and its additional files.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from lxml import etree
+
+from agvsumo.scenario import SETTINGS_SUFFIX
+
+
+def settings_beside(cfg: Path) -> Path:
+    return cfg.with_name(cfg.name.removesuffix(".sumocfg") + SETTINGS_SUFFIX)
+
+
+def runnable(cfg: Path, say=print) -> Path:
+    """``cfg`` itself if it is an agvsumo scenario (or not a file: the run says why), else
+    the scenario converted from it, converting it if that is out of date."""
+    if not cfg.is_file() or settings_beside(cfg).is_file():
+        return cfg
+    folder = cfg.with_name(cfg.name.removesuffix(".sumocfg") + ".agvsumo")
+    done = sorted(folder.glob("*.sumocfg")) if folder.is_dir() else []
+    if done and settings_beside(done[0]).is_file():
+        built = done[0].stat().st_mtime
+        if all(p.stat().st_mtime <= built for p in _sources(cfg) if p.is_file()):
+            return done[0]
+    from agvsumo.convert import convert_layout
+    from agvsumo.importers import load_any, write_import
+
+    result = load_any(cfg)
+    folder.mkdir(exist_ok=True)
+    src = write_import(result, folder / f"{result.layout.name}.xml")
+    from agvsumo.layout import read_layout
+
+    _, converted = convert_layout(read_layout(src), folder, agvs=result.agvs)
+    say(f"{cfg}: no {settings_beside(cfg).name}; converted its network into {converted}")
+    return converted
+
+
+def _sources(cfg: Path) -> list[Path]:
+    """The configuration and the files it names as input (net, additionals)."""
+    try:
+        root = etree.parse(str(cfg)).getroot()
+    except etree.XMLSyntaxError:
+        return [cfg]
+    out = [cfg]
+    for el in root.iter("net-file", "additional-files"):
+        out += [cfg.parent / v for v in el.get("value", "").replace(",", " ").split()]
+    return out

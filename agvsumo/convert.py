@@ -73,10 +73,12 @@ def plain_xml(layout: Layout) -> tuple[bytes, bytes, bytes]:
     """The plain nodes, edges and connections files netconvert reads."""
     nodes = etree.Element("nodes")
     for st in layout:
-        etree.SubElement(nodes, "node", id=st.id, x=_fmt(st.x), y=_fmt(st.y))
+        node = etree.SubElement(nodes, "node", id=st.id, x=_fmt(st.x), y=_fmt(st.y))
+        if st.types:  # for import back (agvsumo.importers.sumonet); SUMO ignores params
+            etree.SubElement(node, "param", key="agv.type", value=" ".join(sorted(st.types)))
     edges = etree.Element("edges")
     for u, v, seg in layout.directions():
-        etree.SubElement(
+        edge = etree.SubElement(
             edges,
             "edge",
             id=edge_id(u, v),
@@ -87,6 +89,8 @@ def plain_xml(layout: Layout) -> tuple[bytes, bytes, bytes]:
             spreadType="center",  # both directions of a bidi segment on its one centre line
             attrib={"from": u},
         )
+        if seg.bidirectional:
+            etree.SubElement(edge, "param", key="agv.bidirectional", value="true")
     cons = etree.Element("connections")
     for sid in layout.stations:
         for u in layout.graph.predecessors(sid):

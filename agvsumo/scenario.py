@@ -122,11 +122,35 @@ def routes_xml(layout: Layout, starts: list[str]) -> bytes:
     return etree.tostring(root, pretty_print=True, xml_declaration=True, encoding="UTF-8")
 
 
-def sumocfg_xml(net_file: str, route_file: str) -> bytes:
+def stops_xml(layout: Layout) -> bytes:
+    """The stations as SUMO additionals, so that netedit and sumo-gui show them and an
+    import reads their types back (:mod:`agvsumo.importers.sumonet`): a container stop for
+    a pick or drop location, a parking area for a park station, a charging station for a
+    charge station, each on the last metre of a lane into the station (the first segment
+    direction into it). SUMO's own vehicles ignore them: the fleet stops at hold stops."""
+    root = etree.Element("additional")
+    kinds = (("containerStop", ("pick", "drop")), ("parkingArea", ("park",)),
+             ("chargingStation", ("charge",)))  # fmt: skip
+    for st in layout:
+        u = next(iter(layout.graph.predecessors(st.id)))
+        lane, length = f"{edge_id(u, st.id)}_0", layout.graph.edges[u, st.id]["segment"].length
+        span = {"startPos": f"{max(0.0, length - 1.0):.4f}", "endPos": f"{length:.4f}"}
+        for tag, types in kinds:
+            mine = sorted(set(types) & st.types)
+            if mine:
+                el = etree.SubElement(root, tag, id=f"{tag}:{st.id}", lane=lane, **span)
+                etree.SubElement(el, "param", key="agv.type", value=" ".join(mine))
+    return etree.tostring(root, pretty_print=True, xml_declaration=True, encoding="UTF-8")
+
+
+def sumocfg_xml(net_file: str, route_file: str, additional: str | None = None) -> bytes:
     """A SUMO configuration with the options an AGV fleet needs (SUMO-NOTES)."""
     root = etree.Element("configuration")
+    inputs = {"net-file": net_file, "route-files": route_file}
+    if additional:
+        inputs["additional-files"] = additional
     sections = {
-        "input": {"net-file": net_file, "route-files": route_file},
+        "input": inputs,
         "time": {"begin": "0", "end": str(DEFAULT_END), "step-length": f"{STEP_LENGTH:g}"},
         "processing": {
             "time-to-teleport": "-1",  # an AGV that cannot move is a deadlock, never a jump
@@ -179,7 +203,8 @@ def write_scenario(
     topology: Topology | None = None,
     settings: Mapping[str, float] = MappingProxyType({}),
 ) -> Path:
-    """Write ``NAME.rou.xml``, ``NAME.sumocfg`` and ``NAME.agvsumo.toml`` into ``out_dir``."""
+    """Write ``NAME.rou.xml``, ``NAME.stops.add.xml``, ``NAME.sumocfg`` and
+    ``NAME.agvsumo.toml`` into ``out_dir``."""
     starts = start_stations(layout, agvs, topology=topology)
     out_dir.mkdir(parents=True, exist_ok=True)
     rel = lambda p: Path(os.path.relpath(Path(p).resolve(), out_dir.resolve())).as_posix()  # noqa: E731
@@ -187,8 +212,9 @@ def write_scenario(
     _write(out_dir / f"{name}.rou.xml", routes_xml(layout, starts))
     _write(out_dir / f"{name}{SETTINGS_SUFFIX}", settings_toml(rel(layout_path), starts, name,
                                                                 settings))  # fmt: skip
+    _write(out_dir / f"{name}.stops.add.xml", stops_xml(layout))
     cfg = out_dir / f"{name}.sumocfg"
-    _write(cfg, sumocfg_xml(rel(net_path), f"{name}.rou.xml"))
+    _write(cfg, sumocfg_xml(rel(net_path), f"{name}.rou.xml", f"{name}.stops.add.xml"))
     return cfg
 
 

@@ -37,6 +37,7 @@
     </edge>
     <edge id="B10__CH3" from="B10" to="CH3" priority="-1" spreadType="center" length="6.0000" shape="59.5000,0.0000 59.5017,-6.0415">
         <lane id="B10__CH3_0" index="0" speed="0.4000" length="6.0000" width="1.0000" shape="59.5001,-0.5004 59.5017,-6.0415"/>
+        <param key="agv.bidirectional" value="true"/>
     </edge>
     <edge id="B11__B12" from="B11" to="B12" priority="-1" spreadType="center" length="6.0000">
         <lane id="B11__B12_0" index="0" speed="1.0000" length="6.0000" width="1.0000" shape="66.0000,0.0000 71.5000,0.0000"/>
@@ -55,6 +56,7 @@
     </edge>
     <edge id="B2__CH1" from="B2" to="CH1" priority="-1" spreadType="center" length="6.0000" shape="11.5000,0.0000 11.5017,-6.0415">
         <lane id="B2__CH1_0" index="0" speed="0.4000" length="6.0000" width="1.0000" shape="11.5001,-0.5004 11.5017,-6.0415"/>
+        <param key="agv.bidirectional" value="true"/>
     </edge>
     <edge id="B3__B4" from="B3" to="B4" priority="-1" spreadType="center" length="6.0000">
         <lane id="B3__B4_0" index="0" speed="1.0000" length="6.0000" width="1.0000" shape="18.0000,0.0000 23.5000,0.0000"/>
@@ -76,6 +78,7 @@
     </edge>
     <edge id="B6__CH2" from="B6" to="CH2" priority="-1" spreadType="center" length="6.0000" shape="35.5000,0.0000 35.5017,-6.0415">
         <lane id="B6__CH2_0" index="0" speed="0.4000" length="6.0000" width="1.0000" shape="35.5001,-0.5004 35.5017,-6.0415"/>
+        <param key="agv.bidirectional" value="true"/>
     </edge>
     <edge id="B7__B8" from="B7" to="B8" priority="-1" spreadType="center" length="6.0000">
         <lane id="B7__B8_0" index="0" speed="1.0000" length="6.0000" width="1.0000" shape="42.0000,0.0000 47.5000,0.0000"/>
@@ -112,12 +115,15 @@
     </edge>
     <edge id="CH1__B2" from="CH1" to="B2" priority="-1" spreadType="center" length="6.0000" shape="12.4983,-6.0415 12.5000,0.0000">
         <lane id="CH1__B2_0" index="0" speed="0.4000" length="6.0000" width="1.0000" shape="12.4983,-6.0415 12.4999,-0.5001"/>
+        <param key="agv.bidirectional" value="true"/>
     </edge>
     <edge id="CH2__B6" from="CH2" to="B6" priority="-1" spreadType="center" length="6.0000" shape="36.4983,-6.0415 36.5000,0.0000">
         <lane id="CH2__B6_0" index="0" speed="0.4000" length="6.0000" width="1.0000" shape="36.4983,-6.0415 36.4999,-0.5001"/>
+        <param key="agv.bidirectional" value="true"/>
     </edge>
     <edge id="CH3__B10" from="CH3" to="B10" priority="-1" spreadType="center" length="6.0000" shape="60.4983,-6.0415 60.5000,0.0000">
         <lane id="CH3__B10_0" index="0" speed="0.4000" length="6.0000" width="1.0000" shape="60.4983,-6.0415 60.4999,-0.5001"/>
+        <param key="agv.bidirectional" value="true"/>
     </edge>
     <edge id="E1__E2" from="E1" to="E2" priority="-1" spreadType="center" length="8.0000">
         <lane id="E1__E2_0" index="0" speed="1.0000" length="8.0000" width="1.0000" shape="72.0000,9.2071 72.0000,14.7929"/>
@@ -428,12 +434,15 @@
     </junction>
     <junction id="CH1" type="priority" x="12.0000" y="-6.0000" incLanes="B2__CH1_0" intLanes="" shape="11.9983,-6.0000 11.0017,-6.0003 12.0017,-6.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="CH2" type="priority" x="36.0000" y="-6.0000" incLanes="B6__CH2_0" intLanes="" shape="35.9983,-6.0000 35.0017,-6.0003 36.0017,-6.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="CH3" type="priority" x="60.0000" y="-6.0000" incLanes="B10__CH3_0" intLanes="" shape="59.9983,-6.0000 59.0017,-6.0003 60.0017,-6.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="E1" type="right_before_left" x="72.0000" y="8.0000" incLanes="GO1__E1_0 B12__E1_0" intLanes="" shape="71.5000,9.2071 72.5000,9.2071 73.2071,8.5000 73.2071,7.5000 72.5000,6.7929 71.5000,6.7929" radius="0.0000">
         <request index="0" response="0000" foes="0100"/>
@@ -461,87 +470,115 @@
     </junction>
     <junction id="GI1" type="priority" x="-4.0000" y="36.0000" incLanes="T12__GI1_0" intLanes="" shape="-4.0000,36.7071 -3.2929,36.0000 -4.0000,35.2929" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="GI2" type="priority" x="-4.0000" y="28.0000" incLanes="W1__GI2_0" intLanes="" shape="-4.0000,28.7071 -3.2929,28.0000 -4.0000,27.2929" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="GI3" type="priority" x="-4.0000" y="20.0000" incLanes="W2__GI3_0" intLanes="" shape="-4.0000,20.7071 -3.2929,20.0000 -4.0000,19.2929" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="GI4" type="priority" x="-4.0000" y="12.0000" incLanes="W3__GI4_0" intLanes="" shape="-4.0000,12.7071 -3.2929,12.0000 -4.0000,11.2929" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="GI5" type="priority" x="-4.0000" y="4.0000" incLanes="W4__GI5_0" intLanes="" shape="-4.0000,4.7071 -3.2929,4.0000 -4.0000,3.2929" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="GO1" type="priority" x="76.0000" y="4.0000" incLanes="B12__GO1_0" intLanes="" shape="76.0000,3.2929 75.2929,4.0000 76.0000,4.7071" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="GO2" type="priority" x="76.0000" y="12.0000" incLanes="E1__GO2_0" intLanes="" shape="76.0000,11.2929 75.2929,12.0000 76.0000,12.7071" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="GO3" type="priority" x="76.0000" y="20.0000" incLanes="E2__GO3_0" intLanes="" shape="76.0000,19.2929 75.2929,20.0000 76.0000,20.7071" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="GO4" type="priority" x="76.0000" y="28.0000" incLanes="E3__GO4_0" intLanes="" shape="76.0000,27.2929 75.2929,28.0000 76.0000,28.7071" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="GO5" type="priority" x="76.0000" y="36.0000" incLanes="E4__GO5_0" intLanes="" shape="76.0000,35.2929 75.2929,36.0000 76.0000,36.7071" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="PK1" type="priority" x="69.0000" y="44.0000" incLanes="T0__PK1_0" intLanes="" shape="69.8000,43.7667 69.0000,43.1667 68.2000,43.7667" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="park"/>
     </junction>
     <junction id="PK2" type="priority" x="63.0000" y="44.0000" incLanes="T1__PK2_0" intLanes="" shape="63.8000,43.7667 63.0000,43.1667 62.2000,43.7667" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="park"/>
     </junction>
     <junction id="PK3" type="priority" x="57.0000" y="44.0000" incLanes="T2__PK3_0" intLanes="" shape="57.8000,43.7667 57.0000,43.1667 56.2000,43.7667" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="park"/>
     </junction>
     <junction id="PK4" type="priority" x="39.0000" y="44.0000" incLanes="T5__PK4_0" intLanes="" shape="39.8000,43.7667 39.0000,43.1667 38.2000,43.7667" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="park"/>
     </junction>
     <junction id="PK5" type="priority" x="33.0000" y="44.0000" incLanes="T6__PK5_0" intLanes="" shape="33.8000,43.7667 33.0000,43.1667 32.2000,43.7667" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="park"/>
     </junction>
     <junction id="PK6" type="priority" x="15.0000" y="44.0000" incLanes="T9__PK6_0" intLanes="" shape="15.8000,43.7667 15.0000,43.1667 14.2000,43.7667" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="park"/>
     </junction>
     <junction id="PK7" type="priority" x="9.0000" y="44.0000" incLanes="T10__PK7_0" intLanes="" shape="9.8000,43.7667 9.0000,43.1667 8.2000,43.7667" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="park"/>
     </junction>
     <junction id="PK8" type="priority" x="3.0000" y="44.0000" incLanes="T11__PK8_0" intLanes="" shape="3.8000,43.7667 3.0000,43.1667 2.2000,43.7667" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="park"/>
     </junction>
     <junction id="RA1" type="priority" x="27.0000" y="4.0000" incLanes="B4__RA1_0" intLanes="" shape="27.1750,3.4000 26.3750,4.0000 27.1750,4.6000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="RA2" type="priority" x="21.0000" y="12.0000" incLanes="A1__RA2_0" intLanes="" shape="20.8250,12.6000 21.6250,12.0000 20.8250,11.4000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="RA3" type="priority" x="27.0000" y="20.0000" incLanes="A2__RA3_0" intLanes="" shape="27.1750,19.4000 26.3750,20.0000 27.1750,20.6000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="RA4" type="priority" x="21.0000" y="28.0000" incLanes="A3__RA4_0" intLanes="" shape="20.8250,28.6000 21.6250,28.0000 20.8250,27.4000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="RA5" type="priority" x="27.0000" y="36.0000" incLanes="A4__RA5_0" intLanes="" shape="27.1750,35.4000 26.3750,36.0000 27.1750,36.6000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="RC1" type="priority" x="51.0000" y="36.0000" incLanes="T4__RC1_0" intLanes="" shape="51.1750,35.4000 50.3750,36.0000 51.1750,36.6000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="RC2" type="priority" x="45.0000" y="28.0000" incLanes="C4__RC2_0" intLanes="" shape="44.8250,28.6000 45.6250,28.0000 44.8250,27.4000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="RC3" type="priority" x="51.0000" y="20.0000" incLanes="C3__RC3_0" intLanes="" shape="51.1750,19.4000 50.3750,20.0000 51.1750,20.6000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="RC4" type="priority" x="45.0000" y="12.0000" incLanes="C2__RC4_0" intLanes="" shape="44.8250,12.6000 45.6250,12.0000 44.8250,11.4000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="RC5" type="priority" x="51.0000" y="4.0000" incLanes="C1__RC5_0" intLanes="" shape="51.1750,3.4000 50.3750,4.0000 51.1750,4.6000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="T0" type="right_before_left" x="72.0000" y="40.0000" incLanes="GO5__T0_0 E4__T0_0" intLanes="" shape="73.2071,39.5000 72.5000,38.7929 71.5000,38.7929 71.0000,39.5000 71.0000,40.5000 71.8000,41.1000" radius="0.0000">
         <request index="0" response="0000" foes="0100"/>

@@ -49,18 +49,23 @@
     </edge>
     <edge id="c1__w0" from="c1" to="w0" priority="-1" spreadType="center" length="8.0000" shape="-16.0000,-0.5000 -7.9688,-0.4990">
         <lane id="c1__w0_0" index="0" speed="5.0000" length="8.0000" width="1.0000" shape="-16.0000,-0.5000 -8.5002,-0.4991"/>
+        <param key="agv.bidirectional" value="true"/>
     </edge>
     <edge id="c2__w1" from="c2" to="w1" priority="-1" spreadType="center" length="8.0000" shape="-16.0000,19.5000 -7.9688,19.5010">
         <lane id="c2__w1_0" index="0" speed="5.0000" length="8.0000" width="1.0000" shape="-16.0000,19.5000 -8.5002,19.5009"/>
+        <param key="agv.bidirectional" value="true"/>
     </edge>
     <edge id="c3__w2" from="c3" to="w2" priority="-1" spreadType="center" length="8.0000" shape="-16.0000,39.5000 -7.9688,39.5010">
         <lane id="c3__w2_0" index="0" speed="5.0000" length="8.0000" width="1.0000" shape="-16.0000,39.5000 -8.5002,39.5009"/>
+        <param key="agv.bidirectional" value="true"/>
     </edge>
     <edge id="c4__w3" from="c4" to="w3" priority="-1" spreadType="center" length="8.0000" shape="-16.0000,59.5000 -7.9688,59.5010">
         <lane id="c4__w3_0" index="0" speed="5.0000" length="8.0000" width="1.0000" shape="-16.0000,59.5000 -8.5002,59.5009"/>
+        <param key="agv.bidirectional" value="true"/>
     </edge>
     <edge id="c5__w4" from="c5" to="w4" priority="-1" spreadType="center" length="8.0000" shape="-16.0000,79.5000 -7.9688,79.5010">
         <lane id="c5__w4_0" index="0" speed="5.0000" length="8.0000" width="1.0000" shape="-16.0000,79.5000 -8.5002,79.5009"/>
+        <param key="agv.bidirectional" value="true"/>
     </edge>
     <edge id="d10__r0a4" from="d10" to="r0a4" priority="-1" spreadType="center" length="6.0000">
         <lane id="d10__r0a4_0" index="0" speed="5.0000" length="6.0000" width="1.0000" shape="32.0000,-5.5000 32.0000,-0.5000"/>
@@ -880,12 +885,14 @@
     </edge>
     <edge id="w0__c1" from="w0" to="c1" priority="-1" spreadType="center" length="8.0000" shape="-7.9688,0.4990 -16.0000,0.5000">
         <lane id="w0__c1_0" index="0" speed="5.0000" length="8.0000" width="1.0000" shape="-8.5001,0.4991 -16.0000,0.5000"/>
+        <param key="agv.bidirectional" value="true"/>
     </edge>
     <edge id="w0__r0a0" from="w0" to="r0a0" priority="-1" spreadType="center" length="8.0000">
         <lane id="w0__r0a0_0" index="0" speed="5.0000" length="8.0000" width="1.0000" shape="-7.5000,0.0000 -0.5000,0.0000"/>
     </edge>
     <edge id="w1__c2" from="w1" to="c2" priority="-1" spreadType="center" length="8.0000" shape="-7.9688,20.4990 -16.0000,20.5000">
         <lane id="w1__c2_0" index="0" speed="5.0000" length="8.0000" width="1.0000" shape="-8.5001,20.4991 -16.0000,20.5000"/>
+        <param key="agv.bidirectional" value="true"/>
     </edge>
     <edge id="w1__r1a0" from="w1" to="r1a0" priority="-1" spreadType="center" length="8.0000">
         <lane id="w1__r1a0_0" index="0" speed="5.0000" length="8.0000" width="1.0000" shape="-7.5000,20.0000 -0.5000,20.0000"/>
@@ -895,6 +902,7 @@
     </edge>
     <edge id="w2__c3" from="w2" to="c3" priority="-1" spreadType="center" length="8.0000" shape="-7.9688,40.4990 -16.0000,40.5000">
         <lane id="w2__c3_0" index="0" speed="5.0000" length="8.0000" width="1.0000" shape="-8.5001,40.4991 -16.0000,40.5000"/>
+        <param key="agv.bidirectional" value="true"/>
     </edge>
     <edge id="w2__r2a0" from="w2" to="r2a0" priority="-1" spreadType="center" length="8.0000">
         <lane id="w2__r2a0_0" index="0" speed="5.0000" length="8.0000" width="1.0000" shape="-7.5000,40.0000 -0.5000,40.0000"/>
@@ -904,6 +912,7 @@
     </edge>
     <edge id="w3__c4" from="w3" to="c4" priority="-1" spreadType="center" length="8.0000" shape="-7.9688,60.4990 -16.0000,60.5000">
         <lane id="w3__c4_0" index="0" speed="5.0000" length="8.0000" width="1.0000" shape="-8.5001,60.4991 -16.0000,60.5000"/>
+        <param key="agv.bidirectional" value="true"/>
     </edge>
     <edge id="w3__r3a0" from="w3" to="r3a0" priority="-1" spreadType="center" length="8.0000">
         <lane id="w3__r3a0_0" index="0" speed="5.0000" length="8.0000" width="1.0000" shape="-7.5000,60.0000 -0.5000,60.0000"/>
@@ -913,6 +922,7 @@
     </edge>
     <edge id="w4__c5" from="w4" to="c5" priority="-1" spreadType="center" length="8.0000" shape="-7.9688,80.4990 -16.0000,80.5000">
         <lane id="w4__c5_0" index="0" speed="5.0000" length="8.0000" width="1.0000" shape="-8.5001,80.4991 -16.0000,80.5000"/>
+        <param key="agv.bidirectional" value="true"/>
     </edge>
     <edge id="w4__r4a0" from="w4" to="r4a0" priority="-1" spreadType="center" length="8.0000">
         <lane id="w4__r4a0_0" index="0" speed="5.0000" length="8.0000" width="1.0000" shape="-7.5000,80.0000 -0.5000,80.0000"/>
@@ -964,168 +974,223 @@
     </junction>
     <junction id="c1" type="priority" x="-16.0000" y="0.0000" incLanes="w0__c1_0" intLanes="" shape="-16.0000,0.0000 -15.9999,1.0000 -16.0000,-0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="c2" type="priority" x="-16.0000" y="20.0000" incLanes="w1__c2_0" intLanes="" shape="-16.0000,20.0000 -15.9999,21.0000 -16.0000,20.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="c3" type="priority" x="-16.0000" y="40.0000" incLanes="w2__c3_0" intLanes="" shape="-16.0000,40.0000 -15.9999,41.0000 -16.0000,40.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="c4" type="priority" x="-16.0000" y="60.0000" incLanes="w3__c4_0" intLanes="" shape="-16.0000,60.0000 -15.9999,61.0000 -16.0000,60.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="c5" type="priority" x="-16.0000" y="80.0000" incLanes="w4__c5_0" intLanes="" shape="-16.0000,80.0000 -15.9999,81.0000 -16.0000,80.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="d10" type="priority" x="32.0000" y="-6.0000" incLanes="p10__d10_0" intLanes="" shape="31.5000,-5.5000 32.5000,-5.5000 31.5000,-6.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d11" type="priority" x="40.0000" y="6.0000" incLanes="p11__d11_0" intLanes="" shape="40.5000,5.5000 39.5000,5.5000 39.5000,6.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d12" type="priority" x="48.0000" y="-6.0000" incLanes="p12__d12_0" intLanes="" shape="47.5000,-5.5000 48.5000,-5.5000 47.5000,-6.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d13" type="priority" x="56.0000" y="6.0000" incLanes="p13__d13_0" intLanes="" shape="56.5000,5.5000 55.5000,5.5000 55.5000,6.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d14" type="priority" x="64.0000" y="-6.0000" incLanes="p14__d14_0" intLanes="" shape="63.5000,-5.5000 64.5000,-5.5000 63.5000,-6.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d15" type="priority" x="72.0000" y="6.0000" incLanes="p15__d15_0" intLanes="" shape="72.5000,5.5000 71.5000,5.5000 71.5000,6.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d16" type="priority" x="80.0000" y="-6.0000" incLanes="p16__d16_0" intLanes="" shape="79.5000,-5.5000 80.5000,-5.5000 79.5000,-6.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d17" type="priority" x="8.0000" y="26.0000" incLanes="p17__d17_0" intLanes="" shape="8.5000,25.5000 7.5000,25.5000 7.5000,26.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d18" type="priority" x="16.0000" y="14.0000" incLanes="p18__d18_0" intLanes="" shape="15.5000,14.5000 16.5000,14.5000 15.5000,13.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d19" type="priority" x="24.0000" y="26.0000" incLanes="p19__d19_0" intLanes="" shape="24.5000,25.5000 23.5000,25.5000 23.5000,26.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d20" type="priority" x="32.0000" y="14.0000" incLanes="p20__d20_0" intLanes="" shape="31.5000,14.5000 32.5000,14.5000 31.5000,13.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d21" type="priority" x="40.0000" y="26.0000" incLanes="p21__d21_0" intLanes="" shape="40.5000,25.5000 39.5000,25.5000 39.5000,26.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d22" type="priority" x="48.0000" y="14.0000" incLanes="p22__d22_0" intLanes="" shape="47.5000,14.5000 48.5000,14.5000 47.5000,13.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d23" type="priority" x="56.0000" y="26.0000" incLanes="p23__d23_0" intLanes="" shape="56.5000,25.5000 55.5000,25.5000 55.5000,26.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d24" type="priority" x="64.0000" y="14.0000" incLanes="p24__d24_0" intLanes="" shape="63.5000,14.5000 64.5000,14.5000 63.5000,13.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d25" type="priority" x="72.0000" y="26.0000" incLanes="p25__d25_0" intLanes="" shape="72.5000,25.5000 71.5000,25.5000 71.5000,26.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d26" type="priority" x="80.0000" y="14.0000" incLanes="p26__d26_0" intLanes="" shape="79.5000,14.5000 80.5000,14.5000 79.5000,13.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d27" type="priority" x="8.0000" y="46.0000" incLanes="p27__d27_0" intLanes="" shape="8.5000,45.5000 7.5000,45.5000 7.5000,46.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d28" type="priority" x="16.0000" y="34.0000" incLanes="p28__d28_0" intLanes="" shape="15.5000,34.5000 16.5000,34.5000 15.5000,33.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d29" type="priority" x="24.0000" y="46.0000" incLanes="p29__d29_0" intLanes="" shape="24.5000,45.5000 23.5000,45.5000 23.5000,46.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d30" type="priority" x="32.0000" y="34.0000" incLanes="p30__d30_0" intLanes="" shape="31.5000,34.5000 32.5000,34.5000 31.5000,33.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d31" type="priority" x="40.0000" y="46.0000" incLanes="p31__d31_0" intLanes="" shape="40.5000,45.5000 39.5000,45.5000 39.5000,46.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d32" type="priority" x="48.0000" y="34.0000" incLanes="p32__d32_0" intLanes="" shape="47.5000,34.5000 48.5000,34.5000 47.5000,33.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d33" type="priority" x="56.0000" y="46.0000" incLanes="p33__d33_0" intLanes="" shape="56.5000,45.5000 55.5000,45.5000 55.5000,46.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d34" type="priority" x="64.0000" y="34.0000" incLanes="p34__d34_0" intLanes="" shape="63.5000,34.5000 64.5000,34.5000 63.5000,33.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d35" type="priority" x="72.0000" y="46.0000" incLanes="p35__d35_0" intLanes="" shape="72.5000,45.5000 71.5000,45.5000 71.5000,46.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d36" type="priority" x="80.0000" y="34.0000" incLanes="p36__d36_0" intLanes="" shape="79.5000,34.5000 80.5000,34.5000 79.5000,33.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d37" type="priority" x="8.0000" y="66.0000" incLanes="p37__d37_0" intLanes="" shape="8.5000,65.5000 7.5000,65.5000 7.5000,66.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d38" type="priority" x="16.0000" y="54.0000" incLanes="p38__d38_0" intLanes="" shape="15.5000,54.5000 16.5000,54.5000 15.5000,53.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d39" type="priority" x="24.0000" y="66.0000" incLanes="p39__d39_0" intLanes="" shape="24.5000,65.5000 23.5000,65.5000 23.5000,66.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d40" type="priority" x="32.0000" y="54.0000" incLanes="p40__d40_0" intLanes="" shape="31.5000,54.5000 32.5000,54.5000 31.5000,53.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d41" type="priority" x="40.0000" y="66.0000" incLanes="p41__d41_0" intLanes="" shape="40.5000,65.5000 39.5000,65.5000 39.5000,66.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d42" type="priority" x="48.0000" y="54.0000" incLanes="p42__d42_0" intLanes="" shape="47.5000,54.5000 48.5000,54.5000 47.5000,53.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d43" type="priority" x="56.0000" y="66.0000" incLanes="p43__d43_0" intLanes="" shape="56.5000,65.5000 55.5000,65.5000 55.5000,66.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d44" type="priority" x="64.0000" y="54.0000" incLanes="p44__d44_0" intLanes="" shape="63.5000,54.5000 64.5000,54.5000 63.5000,53.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d45" type="priority" x="72.0000" y="66.0000" incLanes="p45__d45_0" intLanes="" shape="72.5000,65.5000 71.5000,65.5000 71.5000,66.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d46" type="priority" x="80.0000" y="54.0000" incLanes="p46__d46_0" intLanes="" shape="79.5000,54.5000 80.5000,54.5000 79.5000,53.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d47" type="priority" x="8.0000" y="86.0000" incLanes="p47__d47_0" intLanes="" shape="8.5000,85.5000 7.5000,85.5000 7.5000,86.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d48" type="priority" x="16.0000" y="74.0000" incLanes="p48__d48_0" intLanes="" shape="15.5000,74.5000 16.5000,74.5000 15.5000,73.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d49" type="priority" x="24.0000" y="86.0000" incLanes="p49__d49_0" intLanes="" shape="24.5000,85.5000 23.5000,85.5000 23.5000,86.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d50" type="priority" x="32.0000" y="74.0000" incLanes="p50__d50_0" intLanes="" shape="31.5000,74.5000 32.5000,74.5000 31.5000,73.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d51" type="priority" x="40.0000" y="86.0000" incLanes="p51__d51_0" intLanes="" shape="40.5000,85.5000 39.5000,85.5000 39.5000,86.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d52" type="priority" x="48.0000" y="74.0000" incLanes="p52__d52_0" intLanes="" shape="47.5000,74.5000 48.5000,74.5000 47.5000,73.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d53" type="priority" x="56.0000" y="86.0000" incLanes="p53__d53_0" intLanes="" shape="56.5000,85.5000 55.5000,85.5000 55.5000,86.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d54" type="priority" x="64.0000" y="74.0000" incLanes="p54__d54_0" intLanes="" shape="63.5000,74.5000 64.5000,74.5000 63.5000,73.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d55" type="priority" x="72.0000" y="86.0000" incLanes="p55__d55_0" intLanes="" shape="72.5000,85.5000 71.5000,85.5000 71.5000,86.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d56" type="priority" x="80.0000" y="74.0000" incLanes="p56__d56_0" intLanes="" shape="79.5000,74.5000 80.5000,74.5000 79.5000,73.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d7" type="priority" x="8.0000" y="6.0000" incLanes="p7__d7_0" intLanes="" shape="8.5000,5.5000 7.5000,5.5000 7.5000,6.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d8" type="priority" x="16.0000" y="-6.0000" incLanes="p8__d8_0" intLanes="" shape="15.5000,-5.5000 16.5000,-5.5000 15.5000,-6.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="d9" type="priority" x="24.0000" y="6.0000" incLanes="p9__d9_0" intLanes="" shape="24.5000,5.5000 23.5000,5.5000 23.5000,6.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="drop"/>
     </junction>
     <junction id="e0" type="right_before_left" x="88.0000" y="0.0000" incLanes="b12__e0_0 r0a10__e0_0" intLanes="" shape="87.5000,0.5000 88.5000,0.5000 88.5000,-0.5000 87.5000,-0.5000" radius="0.0000">
         <request index="0" response="00" foes="10"/>
@@ -1149,207 +1214,275 @@
     </junction>
     <junction id="k1" type="priority" x="84.0000" y="102.0000" incLanes="t0__k1_0" intLanes="" shape="84.8321,101.6533 84.0000,101.0986 83.1679,101.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="k10" type="priority" x="12.0000" y="102.0000" incLanes="t9__k10_0" intLanes="" shape="12.8321,101.6533 12.0000,101.0986 11.1679,101.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="k11" type="priority" x="4.0000" y="102.0000" incLanes="t10__k11_0" intLanes="" shape="4.8321,101.6533 4.0000,101.0986 3.1679,101.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="k12" type="priority" x="-4.0000" y="102.0000" incLanes="t11__k12_0" intLanes="" shape="-3.1679,101.6533 -4.0000,101.0986 -4.8321,101.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="k2" type="priority" x="76.0000" y="102.0000" incLanes="t1__k2_0" intLanes="" shape="76.8321,101.6533 76.0000,101.0986 75.1679,101.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="k3" type="priority" x="68.0000" y="102.0000" incLanes="t2__k3_0" intLanes="" shape="68.8321,101.6533 68.0000,101.0986 67.1679,101.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="k4" type="priority" x="60.0000" y="102.0000" incLanes="t3__k4_0" intLanes="" shape="60.8321,101.6533 60.0000,101.0986 59.1679,101.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="k5" type="priority" x="52.0000" y="102.0000" incLanes="t4__k5_0" intLanes="" shape="52.8321,101.6533 52.0000,101.0986 51.1679,101.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="k6" type="priority" x="44.0000" y="102.0000" incLanes="t5__k6_0" intLanes="" shape="44.8321,101.6533 44.0000,101.0986 43.1679,101.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="k7" type="priority" x="36.0000" y="102.0000" incLanes="t6__k7_0" intLanes="" shape="36.8321,101.6533 36.0000,101.0986 35.1679,101.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="k8" type="priority" x="28.0000" y="102.0000" incLanes="t7__k8_0" intLanes="" shape="28.8321,101.6533 28.0000,101.0986 27.1679,101.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="k9" type="priority" x="20.0000" y="102.0000" incLanes="t8__k9_0" intLanes="" shape="20.8321,101.6533 20.0000,101.0986 19.1679,101.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="charge park"/>
     </junction>
     <junction id="p1" type="priority" x="28.0000" y="-54.0000" incLanes="s2__p1_0" intLanes="" shape="28.0000,-53.0986 28.8321,-53.6533 27.1679,-53.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p10" type="priority" x="24.0000" y="-6.0000" incLanes="r0a3__p10_0" intLanes="" shape="23.5000,-5.5000 24.5000,-5.5000 24.5000,-6.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p11" type="priority" x="32.0000" y="6.0000" incLanes="r0a4__p11_0" intLanes="" shape="32.5000,6.5000 32.5000,5.5000 31.5000,5.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p12" type="priority" x="40.0000" y="-6.0000" incLanes="r0a5__p12_0" intLanes="" shape="39.5000,-5.5000 40.5000,-5.5000 40.5000,-6.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p13" type="priority" x="48.0000" y="6.0000" incLanes="r0a6__p13_0" intLanes="" shape="48.5000,6.5000 48.5000,5.5000 47.5000,5.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p14" type="priority" x="56.0000" y="-6.0000" incLanes="r0a7__p14_0" intLanes="" shape="55.5000,-5.5000 56.5000,-5.5000 56.5000,-6.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p15" type="priority" x="64.0000" y="6.0000" incLanes="r0a8__p15_0" intLanes="" shape="64.5000,6.5000 64.5000,5.5000 63.5000,5.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p16" type="priority" x="72.0000" y="-6.0000" incLanes="r0a9__p16_0" intLanes="" shape="71.5000,-5.5000 72.5000,-5.5000 72.5000,-6.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p17" type="priority" x="0.0000" y="26.0000" incLanes="r1a0__p17_0" intLanes="" shape="0.5000,26.5000 0.5000,25.5000 -0.5000,25.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p18" type="priority" x="8.0000" y="14.0000" incLanes="r1a1__p18_0" intLanes="" shape="7.5000,14.5000 8.5000,14.5000 8.5000,13.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p19" type="priority" x="16.0000" y="26.0000" incLanes="r1a2__p19_0" intLanes="" shape="16.5000,26.5000 16.5000,25.5000 15.5000,25.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p2" type="priority" x="36.0000" y="-54.0000" incLanes="s3__p2_0" intLanes="" shape="36.0000,-53.0986 36.8321,-53.6533 35.1679,-53.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p20" type="priority" x="24.0000" y="14.0000" incLanes="r1a3__p20_0" intLanes="" shape="23.5000,14.5000 24.5000,14.5000 24.5000,13.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p21" type="priority" x="32.0000" y="26.0000" incLanes="r1a4__p21_0" intLanes="" shape="32.5000,26.5000 32.5000,25.5000 31.5000,25.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p22" type="priority" x="40.0000" y="14.0000" incLanes="r1a5__p22_0" intLanes="" shape="39.5000,14.5000 40.5000,14.5000 40.5000,13.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p23" type="priority" x="48.0000" y="26.0000" incLanes="r1a6__p23_0" intLanes="" shape="48.5000,26.5000 48.5000,25.5000 47.5000,25.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p24" type="priority" x="56.0000" y="14.0000" incLanes="r1a7__p24_0" intLanes="" shape="55.5000,14.5000 56.5000,14.5000 56.5000,13.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p25" type="priority" x="64.0000" y="26.0000" incLanes="r1a8__p25_0" intLanes="" shape="64.5000,26.5000 64.5000,25.5000 63.5000,25.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p26" type="priority" x="72.0000" y="14.0000" incLanes="r1a9__p26_0" intLanes="" shape="71.5000,14.5000 72.5000,14.5000 72.5000,13.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p27" type="priority" x="0.0000" y="46.0000" incLanes="r2a0__p27_0" intLanes="" shape="0.5000,46.5000 0.5000,45.5000 -0.5000,45.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p28" type="priority" x="8.0000" y="34.0000" incLanes="r2a1__p28_0" intLanes="" shape="7.5000,34.5000 8.5000,34.5000 8.5000,33.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p29" type="priority" x="16.0000" y="46.0000" incLanes="r2a2__p29_0" intLanes="" shape="16.5000,46.5000 16.5000,45.5000 15.5000,45.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p3" type="priority" x="44.0000" y="-54.0000" incLanes="s4__p3_0" intLanes="" shape="44.0000,-53.0986 44.8321,-53.6533 43.1679,-53.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p30" type="priority" x="24.0000" y="34.0000" incLanes="r2a3__p30_0" intLanes="" shape="23.5000,34.5000 24.5000,34.5000 24.5000,33.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p31" type="priority" x="32.0000" y="46.0000" incLanes="r2a4__p31_0" intLanes="" shape="32.5000,46.5000 32.5000,45.5000 31.5000,45.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p32" type="priority" x="40.0000" y="34.0000" incLanes="r2a5__p32_0" intLanes="" shape="39.5000,34.5000 40.5000,34.5000 40.5000,33.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p33" type="priority" x="48.0000" y="46.0000" incLanes="r2a6__p33_0" intLanes="" shape="48.5000,46.5000 48.5000,45.5000 47.5000,45.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p34" type="priority" x="56.0000" y="34.0000" incLanes="r2a7__p34_0" intLanes="" shape="55.5000,34.5000 56.5000,34.5000 56.5000,33.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p35" type="priority" x="64.0000" y="46.0000" incLanes="r2a8__p35_0" intLanes="" shape="64.5000,46.5000 64.5000,45.5000 63.5000,45.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p36" type="priority" x="72.0000" y="34.0000" incLanes="r2a9__p36_0" intLanes="" shape="71.5000,34.5000 72.5000,34.5000 72.5000,33.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p37" type="priority" x="0.0000" y="66.0000" incLanes="r3a0__p37_0" intLanes="" shape="0.5000,66.5000 0.5000,65.5000 -0.5000,65.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p38" type="priority" x="8.0000" y="54.0000" incLanes="r3a1__p38_0" intLanes="" shape="7.5000,54.5000 8.5000,54.5000 8.5000,53.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p39" type="priority" x="16.0000" y="66.0000" incLanes="r3a2__p39_0" intLanes="" shape="16.5000,66.5000 16.5000,65.5000 15.5000,65.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p4" type="priority" x="52.0000" y="-54.0000" incLanes="s5__p4_0" intLanes="" shape="52.0000,-53.0986 52.8321,-53.6533 51.1679,-53.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p40" type="priority" x="24.0000" y="54.0000" incLanes="r3a3__p40_0" intLanes="" shape="23.5000,54.5000 24.5000,54.5000 24.5000,53.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p41" type="priority" x="32.0000" y="66.0000" incLanes="r3a4__p41_0" intLanes="" shape="32.5000,66.5000 32.5000,65.5000 31.5000,65.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p42" type="priority" x="40.0000" y="54.0000" incLanes="r3a5__p42_0" intLanes="" shape="39.5000,54.5000 40.5000,54.5000 40.5000,53.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p43" type="priority" x="48.0000" y="66.0000" incLanes="r3a6__p43_0" intLanes="" shape="48.5000,66.5000 48.5000,65.5000 47.5000,65.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p44" type="priority" x="56.0000" y="54.0000" incLanes="r3a7__p44_0" intLanes="" shape="55.5000,54.5000 56.5000,54.5000 56.5000,53.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p45" type="priority" x="64.0000" y="66.0000" incLanes="r3a8__p45_0" intLanes="" shape="64.5000,66.5000 64.5000,65.5000 63.5000,65.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p46" type="priority" x="72.0000" y="54.0000" incLanes="r3a9__p46_0" intLanes="" shape="71.5000,54.5000 72.5000,54.5000 72.5000,53.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p47" type="priority" x="0.0000" y="86.0000" incLanes="r4a0__p47_0" intLanes="" shape="0.5000,86.5000 0.5000,85.5000 -0.5000,85.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p48" type="priority" x="8.0000" y="74.0000" incLanes="r4a1__p48_0" intLanes="" shape="7.5000,74.5000 8.5000,74.5000 8.5000,73.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p49" type="priority" x="16.0000" y="86.0000" incLanes="r4a2__p49_0" intLanes="" shape="16.5000,86.5000 16.5000,85.5000 15.5000,85.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p5" type="priority" x="60.0000" y="-54.0000" incLanes="s6__p5_0" intLanes="" shape="60.0000,-53.0986 60.8321,-53.6533 59.1679,-53.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p50" type="priority" x="24.0000" y="74.0000" incLanes="r4a3__p50_0" intLanes="" shape="23.5000,74.5000 24.5000,74.5000 24.5000,73.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p51" type="priority" x="32.0000" y="86.0000" incLanes="r4a4__p51_0" intLanes="" shape="32.5000,86.5000 32.5000,85.5000 31.5000,85.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p52" type="priority" x="40.0000" y="74.0000" incLanes="r4a5__p52_0" intLanes="" shape="39.5000,74.5000 40.5000,74.5000 40.5000,73.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p53" type="priority" x="48.0000" y="86.0000" incLanes="r4a6__p53_0" intLanes="" shape="48.5000,86.5000 48.5000,85.5000 47.5000,85.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p54" type="priority" x="56.0000" y="74.0000" incLanes="r4a7__p54_0" intLanes="" shape="55.5000,74.5000 56.5000,74.5000 56.5000,73.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p55" type="priority" x="64.0000" y="86.0000" incLanes="r4a8__p55_0" intLanes="" shape="64.5000,86.5000 64.5000,85.5000 63.5000,85.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p56" type="priority" x="72.0000" y="74.0000" incLanes="r4a9__p56_0" intLanes="" shape="71.5000,74.5000 72.5000,74.5000 72.5000,73.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p6" type="priority" x="68.0000" y="-54.0000" incLanes="s7__p6_0" intLanes="" shape="68.0000,-53.0986 68.8321,-53.6533 67.1679,-53.6533" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p7" type="priority" x="0.0000" y="6.0000" incLanes="r0a0__p7_0" intLanes="" shape="0.5000,6.5000 0.5000,5.5000 -0.5000,5.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p8" type="priority" x="8.0000" y="-6.0000" incLanes="r0a1__p8_0" intLanes="" shape="7.5000,-5.5000 8.5000,-5.5000 8.5000,-6.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="p9" type="priority" x="16.0000" y="6.0000" incLanes="r0a2__p9_0" intLanes="" shape="16.5000,6.5000 16.5000,5.5000 15.5000,5.5000" radius="0.0000">
         <request index="0" response="0" foes="0"/>
+        <param key="agv.type" value="pick"/>
     </junction>
     <junction id="r0a0" type="priority" x="0.0000" y="0.0000" incLanes="w0__r0a0_0" intLanes="" shape="-0.5000,0.5000 0.5000,0.5000 0.5000,-0.5000 -0.5000,-0.5000" radius="0.0000">
         <request index="0" response="00" foes="00"/>

@@ -126,3 +126,23 @@ def test_run_takes_a_sumo_configuration_drawn_elsewhere(tmp_path, capsys):
     assert main(["run", str(cfg), "--duration", "300", "-q"]) == 1
     err = capsys.readouterr().err
     assert "has no pick station" in err and err.strip().count("\n") == 0
+
+
+@pytest.mark.parametrize("name", ["warehouse", "plant"])
+def test_a_converted_scenario_imports_back_to_its_layout(name):
+    """layout -> scenario (the committed one) -> import: the same stations, types,
+    segments, directions and lengths."""
+    root = Path(__file__).resolve().parent.parent
+    original = read_layout(root / "networks" / f"{name}.xml")
+    back = load_any(root / "scenarios" / f"{name}.sumocfg").layout
+
+    def stations(lay):
+        return {(s.id, round(s.x, 3), round(s.y, 3), frozenset(s.types)) for s in lay}
+
+    def segments(lay):
+        return {(s.start, s.end, s.bidirectional, round(s.length, 3)) for s in lay.segments}
+
+    assert stations(back) == stations(original)
+    assert len(back.segments) == len(original.segments)
+    flipped = {(e, s, b, n) for s, e, b, n in segments(original)}
+    assert all(x in segments(original) or (x[2] and x in flipped) for x in segments(back))

@@ -66,7 +66,7 @@ def test_committed_files_match_the_generate_and_convert_commands(tmp_path):
     assert main(["convert", str(layout), "-o", str(tmp_path / "scenarios"),
                  "--net-dir", str(tmp_path / "networks")]) == 0  # fmt: skip
     written = [p for p in tmp_path.rglob("*") if p.is_file()]
-    assert len(written) == 5  # layout, network, scenario, routes, settings
+    assert len(written) == 6  # layout, network, scenario, routes, stops, settings
     for path in written:
         committed = ROOT / path.relative_to(tmp_path)
         assert committed.read_bytes() == path.read_bytes(), f"{committed} is out of date"

@@ -327,8 +327,8 @@ def write_plant(root: Path = ROOT) -> list[Path]:
     settings = scen / f"{layout.name}.agvsumo.toml"
     with settings.open("a") as fh:
         fh.write(f"creation_rate = {CREATION_RATE}  # written by tools/plant_model.py\n")
-    rou = scen / f"{layout.name}.rou.xml"
-    return [model, Path(layout.source), net, cfg, rou, settings]
+    rou, stops = scen / f"{layout.name}.rou.xml", scen / f"{layout.name}.stops.add.xml"
+    return [model, Path(layout.source), net, cfg, rou, stops, settings]
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -3,9 +3,10 @@
 
 * every junction that is not internal is a station at its position;
 * every edge is a segment with its lane's length and speed; an edge and its ``bidi``
-  partner (SUMO's one track driven both ways) are one bidirectional segment; two opposite
-  edges without ``bidi`` stay two one-way segments: two tracks side by side (the other
-  importers join opposite tracks into one: SUMO says which is meant);
+  partner (SUMO's one track driven both ways), or two opposite edges that both carry
+  ``<param key="agv.bidirectional" value="true"/>`` (what ``convert`` writes), are one
+  bidirectional segment; other opposite edges stay two one-way segments: two tracks side
+  by side (the other importers join opposite tracks into one: SUMO says which is meant);
 * station types: ``<param key="agv.type" value="pick drop"/>`` on a junction; from the
   additional files, a ``containerStop`` makes its lane's end junction a pick and/or drop
   location (its own ``agv.type`` param, else its ``lines``), a ``parkingArea`` a park
@@ -90,12 +91,23 @@ def _edges(net, draft: Draft) -> None:
         if len(edge.getShape()) > 2:
             draft.item("edge shapes not used (segments are straight, with the lane's length)",
                        eid)  # fmt: skip
-        bidi = edge.getBidi()
+        bidi = edge.getBidi() or _marked_partner(edge)
         both = bidi is not None
         if both:
             seen.add(bidi.getID())
         draft.add_track(edge.getFromNode().getID(), edge.getToNode().getID(), edge.getLength(),
                         edge.getSpeed(), None, f"edge {eid!r}", both_ways=both)  # fmt: skip
+
+
+def _marked_partner(edge):
+    """The opposite edge, when both say ``agv.bidirectional`` (how ``convert`` marks the
+    two directions of one bidirectional segment without changing what SUMO drives)."""
+    if edge.getParam("agv.bidirectional") != "true":
+        return None
+    for back in edge.getToNode().getOutgoing():
+        if back.getToNode() is edge.getFromNode() and back.getParam("agv.bidirectional") == "true":
+            return back
+    return None
 
 
 def _stops(path: Path, net, draft: Draft) -> None:

@@ -25,27 +25,29 @@ def _load(args: argparse.Namespace):
     return result
 
 
+def _not_its_source(result, path: Path) -> None:
+    if path.resolve() == Path(result.layout.source).resolve():
+        raise AgvsumoError(f"{path}: writing the imported layout would replace its source")
+
+
 def _write_import(result, path: Path) -> Path:
     from agvsumo.importers import write_import
 
-    if path.resolve() == Path(result.layout.source).resolve():
-        raise AgvsumoError(f"{path}: writing the imported layout would replace its source")
+    _not_its_source(result, path)
     path.parent.mkdir(parents=True, exist_ok=True)
     return write_import(result, path)
 
 
 def cmd_convert(args: argparse.Namespace) -> int:
-    from agvsumo.convert import convert_layout
-    from agvsumo.layout import read_layout
+    from agvsumo.convert import convert_import
 
     result = _load(args)
-    layout = result.layout
-    if result.imported:  # the scenario names an agvsumo layout: write it beside the network
-        path = _write_import(result, (args.net_dir or args.out) / f"{layout.name}.xml")
-        layout = read_layout(path)
+    path = (args.net_dir or args.out) / f"{result.layout.name}.xml"  # beside the network
+    if result.imported:
+        _not_its_source(result, path)
+    layout, net, cfg = convert_import(result, path, args.out, args.net_dir, args.agvs)
+    if result.imported:
         print(f"wrote {path} ({result.format})")
-    agvs = args.agvs if args.agvs is not None else result.agvs
-    net, cfg = convert_layout(layout, args.out, args.net_dir, agvs, result.settings)
     print(
         f"wrote {net} and {cfg} ({len(layout.stations)} stations, "
         f"{sum(1 for _ in layout.directions())} edges)"

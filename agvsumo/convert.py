@@ -30,7 +30,7 @@ from lxml import etree
 
 from agvsumo.errors import ConversionError
 from agvsumo.files import write_atomically
-from agvsumo.layout import Layout, edge_id
+from agvsumo.layout import Layout, edge_id, read_layout
 from agvsumo.scenario import write_scenario
 from agvsumo.topology import Topology
 
@@ -208,6 +208,22 @@ def default_fleet_size(layout: Layout, topology: Topology | None = None) -> int:
     than the traffic rules' capacity (:mod:`agvsumo.topology`)."""
     capacity = (topology or Topology(layout)).capacity
     return min(DEFAULT_AGVS, max(1, len(layout.stations) // 2), capacity)
+
+
+def convert_import(result, layout_path: Path, out_dir: str | Path,
+                   net_dir: str | Path | None = None, agvs: int | None = None):  # fmt: skip
+    """Convert an import (:class:`~agvsumo.importers.ImportResult`): a layout imported from
+    another format is written to ``layout_path`` first, for the scenario to name it.
+    ``agvs`` defaults to the fleet the source suggests. Returns ``(layout, net, cfg)``."""
+    from agvsumo.importers import write_import
+
+    layout = result.layout
+    if result.imported:
+        layout_path.parent.mkdir(parents=True, exist_ok=True)
+        layout = read_layout(write_import(result, layout_path))
+    agvs = agvs if agvs is not None else result.agvs
+    net, cfg = convert_layout(layout, out_dir, net_dir, agvs, result.settings)
+    return layout, net, cfg
 
 
 def convert_layout(

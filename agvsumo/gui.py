@@ -26,6 +26,7 @@ import matplotlib
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt
+from matplotlib.colors import to_rgb
 from matplotlib.lines import Line2D
 
 from agvsumo.animate import COLOURS
@@ -37,8 +38,9 @@ HELD = (255, 205, 210, 160)  # a held station's square
 LAYER = 50  # above the network, below the vehicles' labels
 
 
-def rgba(hex_colour: str, alpha: int = 255) -> tuple[int, int, int, int]:
-    return (*(int(hex_colour[k : k + 2], 16) for k in (1, 3, 5)), alpha)
+def rgba(colour: str, alpha: int = 255) -> tuple[int, int, int, int]:
+    """A matplotlib colour as traci's 0-255 RGBA."""
+    return (*(round(255 * c) for c in to_rgb(colour)), alpha)
 
 
 ACTIVITY_RGBA = [rgba(COLOURS[a]) for a in ACTIVITIES]
@@ -54,21 +56,22 @@ def square(x: float, y: float, half: float = 0.9) -> list[tuple[float, float]]:
     return [(x - half, y - half), (x + half, y - half), (x + half, y + half), (x - half, y + half)]
 
 
-def legend_height(layout: Layout) -> float:
-    """Metres the legend's picture is high (0.75 as wide), from the layout's size."""
+def legend_place(layout: Layout) -> tuple[float, float, float, float]:
+    """The legend picture's centre x, y, width and height (m): right of the layout, its
+    top at the layout's top, sized from the layout (0.75 as wide as high)."""
     xs = [s.x for s in layout]
     ys = [s.y for s in layout]
-    return max(max(ys) - min(ys), 0.4 * (max(xs) - min(xs)), 20.0) * 0.6
+    h = max(max(ys) - min(ys), 0.4 * (max(xs) - min(xs)), 20.0) * 0.6
+    top = max(max(ys), min(ys) + h)
+    return max(xs) + h * 0.45 + 4.0, top - h / 2, h * 0.75, h
 
 
 def view_box(layout: Layout) -> tuple[float, float, float, float]:
     """The part of the plane the view is fitted to at the start: the layout and its
     legend right of it (sumo-gui keeps the aspect ratio, centring this box)."""
-    xs = [s.x for s in layout]
-    ys = [s.y for s in layout]
-    h = legend_height(layout)
-    top = max(max(ys), min(ys) + h)
-    return min(xs) - 4.0, min(ys) - 4.0, max(xs) + h * 0.9 + 8.0, top + 4.0
+    cx, cy, _, h = legend_place(layout)
+    return (min(s.x for s in layout) - 4.0, min(s.y for s in layout) - 4.0,
+            cx + h * 0.45 + 4.0, cy + h / 2 + 4.0)  # fmt: skip
 
 
 class Overlay:
@@ -190,10 +193,7 @@ def write_view_settings(layout: Layout, folder: Path, delay_ms: float) -> Path:
     fig.legend(handles=handles, loc="center", fontsize=9, frameon=True)
     fig.savefig(legend)
     plt.close(fig)
-    xs = [s.x for s in layout]
-    ys = [s.y for s in layout]
-    h = legend_height(layout)
-    cx, cy = max(xs) + h * 0.45 + 4.0, max(max(ys), min(ys) + h) - h / 2  # in view_box
+    cx, cy, w, h = legend_place(layout)
     view = folder / "agvsumo.view.xml"
     view.write_text(
         f'<viewsettings>\n  <scheme name="agvsumo">\n'
@@ -203,6 +203,6 @@ def write_view_settings(layout: Layout, folder: Path, delay_ms: float) -> Path:
         'vehicleExaggeration="5.00"/>\n  </scheme>\n'
         f'  <delay value="{delay_ms:g}"/>\n'
         f'  <decal file="{legend.resolve()}" centerX="{cx:.2f}" centerY="{cy:.2f}" '
-        f'width="{h * 0.75:.2f}" height="{h:.2f}" layer="100"/>\n</viewsettings>\n'
+        f'width="{w:.2f}" height="{h:.2f}" layer="100"/>\n</viewsettings>\n'
     )
     return view

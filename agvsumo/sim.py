@@ -193,7 +193,7 @@ def run(config: RunConfig) -> RunResult:
     with tempfile.TemporaryDirectory(prefix="agvsumo-run-") as tmp:
         routes = Path(tmp) / "fleet.rou.xml"
         routes.write_bytes(routes_xml(layout, starts))
-        sumo = _start_sumo(config, scenario.sumocfg, routes)
+        sumo = _start_sumo(config, scenario.sumocfg, routes, layout)
         try:
             dt = sumo.api.simulation.getDeltaT()
             channel = _channel(run_p, comm_rng, dt)
@@ -250,7 +250,7 @@ def _channel(run_p: dict, rng: np.random.Generator, dt: float) -> Channel:
     return Channel(rng, run_p["msg_loss"], run_p["msg_delay"], airtime)
 
 
-def _start_sumo(config: RunConfig, sumocfg: Path, routes: Path) -> Sumo:
+def _start_sumo(config: RunConfig, sumocfg: Path, routes: Path, layout) -> Sumo:
     """SUMO on the scenario with our fleet's routes; it never teleports a vehicle (the fleet
     counts a teleport as a deadlock instead)."""
     args = ["--route-files", str(routes), "--seed", str(config.seed),
@@ -259,7 +259,6 @@ def _start_sumo(config: RunConfig, sumocfg: Path, routes: Path) -> Sumo:
     if config.gui:
         from agvsumo.gui import write_view_settings
 
-        layout = load_scenario(sumocfg).layout
         view = write_view_settings(layout, routes.parent, config.gui_delay)
         args += ["--gui-settings-file", str(view)]
     return Sumo(sumocfg, args, gui=config.gui, paused=config.gui_paused)

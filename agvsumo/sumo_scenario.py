@@ -10,8 +10,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from lxml import etree
-
+from agvsumo.convert import convert_import
+from agvsumo.errors import AgvsumoError
+from agvsumo.importers import load_any
+from agvsumo.importers.sumonet import config_inputs
 from agvsumo.scenario import SETTINGS_SUFFIX
 
 
@@ -30,15 +32,8 @@ def runnable(cfg: Path, say=print) -> Path:
         built = done[0].stat().st_mtime
         if all(p.stat().st_mtime <= built for p in _sources(cfg) if p.is_file()):
             return done[0]
-    from agvsumo.convert import convert_layout
-    from agvsumo.importers import load_any, write_import
-
     result = load_any(cfg)
-    folder.mkdir(exist_ok=True)
-    src = write_import(result, folder / f"{result.layout.name}.xml")
-    from agvsumo.layout import read_layout
-
-    _, converted = convert_layout(read_layout(src), folder, agvs=result.agvs)
+    _, _, converted = convert_import(result, folder / f"{result.layout.name}.xml", folder)
     say(f"{cfg}: no {settings_beside(cfg).name}; converted its network into {converted}")
     return converted
 
@@ -46,10 +41,7 @@ def runnable(cfg: Path, say=print) -> Path:
 def _sources(cfg: Path) -> list[Path]:
     """The configuration and the files it names as input (net, additionals)."""
     try:
-        root = etree.parse(str(cfg)).getroot()
-    except etree.XMLSyntaxError:
+        net, additionals = config_inputs(cfg)
+    except AgvsumoError:  # (importing it says what is wrong)
         return [cfg]
-    out = [cfg]
-    for el in root.iter("net-file", "additional-files"):
-        out += [cfg.parent / v for v in el.get("value", "").replace(",", " ").split()]
-    return out
+    return [cfg, net, *additionals]

@@ -12,25 +12,24 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from agvsumo.fleet.agv import Agv
+from agvsumo.fleet.agv import Agv, state_of
+from agvsumo.view import MOVING
 
 #: what an AGV does, in the order of the codes stored
 ACTIVITIES = ("idle", "moving", "to pick", "loaded", "dwelling", "waiting", "charging")
 COLUMNS = ["time", "agv", "x", "y", "activity"]
 
 
+_CODE = {name: k for k, name in enumerate(ACTIVITIES)}
+
+
 def activity(agv: Agv) -> int:
-    """The code (index in :data:`ACTIVITIES`) of what ``agv`` does now."""
-    task = agv.task
-    if task in ("pick", "drop"):
-        return 4
-    if agv.standing:
-        if task == "charge":
-            return 6
-        return 5 if agv.plan or task == "wait-drop" else 0
-    if agv.load:
-        return 3
-    return 2 if agv.assigned else 1
+    """The code (index in :data:`ACTIVITIES`) of what ``agv`` does now: its
+    :func:`~agvsumo.fleet.agv.state_of`, a moving AGV told apart by its load."""
+    state = state_of(agv)
+    if state == MOVING:
+        return 3 if agv.load else 2 if agv.assigned else 1
+    return _CODE[state]
 
 
 class Track:

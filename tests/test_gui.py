@@ -17,7 +17,7 @@ from PIL import Image
 
 from agvsumo.animate import COLOURS
 from agvsumo.convert import convert_layout
-from agvsumo.gui import PRIORITY_RGBA, RING, view_box
+from agvsumo.gui import PRIORITY_RGBA, RING, rgba, view_box
 from agvsumo.layout import read_layout, write_layout
 from agvsumo.sim import RunConfig, run, write_outputs
 
@@ -91,10 +91,6 @@ def _near(image, px, py, radius, rgb, tolerance=60):
     return bool((disc & (diff <= tolerance)).any())
 
 
-def _rgb(hex_colour):
-    return tuple(int(hex_colour[k : k + 2], 16) for k in (1, 3, 5))
-
-
 def test_agvs_are_drawn_in_the_colour_of_what_they_do(gui_run):
     layout, result, image, folder = gui_run
     assert result.status == "ok"
@@ -104,8 +100,10 @@ def test_agvs_are_drawn_in_the_colour_of_what_they_do(gui_run):
     found = {}
     for agv, rows in now.groupby("agv"):
         radius = max(6, 3 * scale)
-        found[agv] = any(_near(image, *to_px(r.x, r.y), radius, _rgb(COLOURS[r.activity]))
-                         for r in rows.itertuples())  # fmt: skip
+        found[agv] = any(
+            _near(image, *to_px(r.x, r.y), radius, rgba(COLOURS[r.activity])[:3])
+            for r in rows.itertuples()
+        )
     assert sum(found.values()) >= 6, found  # (one may hide under another's ring or line)
     assert len({a for a in now.activity}) >= 2  # not all of them in one state
 

@@ -10,6 +10,7 @@ from agvsumo.animate import COLOURS
 from agvsumo.cli import main
 from agvsumo.convert import convert_layout
 from agvsumo.generate import loops_and_corridor
+from agvsumo.gui import rgba
 from agvsumo.layout import read_layout, write_layout
 from agvsumo.sim import RunConfig, run, write_outputs
 from agvsumo.track import ACTIVITIES
@@ -107,13 +108,9 @@ def test_animate_writes_the_frames_asked_for(run_dir, tmp_path, capsys):
         im.seek(k)
         colours |= {c for _, c in im.convert("RGB").getcolors(1 << 20)}
     wanted = [COLOURS[a] for a in ("to pick", "loaded", "idle")]
-    near = [min(sum(abs(a - b) for a, b in zip(c, _rgb(w), strict=True)) for c in colours)
+    near = [min(sum(abs(a - b) for a, b in zip(c, rgba(w)[:3], strict=True)) for c in colours)
             for w in wanted]  # fmt: skip
     assert max(near) < 30, near
-
-
-def _rgb(hex_colour):
-    return tuple(int(hex_colour[k : k + 2], 16) for k in (1, 3, 5))
 
 
 @pytest.mark.parametrize(("args", "needle"), [

@@ -172,13 +172,12 @@ class Traffic:
             if moves:
                 cost = (len(moves), sum(len(s) for _, s in moves), mover.index)
                 if best is None or cost < best[0]:
-                    best = (cost, moves)
+                    best = (cost, moves, waiter, mover)
         if best is not None:
-            (_, _, m), moves = best
-            waiter = agvs[cycle[cycle.index(m) - 1]]
+            _, moves, waiter, mover = best
             given = (waiter.index, frozenset(waiter.blocked_at), frozenset(moves[0][1]))
             self._move(moves, kind, now)
-            agvs[m].gave_way = given  # it lets the waiter go first
+            mover.gave_way = given  # it lets the waiter go first
             return
         for i in sorted(cycle):
             m = agvs[i]

@@ -56,6 +56,11 @@ def parse_sumo(root, data: bytes, source: str) -> Draft:
     return draft
 
 
+def config_inputs(cfg: Path) -> tuple[Path, list[Path]]:
+    """The net and the additional files a SUMO configuration file names."""
+    return _config_inputs(parse_xml(read_bytes(cfg), str(cfg)), str(cfg))
+
+
 def _config_inputs(root, source: str) -> tuple[Path, list[Path]]:
     folder = Path(source).parent
     values = {el.tag: el.get("value", "") for el in root.iter("net-file", "additional-files")}

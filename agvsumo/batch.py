@@ -41,6 +41,7 @@ import itertools
 import json
 import math
 import os
+import sys
 import time
 import tomllib
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
@@ -65,6 +66,7 @@ from agvsumo.results import (
 )
 from agvsumo.scenario import load_scenario
 from agvsumo.sim import RUN_PARAMS, RunConfig, resolve_run_params, run
+from agvsumo.sumo_scenario import runnable
 from agvsumo.taxi import TaxiConfig, run_taxi
 from agvsumo.transports import generate_demand, write_demand_rows
 
@@ -90,6 +92,12 @@ class Run:
     replay: bool = False  # face the generated demand of (scenario, rate, duration, seed)
     demand_dir: str = ""  # where that demand is written (not part of the key)
     profile: str = DEFAULT_PROFILE
+    runs_as: str = ""  # the agvsumo scenario converted from a foreign .sumocfg (not in the key)
+
+    @property
+    def path(self) -> Path:
+        """The scenario this run starts: the named one, or the one converted from it."""
+        return Path(self.runs_as) if self.runs_as else Path(self.base) / self.scenario
 
     @property
     def key(self) -> str:
@@ -128,6 +136,8 @@ def read_spec(path: str | Path, profile: str | None = None) -> Spec:
     for s in scenarios:
         if not (base / s).is_file():
             raise ScenarioError(f"scenario {s!r} does not exist", where)
+    # converted here, once, so that parallel workers never race to write the same folder
+    runs_as = {s: _runs_as(base / s) for s in scenarios}
     classes = registry()
     controllers = _controllers(spec, classes, where)
     replay = spec.get("replay", False)
@@ -165,9 +175,18 @@ def read_spec(path: str | Path, profile: str | None = None) -> Spec:
             settings = tuple(sorted((k, repr(v) if isinstance(v, float) else str(v))
                                     for k, v in values.items()))  # fmt: skip
             runs += [Run(scenario, controller, seed, duration, agvs, settings, str(base),
-                         replay, demand_dir, profile) for seed in seeds]  # fmt: skip
+                         replay, demand_dir, profile, runs_as[scenario])
+                     for seed in seeds]  # fmt: skip
     params = sorted({n for n in list(grid) + list(fixed) if n != "agvs"})
     return Spec(path, runs, results, params)
+
+
+def _runs_as(path: Path) -> str:
+    """A foreign SUMO configuration's converted scenario (``run`` does the same), else ""."""
+    if path.suffix != ".sumocfg":
+        return ""
+    got = runnable(path, say=lambda line: print(line, file=sys.stderr))
+    return "" if got == path else str(got)
 
 
 def _read_toml(path: Path) -> dict:
@@ -253,7 +272,7 @@ def one_run(r: Run) -> dict:
     try:
         demand = params = None
         if r.replay:  # the taxi peer always replays (read_spec)
-            scenario = load_scenario(Path(r.base) / r.scenario)
+            scenario = load_scenario(r.path)
             params = resolve_run_params(scenario.run_settings(), r.settings,
                                         r.profile)  # fmt: skip
             demand = replay_demand(r, scenario.layout, params["creation_rate"])
@@ -262,7 +281,7 @@ def one_run(r: Run) -> dict:
         else:
             result = run(
                 RunConfig(
-                    Path(r.base) / r.scenario,
+                    r.path,
                     controller=r.controller,
                     agvs=r.agvs,
                     duration=r.duration,
@@ -302,7 +321,7 @@ def _taxi_run(r: Run, demand: Path, params: dict):
             "the taxi peer runs without batteries: SUMO's taxi dispatcher has no charging "
             "rules (a taxi never drives to a charger by itself), so its fleet would run flat"
         )
-    return run_taxi(TaxiConfig(Path(r.base) / r.scenario, demand, r.agvs, r.duration,
+    return run_taxi(TaxiConfig(r.path, demand, r.agvs, r.duration,
                                TAXI_PEERS[r.controller], r.seed, params["dwell"],
                                params["stall_timeout"]))  # fmt: skip
 

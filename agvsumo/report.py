@@ -68,7 +68,8 @@ def format_measures(measures: dict[str, float]) -> list[str]:
     return lines
 
 
-def print_summary(result, file=sys.stdout) -> None:
+def print_summary(result, file=None) -> None:
+    file = sys.stdout if file is None else file  # the stream of the call, not of the import
     c = result.config
     print(
         f"{c.scenario} | controller {c.controller} | profile {c.profile} | "

@@ -146,3 +146,25 @@ def test_a_converted_scenario_imports_back_to_its_layout(name):
     assert len(back.segments) == len(original.segments)
     flipped = {(e, s, b, n) for s, e, b, n in segments(original)}
     assert all(x in segments(original) or (x[2] and x in flipped) for x in segments(back))
+
+
+def test_a_batch_names_a_sumo_configuration_drawn_elsewhere(tmp_path, capsys):
+    from agvsumo.batch import read_spec, run_batch
+    from agvsumo.results import read_results
+
+    grid(tmp_path)
+    spec_file = tmp_path / "spec.toml"
+    spec_file.write_text('scenarios = ["grid.sumocfg"]\ncontrollers = ["cnet", "taxi"]\n'
+                         "seeds = [0, 1]\nduration = 1800\nreplay = true\n"
+                         "[set]\nagvs = 3\n")  # fmt: skip
+    spec = read_spec(spec_file)
+    assert "converted its network into" in capsys.readouterr().err  # once, before the runs
+    assert {r.path for r in spec.runs} == {tmp_path / "grid.agvsumo" / "grid.sumocfg"}
+    rows = read_results(run_batch(spec, workers=2, progress=False))
+    assert list(rows.status) == ["ok"] * 4, rows.error.tolist()
+    assert set(rows.scenario) == {"grid.sumocfg"}  # named as the spec names it
+    created = rows.pivot(index="seed", columns="controller", values="transports_created")
+    assert (created.cnet == created.taxi).all() and created.cnet.sum() > 0  # replayed
+    assert rows.transports_done.sum() > 0
+    read_spec(spec_file)
+    assert "converted" not in capsys.readouterr().err  # up to date: reused

@@ -1,6 +1,7 @@
 """SUMO networks as layouts: nets from netgenerate and by hand, with and without bidi edges
 and additionals, imported, converted and run (issue 19)."""
 
+import math
 import subprocess
 from pathlib import Path
 
@@ -61,6 +62,30 @@ def test_a_netgenerate_grid_with_its_stops(tmp_path):
     assert len(lay.segments) == 24 and not any(s.bidirectional for s in lay.segments)
     assert {(s.start, s.end) for s in lay.segments} >= {("A0", "A1"), ("A1", "A0")}
     assert all(abs(s.length - 20.0) < 1e-6 for s in lay.segments)
+    runs_everywhere(lay, tmp_path, 3)
+
+
+def test_a_netgenerate_spider(tmp_path):
+    net = tmp_path / "spider.net.xml"
+    subprocess.run([str(NETGENERATE), "--spider", "--spider.arm-number", "4",
+                    "--spider.circle-number", "2", "--spider.space-radius", "20",
+                    "--default.lanenumber", "1", "--no-internal-links", "-o", str(net)],
+                   check=True, capture_output=True)  # fmt: skip
+    (tmp_path / "stops.add.xml").write_text("""<additional>
+  <containerStop id="p" lane="B1C1_0" startPos="2" endPos="8" lines="pick"/>
+  <containerStop id="d" lane="B3C3_0" startPos="2" endPos="8" lines="drop"/>
+  <parkingArea id="k" lane="A1B2_0" startPos="2" endPos="8"/>
+</additional>""")
+    cfg = tmp_path / "spider.sumocfg"
+    cfg.write_text('<configuration><input><net-file value="spider.net.xml"/>'
+                   '<additional-files value="stops.add.xml"/></input></configuration>')  # fmt: skip
+    result = load_any(cfg)
+    lay = result.layout
+    assert {s.id: set(s.types) for s in lay if s.types} == {
+        "C1": {"pick"}, "C3": {"drop"}, "B2": {"park"}}  # fmt: skip
+    assert len(lay.stations) == 9 and len(lay.segments) == 32  # two tracks each
+    ring = next(g for g in lay.segments if (g.start, g.end) == ("C1", "C2"))
+    assert ring.length == pytest.approx(2 * 40 * math.sin(math.pi / 4), abs=0.01)  # a chord
     runs_everywhere(lay, tmp_path, 3)
 
 

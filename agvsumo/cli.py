@@ -169,6 +169,8 @@ def _run_command(sub) -> None:
         metavar="NAME=VALUE",
         help="change a setting (repeatable); an unknown name lists the known ones",
     )
+    p.add_argument("--settings", type=Path, default=None, metavar="FILE.toml",
+                   help="the [settings] of a TOML file (tune's); --set overrides")  # fmt: skip
     p.add_argument(
         "--demand",
         type=Path,
@@ -225,6 +227,39 @@ def _batch_command(sub) -> None:
     )
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=commands.cmd_batch)
+
+
+def _tune_command(sub) -> None:
+    from agvsumo.tuning.study import OBJECTIVES
+
+    p = sub.add_parser("tune", help="search a controller's parameters with Optuna")
+    p.add_argument("scenario", type=Path, help="a .sumocfg (agvsumo's, or one drawn in netedit)")
+    p.add_argument("--controller", default="field", help="controller name (default field)")
+    p.add_argument("--trials", type=_positive_int, default=50, help="trials in all, those "
+                   "of a resumed study included (default 50)")  # fmt: skip
+    p.add_argument("--seeds", type=_positive_int, default=3, help="tuning seeds per trial, "
+                   "0 .. N-1 (default 3)")  # fmt: skip
+    p.add_argument("--check-seeds", type=_positive_int, default=5, help="held-back seeds "
+                   "1000 .. for the check (default 5)")  # fmt: skip
+    p.add_argument("--objective", default="wait", choices=list(OBJECTIVES),
+                   help="what is minimised (default wait)")  # fmt: skip
+    p.add_argument("--duration", type=_duration, default=3600.0,
+                   help="simulated seconds per run (default 3600)")  # fmt: skip
+    p.add_argument("--agvs", type=_positive_int, default=None, help="fleet size")
+    p.add_argument("--set", type=_setting, action="append", default=[], metavar="NAME=VALUE",
+                   help="a fixed setting of every run (repeatable)")  # fmt: skip
+    p.add_argument("--workers", type=_positive_int, default=None,
+                   help="runs at once (default: the number of cores)")  # fmt: skip
+    p.add_argument("--cluster", default=None, metavar="tcp://HOST:8786",
+                   help="run on a Dask distributed scheduler")  # fmt: skip
+    p.add_argument("--study", type=Path, default=None, help="the study's SQLite file (default "
+                   "NAME.CONTROLLER.tune.db beside --out): a killed tuning resumes")  # fmt: skip
+    p.add_argument("--out", type=Path, default=None, help="the settings TOML to write "
+                   "(default NAME.CONTROLLER.tuned.toml)")  # fmt: skip
+    p.add_argument("--seed", type=int, default=0, help="the sampler's seed (default 0)")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    _profile_option(p, "default")
+    p.set_defaults(func=commands.cmd_tune)
 
 
 def _result_commands(sub) -> None:
@@ -338,7 +373,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="agvsumo", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     for add in (_layout_commands, _generate_command, _run_command, _batch_command,
-                _result_commands, _demand_commands):  # fmt: skip
+                _tune_command, _result_commands, _demand_commands):  # fmt: skip
         add(sub)
     return parser
 

@@ -110,6 +110,7 @@ def cmd_show(args: argparse.Namespace) -> int:
 def cmd_run(args: argparse.Namespace) -> int:
     from agvsumo.profiles import DEFAULT_PROFILE
     from agvsumo.report import print_summary
+    from agvsumo.scenario import read_settings_file
     from agvsumo.sim import RunConfig, run, write_outputs
     from agvsumo.sumo_scenario import runnable
 
@@ -119,7 +120,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         agvs=args.agvs,
         duration=args.duration,
         seed=args.seed,
-        settings=tuple(args.set),
+        settings=(read_settings_file(args.settings) if args.settings else ()) + tuple(args.set),
         profile=args.profile or DEFAULT_PROFILE,
         demand=args.demand,
         gui=args.gui,
@@ -277,3 +278,33 @@ def pd_options():
     import pandas as pd
 
     return pd.option_context("display.width", 200, "display.max_columns", 200)
+
+
+def cmd_tune(args: argparse.Namespace) -> int:
+    from agvsumo.profiles import DEFAULT_PROFILE
+    from agvsumo.tuning.check import chosen, comparison, held_back, plot_front, write_settings
+    from agvsumo.tuning.study import TuneConfig, tune
+
+    cfg = TuneConfig(args.scenario, args.controller, args.trials, args.seeds, args.objective,
+                     args.duration, args.workers, args.cluster, args.study, args.out,
+                     args.check_seeds, args.agvs, tuple(args.set),
+                     args.profile or DEFAULT_PROFILE, args.seed, not args.quiet)  # fmt: skip
+    t = tune(cfg)
+    try:
+        best = chosen(t)
+    except ValueError:  # no trial ended ok
+        raise AgvsumoError(f"{cfg.study_path}: no trial ran every seed ok") from None
+    values = ", ".join(f"{n} {v:.4g}" for n, v in zip(t.study.metric_names, best.values,
+                                                      strict=True))  # fmt: skip
+    print(f"chosen: trial {best.number} of {len(t.study.trials)}; tuning seeds: {values}")
+    frame = held_back(t, best.params)
+    table = comparison(frame)
+    print(f"held-back seeds ({cfg.check_seeds}), tuned against default, 95% intervals:")
+    print(table.to_string(index=False, float_format=lambda x: f"{x:.4g}"))
+    out = cfg.out_path
+    frame.to_csv(out.with_name(out.name.removesuffix(".toml") + ".check.csv"), index=False)
+    print(f"wrote {write_settings(t, best, table, out)}")
+    front = plot_front(t, out.with_name(out.name.removesuffix(".toml") + ".pareto.png"))
+    if front is not None:
+        print(f"wrote {front}")
+    return 0

@@ -278,3 +278,21 @@ def load_scenario(sumocfg: str | Path) -> Scenario:
     if not isinstance(agvs, int) or agvs < 1:
         raise ScenarioError(f"fleet.agvs={agvs!r} must be a positive integer", str(settings_path))
     return Scenario(cfg, net, layout, agvs, start, settings)
+
+
+def read_settings_file(path: str | Path) -> tuple[tuple[str, str], ...]:
+    """The ``[settings]`` table of a TOML file (one ``tune`` wrote, say) as ``--set`` pairs;
+    the run checks the names and values as it checks ``--set``."""
+    path = Path(path)
+    if not path.is_file():
+        raise ScenarioError("no such settings file", str(path))
+    try:
+        table = tomllib.loads(path.read_text()).get("settings")
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioError(f"not valid TOML: {exc}", str(path)) from None
+    if not isinstance(table, dict):
+        raise ScenarioError("has no [settings] table", str(path))
+    for k, v in table.items():
+        if isinstance(v, dict | list):
+            raise ScenarioError(f"settings.{k} = {v!r}: expected one value", str(path))
+    return tuple((k, repr(v) if isinstance(v, float) else str(v)) for k, v in table.items())

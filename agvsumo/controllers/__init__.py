@@ -31,6 +31,10 @@ class Param:
     default: Any
     help: str
     minimum: float | None = None
+    #: the range ``tune`` searches, on a log scale (None: not tuned, e.g. a protocol timeout)
+    tune: tuple[float, float] | None = None
+    #: tuned only when this run setting is on (``battery`` for the charging weights)
+    only_with: str | None = None
 
     def parse(self, name: str, text: str | Any) -> Any:
         """Convert ``text`` to the type of the default; ValueError names the problem."""

@@ -63,9 +63,15 @@ class CentralController(Dispatcher):
     BINDING = False
     PARAMS: ClassVar[dict[str, Param]] = {
         **SERVER_PARAMS,
-        "priorWeight": Param(10.0, "central: metres of route one priority level is worth", 0.0),
-        "ageWeight": Param(0.01, "central: metres of route one second of waiting is worth", 0.0),
-        "switchBonus": Param(5.0, "central: metres a new assignment must gain to replace one", 0.0),
+        "priorWeight": Param(
+            10.0, "central: metres of route one priority level is worth", 0.0, tune=(1, 100)
+        ),
+        "ageWeight": Param(
+            0.01, "central: metres of route one second of waiting is worth", 0.0, tune=(0.001, 0.1)
+        ),
+        "switchBonus": Param(
+            5.0, "central: metres a new assignment must gain to replace one", 0.0, tune=(0.5, 50)
+        ),
     }
 
     def dispatch(self, view: View, new: list[TransportView]) -> None:

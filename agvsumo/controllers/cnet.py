@@ -83,7 +83,10 @@ class CnetController:
             2.0, "cnet: seconds beyond the round trip a transport waits for missing bids", 0.0
         ),
         "retryAfter": Param(
-            10.0, "cnet: seconds before a transport that some AGVs did not answer asks again", 1.0
+            10.0,
+            "cnet: seconds before a transport that some AGVs did not answer asks again",
+            1.0,
+            tune=(2, 60),
         ),
         "ackTimeout": Param(
             5.0, "cnet: seconds beyond the round trip to wait for an award's acknowledgement", 0.0

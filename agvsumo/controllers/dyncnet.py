@@ -66,8 +66,12 @@ class DynCnetController(Dispatcher):
         {"dyncnet-request", "dyncnet-reply", "dyncnet-award", "dyncnet-release", "dyncnet-abort"}
     )
     PARAMS: ClassVar[dict[str, Param]] = {
-        "announceEvery": Param(10.0, "dyncnet: seconds between a transport's announcements", 1.0),
-        "switchMargin": Param(5.0, "dyncnet: metres a bid must gain to take a transport over", 0.0),
+        "announceEvery": Param(
+            10.0, "dyncnet: seconds between a transport's announcements", 1.0, tune=(2, 60)
+        ),
+        "switchMargin": Param(
+            5.0, "dyncnet: metres a bid must gain to take a transport over", 0.0, tune=(0.5, 50)
+        ),
         "replyTimeout": Param(
             2.0, "dyncnet: seconds beyond the round trip a transport waits for missing bids", 0.0
         ),

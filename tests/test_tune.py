@@ -1,0 +1,131 @@
+"""``tune``: the searched space, the objectives from the runs' rows, the chosen point of a
+front, and real tunings of a small scenario (resumed, reproduced, checked on held-back
+seeds, written as settings that ``run --settings`` takes) (issue 17)."""
+
+import json
+import shutil
+from pathlib import Path
+from types import SimpleNamespace
+
+import optuna
+import pandas as pd
+import pytest
+
+from agvsumo.cli import main
+from agvsumo.controllers import registry
+from agvsumo.errors import AgvsumoError
+from agvsumo.scenario import read_settings_file
+from agvsumo.tuning.check import chosen
+from agvsumo.tuning.space import search_space
+from agvsumo.tuning.study import aggregate
+
+SHOP = Path(__file__).resolve().parent.parent / "docs" / "netedit"
+SMALL = ["--seeds", "2", "--check-seeds", "2", "--duration", "600", "--set",
+         "creation_rate=0.005", "--workers", "2", "-q"]  # fmt: skip
+
+
+def test_the_space_is_the_controllers_ranged_parameters():
+    field = registry()["field"].PARAMS
+    space = search_space("field", field, {"battery": 0})
+    assert "paramPrior" in space and "paramCharge" not in space
+    assert all(lo < field[k].default < hi for k, (lo, hi) in space.items())
+    assert "paramChargeSpan" in search_space("field", field, {"battery": 1})
+    with pytest.raises(AgvsumoError, match="greedy controller has no parameter to tune"):
+        search_space("greedy", registry()["greedy"].PARAMS, {})
+
+
+def _row(seed, wait, by_pick, status="ok"):
+    return {"seed": seed, "status": status, "error": "", "wait_all_s": wait,
+            "wait_by_pick": json.dumps(by_pick), "transmissions_per_100s": 10.0 * seed,
+            "transports_done": 5}  # fmt: skip
+
+
+def test_the_objectives_of_a_parameter_set():
+    got = aggregate(
+        [_row(1, 30.0, {"P1": 20.0, "P2": 90.0}), _row(2, 50.0, {"P1": 60.0, "P2": 10.0})]
+    )
+    assert got["wait"] == 40.0 and got["messages"] == 15.0
+    assert (got["worst_pick_at"], got["worst_pick"]) == ("P2", 50.0)  # means over the seeds
+    assert got["failed"] == ""
+    bad = aggregate([_row(1, 30.0, {}), _row(2, 0.0, {}, status="deadlock")])
+    assert bad["failed"] == "seed 2: deadlock" and bad["wait"] == 30.0
+
+
+def test_the_chosen_point_of_a_front_respects_the_starvation_bound():
+    trial = lambda n, wait, worst: SimpleNamespace(number=n, values=(wait, worst))  # noqa: E731
+    front = [trial(0, 10.0, 40.0), trial(1, 12.0, 20.0), trial(2, 20.0, 21.0)]
+    t = SimpleNamespace(config=SimpleNamespace(objective="wait+fairness"),
+                        study=SimpleNamespace(best_trials=front))  # fmt: skip
+    assert chosen(t).number == 1  # 10 s starves a pick (40 > 2 x 10); 12 s does not
+    t.study.best_trials = front[:1]
+    assert chosen(t).number == 0  # none within the bound: the lowest mean wait
+
+
+@pytest.fixture()
+def shop(tmp_path):
+    for name in ("shop.net.xml", "shop.stops.add.xml", "shop.sumocfg"):
+        shutil.copy(SHOP / name, tmp_path / name)
+    return tmp_path / "shop.sumocfg"
+
+
+def _trials(db: Path, name: str):
+    return optuna.load_study(study_name=name, storage=f"sqlite:///{db}").trials
+
+
+def test_a_tuning_resumes_reproduces_and_is_checked_on_held_back_seeds(shop, capsys):
+    out = shop.parent / "t.toml"
+    assert main(["tune", str(shop), "--trials", "2", "--out", str(out), *SMALL]) == 0
+    assert main(["tune", str(shop), "--trials", "3", "--out", str(out), *SMALL]) == 0
+    said = capsys.readouterr().out
+    assert "2 trials done, 1 to run" in said  # resumed, not started again
+    db = shop.parent / "shop.field.tune.db"
+    trials = _trials(db, "shop.field")
+    assert len(trials) == 3
+    field = registry()["field"].PARAMS
+    assert trials[0].params == {k: float(field[k].default) for k in trials[0].params}
+    settings = dict(read_settings_file(out))
+    best = min((t for t in trials if t.values), key=lambda t: (t.values[0], t.number))
+    assert settings == {k: repr(v) for k, v in best.params.items()}
+    check = pd.read_csv(shop.parent / "t.check.csv")
+    pairs = sorted(zip(check.setting, check.seed, strict=True))
+    assert pairs == [("default", 1000), ("default", 1001), ("tuned", 1000), ("tuned", 1001)]
+    assert "held-back seeds (2)" in said and "mean wait, all transports (s)" in said
+    # a new study with the same options and sampler seed: the same trials, bit for bit
+    twin_db = shop.parent / "twin.db"
+    assert main(["tune", str(shop), "--trials", "3", "--out", str(shop.parent / "twin.toml"),
+                 "--study", str(twin_db), *SMALL]) == 0  # fmt: skip
+    assert "0 trials done, 3 to run" in capsys.readouterr().out
+    twin = _trials(twin_db, "shop.field")
+    assert [t.values for t in twin] == [t.values for t in trials]
+    assert main(["run", str(shop), "--controller", "field", "--settings", str(out),
+                 "--duration", "300", "-q"]) == 0  # fmt: skip
+
+
+def test_a_multi_objective_tuning_plots_its_front(shop, capsys):
+    out = shop.parent / "c.toml"
+    args = ["tune", str(shop), "--controller", "central", "--objective",
+            "wait+fairness+messages", "--trials", "4", "--out", str(out), *SMALL]  # fmt: skip
+    assert main(args) == 0
+    assert (shop.parent / "c.pareto.png").stat().st_size > 10_000
+    names = set(dict(read_settings_file(out)))
+    assert names == {"priorWeight", "ageWeight", "switchBonus"}
+    assert "worst_pick" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("extra, needle", [
+    (["--controller", "greedy"], "greedy controller has no parameter to tune"),
+    (["--controller", "nosuch"], "unknown controller 'nosuch'"),
+    (["--check-seeds", "1"], "--check-seeds 1: at least 2"),
+])  # fmt: skip
+def test_bad_tune_options_are_one_line(shop, capsys, extra, needle):
+    assert main(["tune", str(shop), "--trials", "1", *SMALL, *extra]) == 1
+    err = capsys.readouterr().err
+    assert needle in err and err.strip().count("\n") == 0
+
+
+def test_a_study_of_other_options_is_not_mixed_in(shop, capsys):
+    out = str(shop.parent / "t.toml")
+    assert main(["tune", str(shop), "--trials", "1", "--out", out, *SMALL]) == 0
+    assert main(["tune", str(shop), "--trials", "2", "--out", out, *SMALL[2:],
+                 "--seeds", "3"]) == 1  # fmt: skip
+    assert "holds a study of shop.field with other options" in capsys.readouterr().err

@@ -50,6 +50,21 @@ def test_step1_distance_by_direction():
     assert f["t1"]["E"] == pytest.approx(10 + math.hypot(10, 10) + 10 + DIAG + 10 + 20)
 
 
+def test_step2_linear_priority_takes_equal_steps():
+    linear = FieldParams(linear_priority=True)
+    extra = {}
+    for prio in range(1, 11):
+        f = {"t": {"N": 20.0}}
+        apply_priority_and_freshness(f, {"t": TransportField("t", "N2", prio)}, linear)
+        extra[prio] = f["t"]["N"] - 20.0
+    assert extra[1] == pytest.approx(20 * 5 * 1.0) and extra[10] == pytest.approx(20 * 5 * 0.1)
+    steps = [extra[p] - extra[p + 1] for p in range(1, 10)]
+    assert steps == pytest.approx([20 * 5 * 0.1] * 9)  # the report's 1/p: 50, 16.7, ... 1.1
+    controller = FieldController(CROSS, D, Channel(), {"linearPriority": True}, None)
+    assert controller.p.linear_priority is True
+    assert FieldController(CROSS, D, Channel(), {}, None).p.linear_priority is False
+
+
 def test_step2_priority_and_freshness():
     f = {"t1": {"N": 20.0}, "t2": {"N": 20.0}}
     ts = {"t1": TransportField("t1", "N2", 5, 1.0), "t2": TransportField("t2", "N2", 10, 0.5)}

@@ -109,6 +109,8 @@ class FieldController:
                                tune=(1, 30)),
         "freshThreshold": Param(0.1, "freshness below which a cache entry is removed", 0.0,
                                 tune=(0.01, 0.5)),
+        "linearPriority": Param(False, "priority weighs (11 - p) / 10, not 1 / p "
+                                "(field_steps.priority_weight)"),
         "paramCharge": Param(1.0, "charge station field weight, batteries (field_charging.py)",
                              0.0, tune=(0.2, 5), only_with="battery"),
         "paramChargeSpan": Param(20.0, "growth of that weight from critical to good level",
@@ -123,7 +125,8 @@ class FieldController:
         self.params = {name: p.default for name, p in self.PARAMS.items()} | dict(params)
         q = self.params
         self.p = FieldParams(q["paramPrior"], q["paramFresh"], q["paramAGV"],
-                             q["paramTurnAround"], q["paramCluster"])  # fmt: skip
+                             q["paramTurnAround"], q["paramCluster"],
+                             bool(q["linearPriority"]))  # fmt: skip
         xs = [s.x for s in layout]
         ys = [s.y for s in layout]
         self.max_range = math.hypot(max(xs) - min(xs), max(ys) - min(ys)) + 1.0

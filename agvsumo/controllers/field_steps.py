@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from typing import NamedTuple
 
 from agvsumo.distances import Distances
+from agvsumo.transports import MAX_PRIORITY
 
 HOLD = None  # the hold-position direction (report 4.3.3, 4.4.3)
 
@@ -40,6 +41,24 @@ class FieldParams:
     agv: float = 1.0  # paramAGV
     turn_around: float = 5.0  # paramTurnAround
     cluster: float = 1.0  # paramCluster
+    linear_priority: bool = False  # linearPriority
+
+
+def priority_weight(priority: int, linear: bool) -> float:
+    """What priority multiplies paramPrior by in step 2. The report's form is ``1 / p``
+    (4.4), whose steps shrink as ``p`` grows: 1 to 2 halves it, 9 to 10 takes 1% off
+    (report 6.3, figure 6.10, and chapter 7: "how the effect of priority can be made more
+    linear"). The linear form, our choice, keeps both ends, 1 at priority 1 and 1/10 at 10,
+    and takes equal steps of 1/10 between: ``(11 - p) / 10``.
+
+    >>> [round(priority_weight(p, False), 3) for p in (1, 2, 9, 10)]
+    [1.0, 0.5, 0.111, 0.1]
+    >>> [round(priority_weight(p, True), 3) for p in (1, 2, 9, 10)]
+    [1.0, 0.9, 0.2, 0.1]
+    """
+    if linear:
+        return (MAX_PRIORITY + 1 - priority) / MAX_PRIORITY
+    return 1.0 / priority
 
 
 def freshness(age: float, half_life: float) -> float:
@@ -76,10 +95,12 @@ def partial_fields(
 def apply_priority_and_freshness(
     fields: dict[str, dict], transports: dict[str, TransportField], p: FieldParams
 ) -> None:
-    """Step 2: ``F += F * (paramPrior / prior_i + (1 - fresh_i) * paramFresh)``."""
+    """Step 2: ``F += F * (paramPrior * w(prior_i) + (1 - fresh_i) * paramFresh)``, with
+    ``w(p) = 1 / p`` as in the report, or linear (:func:`priority_weight`)."""
     for tid, row in fields.items():
         t = transports[tid]
-        factor = p.prior / t.priority + (1.0 - t.fresh) * p.fresh
+        factor = p.prior * priority_weight(t.priority, p.linear_priority) + (
+            1.0 - t.fresh) * p.fresh  # fmt: skip
         for j in row:
             row[j] += row[j] * factor
 

@@ -25,7 +25,8 @@ from agvsumo.summary import ci95, paired_difference
 
 ROOT = Path(__file__).resolve().parent.parent
 SPECS = {"tuning-peers": None, "tuning-field-wait": "field, tuned for wait",
-         "tuning-field-fair": "field, tuned for wait+fairness"}  # fmt: skip
+         "tuning-field-fair": "field, tuned for wait+fairness",
+         "tuning-field-online": "field, paramPrior online"}  # fmt: skip
 BOUND = 2.0
 
 

@@ -43,6 +43,7 @@ Choices where the report leaves a detail open (all settable with ``--set``):
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import sys
 from typing import ClassVar
@@ -51,6 +52,7 @@ import numpy as np
 
 from agvsumo.comms import Channel, Message
 from agvsumo.controllers import Param
+from agvsumo.controllers.field_adapt import PriorAdapter
 from agvsumo.controllers.field_agents import AgvAgent, TransportAgent, transport_agents
 from agvsumo.controllers.field_charging import (
     PREFIX,
@@ -59,6 +61,7 @@ from agvsumo.controllers.field_charging import (
     charger_weight,
     is_charger,
 )
+from agvsumo.controllers.field_params import PARAMS
 from agvsumo.controllers.field_steps import (
     HOLD,
     AgvField,
@@ -90,32 +93,7 @@ class FieldController:
     """Transport agents and AGV agents of the gradient-field method (report chapter 4)."""
 
     NAME = "field"
-    PARAMS: ClassVar[dict[str, Param]] = {
-        "paramPrior": Param(5.0, "influence of transport priority (report 4.4, 6.2.2)", 0.0,
-                            tune=(0.5, 50)),
-        "paramFresh": Param(1.0, "influence of cache freshness", 0.0, tune=(0.1, 10)),
-        "paramAGV": Param(1.0, "repulsion by other AGVs", 0.0, tune=(0.1, 10)),
-        "paramTurnAround": Param(5.0, "penalty for turning around", 0.0, tune=(0.5, 50)),
-        "paramCluster": Param(1.0, "advantage of clusters of transports", 0.0, tune=(0.1, 10)),
-        "agvRange": Param(25.0, "AGV field range, m", 0.0, tune=(5, 100)),
-        "transportRange": Param(5.0, "initial transport field range, m", 0.0, tune=(1, 25)),
-        "lookAhead": Param(10.0, "look-ahead, m along the route", 0.0, tune=(2, 40)),
-        "rangeGrowth": Param(1.0, "transport range growth with no interested AGV, m/s", 0.0,
-                             tune=(0.1, 5)),
-        "rangeGrowthInterested": Param(
-            0.1, "transport range growth with interested AGVs, m/s over their number", 0.0,
-            tune=(0.01, 1)),
-        "freshHalfLife": Param(5.0, "seconds for a cache entry's freshness to halve", 0.001,
-                               tune=(1, 30)),
-        "freshThreshold": Param(0.1, "freshness below which a cache entry is removed", 0.0,
-                                tune=(0.01, 0.5)),
-        "linearPriority": Param(False, "priority weighs (11 - p) / 10, not 1 / p "
-                                "(field_steps.priority_weight)"),
-        "paramCharge": Param(1.0, "charge station field weight, batteries (field_charging.py)",
-                             0.0, tune=(0.2, 5), only_with="battery"),
-        "paramChargeSpan": Param(20.0, "growth of that weight from critical to good level",
-                                 0.0, tune=(1, 100), only_with="battery"),
-    }  # fmt: skip
+    PARAMS: ClassVar[dict[str, Param]] = PARAMS
 
     def __init__(self, layout: Layout, distances: Distances, channel: Channel, params: dict,
                  rng: np.random.Generator, trace: str | None = None):  # fmt: skip
@@ -127,6 +105,7 @@ class FieldController:
         self.p = FieldParams(q["paramPrior"], q["paramFresh"], q["paramAGV"],
                              q["paramTurnAround"], q["paramCluster"],
                              bool(q["linearPriority"]))  # fmt: skip
+        self.adapter = PriorAdapter(q) if q["adaptPrior"] else None
         xs = [s.x for s in layout]
         ys = [s.y for s in layout]
         self.max_range = math.hypot(max(xs) - min(xs), max(ys) - min(ys)) + 1.0
@@ -148,6 +127,10 @@ class FieldController:
 
     def decide(self, view: View, inbox: dict[str, list[Message]]) -> list[Decision]:
         out: list[Decision] = []
+        if self.adapter is not None and self.adapter.due(view.time):
+            waiting = [t for t in view.transports.values() if t.state == "waiting"]
+            prior = self.adapter.adapt(view.time, self.p.prior, waiting)
+            self.p = dataclasses.replace(self.p, prior=prior)
         transport_agents(
             self.transports,
             view,
@@ -400,6 +383,8 @@ class FieldController:
         )
         agent.transports.pop(chosen.id, None)
         self._set_mit(agent, None, [])
+        if self.adapter is not None:
+            self.adapter.saw_pick_up(view.time, chosen.pick, view.time - chosen.created)
         return [Assign(agv.id, chosen.id), PickUp(agv.id, chosen.id)]
 
     def _carry(self, view: View, agv) -> list[Decision]:

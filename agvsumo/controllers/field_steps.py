@@ -44,21 +44,21 @@ class FieldParams:
     linear_priority: bool = False  # linearPriority
 
 
-def priority_weight(priority: int, linear: bool) -> float:
-    """What priority multiplies paramPrior by in step 2. The report's form is ``1 / p``
-    (4.4), whose steps shrink as ``p`` grows: 1 to 2 halves it, 9 to 10 takes 1% off
-    (report 6.3, figure 6.10, and chapter 7: "how the effect of priority can be made more
-    linear"). The linear form, our choice, keeps both ends, 1 at priority 1 and 1/10 at 10,
-    and takes equal steps of 1/10 between: ``(11 - p) / 10``.
+def priority_term(prior: float, priority: int, linear: bool) -> float:
+    """paramPrior's part of step 2. The report's form is ``paramPrior / p`` (4.4), whose
+    steps shrink as ``p`` grows: 1 to 2 halves it, 9 to 10 takes 1% off (report 6.3,
+    figure 6.10, and chapter 7: "how the effect of priority can be made more linear"). The
+    linear form, our choice, keeps both ends, ``paramPrior`` at priority 1 and a tenth of it
+    at 10, and takes equal steps between: ``paramPrior * (11 - p) / 10``.
 
-    >>> [round(priority_weight(p, False), 3) for p in (1, 2, 9, 10)]
+    >>> [round(priority_term(1.0, p, False), 3) for p in (1, 2, 9, 10)]
     [1.0, 0.5, 0.111, 0.1]
-    >>> [round(priority_weight(p, True), 3) for p in (1, 2, 9, 10)]
+    >>> [round(priority_term(1.0, p, True), 3) for p in (1, 2, 9, 10)]
     [1.0, 0.9, 0.2, 0.1]
     """
     if linear:
-        return (MAX_PRIORITY + 1 - priority) / MAX_PRIORITY
-    return 1.0 / priority
+        return prior * ((MAX_PRIORITY + 1 - priority) / MAX_PRIORITY)
+    return prior / priority
 
 
 def freshness(age: float, half_life: float) -> float:
@@ -95,11 +95,11 @@ def partial_fields(
 def apply_priority_and_freshness(
     fields: dict[str, dict], transports: dict[str, TransportField], p: FieldParams
 ) -> None:
-    """Step 2: ``F += F * (paramPrior * w(prior_i) + (1 - fresh_i) * paramFresh)``, with
-    ``w(p) = 1 / p`` as in the report, or linear (:func:`priority_weight`)."""
+    """Step 2: ``F += F * (paramPrior / prior_i + (1 - fresh_i) * paramFresh)``, or with the
+    linear priority term (:func:`priority_term`)."""
     for tid, row in fields.items():
         t = transports[tid]
-        factor = p.prior * priority_weight(t.priority, p.linear_priority) + (
+        factor = priority_term(p.prior, t.priority, p.linear_priority) + (
             1.0 - t.fresh) * p.fresh  # fmt: skip
         for j in row:
             row[j] += row[j] * factor

@@ -398,16 +398,23 @@ def _run_pool(todo: list[Run], workers: int, appender: Appender, bar, failed: in
     return [], failed
 
 
-def _run_dask(todo: list[Run], address: str, appender: Appender, bar) -> None:
-    """Send the runs to a Dask distributed scheduler; rows are appended as they return."""
+def dask_client(address: str):
+    """A client of the Dask scheduler at ``address``; one-line errors without Dask or it."""
     try:
-        from distributed import Client, as_completed
+        from distributed import Client
     except ImportError:
         raise AgvsumoError("--cluster needs Dask: pip install 'agvsumo[cluster]'") from None
     try:
-        client = Client(address, timeout=10)
+        return Client(address, timeout=10)
     except (OSError, TimeoutError) as exc:
         raise AgvsumoError(f"no Dask scheduler at {address}: {exc}") from None
+
+
+def _run_dask(todo: list[Run], address: str, appender: Appender, bar) -> None:
+    """Send the runs to a Dask distributed scheduler; rows are appended as they return."""
+    from distributed import as_completed
+
+    client = dask_client(address)
     failed = 0
     try:
         futures = [client.submit(one_run, r, key=f"agvsumo-{i}-{hash(r.key) & 0xFFFFFFFF:x}",

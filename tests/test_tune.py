@@ -129,3 +129,17 @@ def test_a_study_of_other_options_is_not_mixed_in(shop, capsys):
     assert main(["tune", str(shop), "--trials", "2", "--out", out, *SMALL[2:],
                  "--seeds", "3"]) == 1  # fmt: skip
     assert "holds a study of shop.field with other options" in capsys.readouterr().err
+
+
+def test_a_tuning_on_a_dask_cluster_scores_as_one_at_home(shop):
+    distributed = pytest.importorskip("distributed")
+    home = shop.parent / "home.toml"
+    assert main(["tune", str(shop), "--trials", "2", "--out", str(home), *SMALL]) == 0
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  host="127.0.0.1", dashboard_address=None) as cluster:  # fmt: skip
+        away = shop.parent / "away.toml"
+        assert main(["tune", str(shop), "--trials", "2", "--out", str(away), "--study",
+                     str(shop.parent / "away.db"), "--cluster", cluster.scheduler_address,
+                     *SMALL]) == 0  # fmt: skip
+    at_home = [t.values for t in _trials(shop.parent / "shop.field.tune.db", "shop.field")]
+    assert [t.values for t in _trials(shop.parent / "away.db", "shop.field")] == at_home

@@ -32,7 +32,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from agvsumo.batch import Run, one_run
+from agvsumo.batch import Run, dask_client, one_run
 from agvsumo.controllers import registry
 from agvsumo.errors import AgvsumoError
 from agvsumo.profiles import DEFAULT_PROFILE
@@ -210,14 +210,7 @@ def evaluate(cfg: TuneConfig, scenario: Path, values: dict, seeds) -> list[dict]
 
 
 def _on_cluster(runs: list[Run], address: str) -> list[dict]:
-    try:
-        from distributed import Client
-    except ImportError:
-        raise AgvsumoError("--cluster needs Dask: pip install 'agvsumo[cluster]'") from None
-    try:
-        client = Client(address, timeout=10)
-    except (OSError, TimeoutError) as exc:
-        raise AgvsumoError(f"no Dask scheduler at {address}: {exc}") from None
+    client = dask_client(address)
     try:
         return client.gather(client.map(one_run, runs, pure=False))
     finally:

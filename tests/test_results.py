@@ -50,3 +50,19 @@ def test_a_committed_battery_row_reproduces(controller, rate):
     reproduces("batteries.toml", lambda r: r.controller == controller and r.seed == 1
                and dict(r.settings)["creation_rate"] == rate
                and dict(r.settings)["battery"] == "True")  # fmt: skip
+
+
+TUNING_ROWS = [
+    ("tuning-field-fair.toml", "0.00035", 1002),
+    ("tuning-field-online.toml", "0.0006", 1001),
+]
+
+
+@pytest.mark.parametrize(("spec", "rate", "seed"), TUNING_ROWS)
+def test_a_committed_tuning_row_reproduces(spec, rate, seed):
+    reproduces(spec, lambda r: r.seed == seed and dict(r.settings)["creation_rate"] == rate)
+
+
+def test_a_committed_linear_priority_row_reproduces():
+    reproduces("priority-linear.toml", lambda r: r.seed == 1
+               and dict(r.settings)["paramPrior"] == "3.0")  # fmt: skip

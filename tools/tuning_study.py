@@ -64,21 +64,24 @@ def table(frame: pd.DataFrame) -> str:
 
 
 def verdicts(frame: pd.DataFrame) -> str:
+    """Per load and variant: lower than every peer at 95%, and not starving? The default
+    field method is set apart: it is what the variant improves on, not a peer."""
     out = []
-    tuned = [label for label in SPECS.values() if label]
+    variants = [label for label in SPECS.values() if label]
     for rate, at in frame.groupby("creation_rate"):
-        peers = [m for m in at.method.unique() if m not in tuned]
-        for method in tuned:
+        peers = [m for m in at.method.unique() if m not in variants and m != "field"]
+        for method in variants:
             diffs = {p: paired_difference(at, method, p, "wait_all_s", column="method")
-                     for p in peers}  # fmt: skip
-            beaten = [p for p, (_, _, hi) in diffs.items() if hi < 0]
+                     for p in ["field", *peers]}  # fmt: skip
+            beaten = [p for p in peers if diffs[p][2] < 0]
             fair = worst_ratio(at[at.method == method]) <= BOUND
-            said = ", ".join(f"{p} {d:+.0f} s [{lo:+.0f}, {hi:+.0f}]"
+            name = {"field": "default field"}
+            said = ", ".join(f"{name.get(p, p)} {d:+.0f} s [{lo:+.0f}, {hi:+.0f}]"
                              for p, (d, lo, hi) in diffs.items())  # fmt: skip
             met = len(beaten) == len(peers) and fair
             out.append(f"* load {rate:g}, {method}: {'**met**' if met else '**not met**'} "
-                       f"(lower than {len(beaten)} of {len(peers)} at 95%; worst pick "
-                       f"{'within' if fair else 'over'} {BOUND:g}x the mean). Paired "
+                       f"(lower than {len(beaten)} of the {len(peers)} peers at 95%; worst "
+                       f"pick {'within' if fair else 'over'} {BOUND:g}x the mean). Paired "
                        f"differences: {said}.")  # fmt: skip
     return "\n".join(out)
 

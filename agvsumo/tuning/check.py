@@ -112,8 +112,8 @@ def plot_front(t: Tuning, path: Path) -> Path | None:
     xy = np.array([tr.values[:2] for tr in done])
     fig, ax = plt.subplots(figsize=(7, 5))
     colour = np.array([tr.values[2] for tr in done]) if len(names) == 3 else None
-    dots = ax.scatter(xy[:, 0], xy[:, 1], c=colour, cmap="viridis", s=24, alpha=0.7,
-                      label="trial")  # fmt: skip
+    dots = ax.scatter(xy[:, 0], xy[:, 1], c=colour, s=24, alpha=0.7, label="trial",
+                      cmap="viridis" if colour is not None else None)  # fmt: skip
     if colour is not None:
         fig.colorbar(dots, ax=ax, label="messages per 100 s")
     on = np.array([tr.values[:2] for tr in done if tr.number in front])

@@ -1,13 +1,13 @@
 """The tuned field methods against the default one and every peer (docs/tuning.md).
 
-    python tools/tuning_study.py [--workers N]
+    python tools/tuning_study.py [--layout warehouse|plant] [--workers N]
 
-Runs ``specs/tuning-*.toml`` (finished runs in ``results/`` are reused) on the tuning's
-held-back seeds and prints, per load, each method's mean wait over all transports with
-its 95% interval, the worst pick location's wait over the mean wait (starvation: the goal
-is at most 2), the transports done, and the paired difference of each tuned field method
-against each peer (seed by seed, the same replayed demand), with the verdict: lower than
-every peer, and not starving, or not.
+Runs ``specs/tuning-*.toml`` (``tuning-plant-*.toml`` for the plant; finished runs in
+``results/`` are reused) on the tuning's held-back seeds and prints, per load, each
+method's mean wait over all transports with its 95% interval, the worst pick location's
+wait over the mean wait (starvation: the goal is at most 2), the transports done, and the
+paired difference of each tuned field method against each peer (seed by seed, the same
+replayed demand), with the verdict: lower than every peer, and not starving, or not.
 """
 
 from __future__ import annotations
@@ -24,15 +24,20 @@ from agvsumo.results import read_results
 from agvsumo.summary import ci95, paired_difference
 
 ROOT = Path(__file__).resolve().parent.parent
-SPECS = {"tuning-peers": None, "tuning-field-wait": "field, tuned for wait",
-         "tuning-field-fair": "field, tuned for wait+fairness",
-         "tuning-field-online": "field, paramPrior online"}  # fmt: skip
+STUDIES = {
+    "warehouse": {"tuning-peers": None, "tuning-field-wait": "field, tuned for wait",
+                  "tuning-field-fair": "field, tuned for wait+fairness",
+                  "tuning-field-online": "field, paramPrior online"},
+    "plant": {"tuning-plant-peers": None,
+              "tuning-plant-field-fair": "field, tuned for wait+fairness",
+              "tuning-plant-field-online": "field, paramPrior online"},
+}  # fmt: skip
 BOUND = 2.0
 
 
-def load(workers: int | None) -> pd.DataFrame:
+def load(specs: dict, workers: int | None) -> pd.DataFrame:
     frames = []
-    for stem, label in SPECS.items():
+    for stem, label in specs.items():
         spec = read_spec(ROOT / "specs" / f"{stem}.toml")
         frame = read_results(run_batch(spec, workers=workers))
         frame["method"] = frame.controller if label is None else label
@@ -63,11 +68,11 @@ def table(frame: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
-def verdicts(frame: pd.DataFrame) -> str:
+def verdicts(frame: pd.DataFrame, specs: dict) -> str:
     """Per load and variant: lower than every peer at 95%, and not starving? The default
     field method is set apart: it is what the variant improves on, not a peer."""
     out = []
-    variants = [label for label in SPECS.values() if label]
+    variants = [label for label in specs.values() if label]
     for rate, at in frame.groupby("creation_rate"):
         peers = [m for m in at.method.unique() if m not in variants and m != "field"]
         for method in variants:
@@ -89,10 +94,13 @@ def verdicts(frame: pd.DataFrame) -> str:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--workers", type=int, default=None)
-    frame = load(ap.parse_args().workers)
+    ap.add_argument("--layout", choices=list(STUDIES), default="warehouse")
+    args = ap.parse_args()
+    specs = STUDIES[args.layout]
+    frame = load(specs, args.workers)
     print(table(frame))
     print()
-    print(verdicts(frame))
+    print(verdicts(frame, specs))
     return 0
 
 

@@ -55,6 +55,7 @@ def test_a_committed_battery_row_reproduces(controller, rate):
 TUNING_ROWS = [
     ("tuning-field-fair.toml", "0.00035", 1002),
     ("tuning-field-online.toml", "0.0006", 1001),
+    ("tuning-plant-field-fair.toml", "0.003", 1003),
 ]
 
 

@@ -56,6 +56,7 @@ TUNING_ROWS = [
     ("tuning-field-fair.toml", "0.00035", 1002),
     ("tuning-field-online.toml", "0.0006", 1001),
     ("tuning-plant-field-fair.toml", "0.003", 1003),
+    ("tuning-field-derived.toml", "0.0002", 1000),
 ]
 
 

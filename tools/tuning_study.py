@@ -27,10 +27,12 @@ ROOT = Path(__file__).resolve().parent.parent
 STUDIES = {
     "warehouse": {"tuning-peers": None, "tuning-field-wait": "field, tuned for wait",
                   "tuning-field-fair": "field, tuned for wait+fairness",
-                  "tuning-field-online": "field, paramPrior online"},
+                  "tuning-field-online": "field, paramPrior online",
+                  "tuning-field-derived": "field, derived parameters"},
     "plant": {"tuning-plant-peers": None,
               "tuning-plant-field-fair": "field, tuned for wait+fairness",
-              "tuning-plant-field-online": "field, paramPrior online"},
+              "tuning-plant-field-online": "field, paramPrior online",
+              "tuning-plant-field-derived": "field, derived parameters"},
 }  # fmt: skip
 BOUND = 2.0
 

@@ -61,6 +61,7 @@ from agvsumo.controllers.field_charging import (
     charger_weight,
     is_charger,
 )
+from agvsumo.controllers.field_derive import derived_params, layout_scales
 from agvsumo.controllers.field_params import PARAMS
 from agvsumo.controllers.field_steps import (
     HOLD,
@@ -71,6 +72,7 @@ from agvsumo.controllers.field_steps import (
     freshness,
 )
 from agvsumo.distances import Distances
+from agvsumo.errors import AgvsumoError
 from agvsumo.layout import Layout
 from agvsumo.view import (
     Append,
@@ -100,23 +102,29 @@ class FieldController:
         self.layout = layout
         self.distances = distances
         self.channel = channel
-        self.params = {name: p.default for name, p in self.PARAMS.items()} | dict(params)
-        q = self.params
-        self.p = FieldParams(q["paramPrior"], q["paramFresh"], q["paramAGV"],
-                             q["paramTurnAround"], q["paramCluster"],
-                             bool(q["linearPriority"]))  # fmt: skip
-        self.adapter = PriorAdapter(q) if q["adaptPrior"] else None
         xs = [s.x for s in layout]
         ys = [s.y for s in layout]
         self.max_range = math.hypot(max(xs) - min(xs), max(ys) - min(ys)) + 1.0
         self.transports: dict[str, TransportAgent] = {}
         self.agents: dict[str, AgvAgent] = {}
         self.trace = trace
+        self.chargers = ChargerAgents(layout, distances, channel, math.inf, self.max_range)
+        self._configure({name: p.default for name, p in self.PARAMS.items()} | dict(params))
+        if self.params["params"] not in ("default", "derived"):
+            raise AgvsumoError(f"params={self.params['params']!r}: default or derived")
+        self._derive = self.params["params"] == "derived"  # at the first step: the fleet
+        self.charging = self.chargers.rules
+
+    def _configure(self, q: dict) -> None:
+        self.params = q
+        self.p = FieldParams(q["paramPrior"], q["paramFresh"], q["paramAGV"],
+                             q["paramTurnAround"], q["paramCluster"],
+                             bool(q["linearPriority"]))  # fmt: skip
+        self.adapter = PriorAdapter(q) if q["adaptPrior"] else None
         # age at which freshness = 0.5 ** (age / half-life) drops below the threshold
         floor = q["freshThreshold"]
         self.lifetime = (q["freshHalfLife"] * math.log2(1.0 / floor)) if floor > 0 else math.inf
-        self.chargers = ChargerAgents(layout, distances, channel, self.lifetime, self.max_range)
-        self.charging = self.chargers.rules
+        self.chargers.lifetime = self.lifetime
 
     def gui_fields(self) -> tuple[dict[str, float], dict[str, str]]:
         """``run --gui``: transport field ranges; AGVs' most important transports."""
@@ -127,6 +135,10 @@ class FieldController:
 
     def decide(self, view: View, inbox: dict[str, list[Message]]) -> list[Decision]:
         out: list[Decision] = []
+        if self._derive:
+            self._derive = False
+            scales = layout_scales(self.layout, self.distances, len(view.agvs))
+            self._configure(derived_params(self.params, self.PARAMS, scales))
         if self.adapter is not None and self.adapter.due(view.time):
             waiting = [t for t in view.transports.values() if t.state == "waiting"]
             prior = self.adapter.adapt(view.time, self.p.prior, waiting)

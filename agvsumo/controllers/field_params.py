@@ -26,6 +26,8 @@ PARAMS: dict[str, Param] = {
                             tune=(0.01, 0.5)),
     "linearPriority": Param(False, "priority weighs (11 - p) / 10, not 1 / p "
                             "(field_steps.priority_term)"),
+    "params": Param("default", "default, or derived from the layout and the fleet "
+                    "(field_derive.py)"),
     "adaptPrior": Param(False, "adjust paramPrior online from the waits (field_adapt.py)"),
     "adaptTarget": Param(2.0, "adaptPrior: worst pick location's wait over the mean", 1.0),
     "adaptEvery": Param(600.0, "adaptPrior: seconds between adjustments", 1.0),

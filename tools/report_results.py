@@ -31,6 +31,7 @@ from report_studies import (  # beside this file
     study_6_3,
     study_peers,
 )
+from tuning_study import section as tuning_section  # beside this file
 
 from agvsumo.batch import read_spec, run_batch
 from agvsumo.results import read_results
@@ -127,6 +128,7 @@ def main(argv: list[str] | None = None) -> int:
     channel = channel_section(args.workers, args.cluster)  # counted in its own text
     parts.append(channel.replace("## The channel", "## The channel (issue 13)", 1))
     parts.append(battery_section(args.workers, args.cluster))  # counted in its own text
+    parts.append(tuning_section(args.workers))  # counted in its own text
     wall = time.perf_counter() - t0
     head = HEAD.format(runs=runs, hours=sim / 3600, minutes=wall / 60, machine=platform.machine())
     (DOCS / "results.md").write_text(head + tally_text(tally) + "\n\n".join(parts) + "\n")

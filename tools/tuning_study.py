@@ -93,6 +93,21 @@ def verdicts(frame: pd.DataFrame, specs: dict) -> str:
     return "\n".join(out)
 
 
+def section(workers: int | None = None) -> str:
+    """docs/results.md's part: both layouts' tables and verdicts (the rest: docs/tuning.md)."""
+    parts = ["## Tuning the field method (issue 17)\n\n"
+             "The field method tuned with `tune` (for the mean wait, and for the mean wait and "
+             "the worst pick location's wait), with derived parameters and with paramPrior "
+             "adjusted online, against its defaults and every peer, on held-back seeds "
+             "1000-1004 at three loads; the goal is a lower mean wait than every peer with the "
+             "worst pick location within 2x the mean. How the tunings were made, the Pareto "
+             "fronts and what the numbers say: [tuning.md](tuning.md)."]  # fmt: skip
+    for layout, specs in STUDIES.items():
+        frame = load(specs, workers)
+        parts.append(f"### {layout}\n\n{table(frame)}\n\n{verdicts(frame, specs)}")
+    return "\n\n".join(parts)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--workers", type=int, default=None)

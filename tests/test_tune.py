@@ -143,3 +143,47 @@ def test_a_tuning_on_a_dask_cluster_scores_as_one_at_home(shop):
                      *SMALL]) == 0  # fmt: skip
     at_home = [t.values for t in _trials(shop.parent / "shop.field.tune.db", "shop.field")]
     assert [t.values for t in _trials(shop.parent / "away.db", "shop.field")] == at_home
+
+
+def test_a_tuning_killed_in_its_first_trial_starts_again_from_the_defaults(shop, monkeypatch):
+    from agvsumo.tuning import study as tuning_study
+
+    real = tuning_study._objective
+    calls = []
+
+    def killed_once(*args):
+        calls.append(1)
+        if len(calls) == 1:
+            raise KeyboardInterrupt  # the tuning is killed in trial 0
+        return real(*args)
+
+    monkeypatch.setattr(tuning_study, "_objective", killed_once)
+    out = str(shop.parent / "k.toml")
+    assert main(["tune", str(shop), "--trials", "2", "--out", out, *SMALL]) == 130
+    assert main(["tune", str(shop), "--trials", "2", "--out", out, *SMALL]) == 0
+    trials = _trials(shop.parent / "shop.field.tune.db", "shop.field")
+    done = [t for t in trials if t.state == optuna.trial.TrialState.COMPLETE]
+    field = registry()["field"].PARAMS
+    assert len(done) == 2
+    assert done[0].params == {k: float(field[k].default) for k in done[0].params}
+
+
+def test_a_tuning_killed_before_its_first_trial_runs_the_defaults_once(shop, monkeypatch):
+    real_ask = optuna.study.Study.ask
+    calls = []
+
+    def ask_killed_once(self, *args, **kwargs):
+        calls.append(1)
+        if len(calls) == 1:
+            raise KeyboardInterrupt  # killed after the defaults were queued, before trial 0
+        return real_ask(self, *args, **kwargs)
+
+    monkeypatch.setattr(optuna.study.Study, "ask", ask_killed_once)
+    out = str(shop.parent / "w.toml")
+    assert main(["tune", str(shop), "--trials", "2", "--out", out, *SMALL]) == 130
+    assert main(["tune", str(shop), "--trials", "2", "--out", out, *SMALL]) == 0
+    done = [t for t in _trials(shop.parent / "shop.field.tune.db", "shop.field")
+            if t.state == optuna.trial.TrialState.COMPLETE]  # fmt: skip
+    field = registry()["field"].PARAMS
+    defaults = {k: float(field[k].default) for k in done[0].params}
+    assert [t.params == defaults for t in done] == [True, False]  # queued once, not twice

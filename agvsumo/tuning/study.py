@@ -128,7 +128,8 @@ def tune(cfg: TuneConfig) -> Tuning:
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     study = _open_study(cfg, space, 0)
     finished = sum(t.state.is_finished() for t in study.trials)
-    if not finished:
+    waiting = any(t.state == optuna.trial.TrialState.WAITING for t in study.trials)
+    if not finished and not waiting:  # (a kill during trial 0 leaves it running: again)
         study.enqueue_trial(start)
     todo = cfg.trials - finished
     if todo > 0:

@@ -1,0 +1,161 @@
+"""VDA 5050 orders against the layout (issue 18): parsed, checked, accepted as new orders or
+as updates stitched onto the held one, or rejected with the specification's error.
+
+Nodes are stations (``nodeId`` = station id), edges are directed segments between
+consecutive nodes. The acceptance follows the specification's figure 8 (6.6.2) and its
+rejections (6.6.4):
+
+* not valid against the order schema: ``validationError``;
+* a node that is no station, a node position off its station by more than its
+  ``allowedDeviationXY`` (else :data:`POSITION_TOLERANCE`), an action it cannot run
+  (anything but pick and drop): ``orderError``, with the field as a reference;
+* an edge whose nodes the layout does not join in that direction, or a new order that does
+  not start where the AGV stands: ``noRouteError`` (our name: the specification's figure
+  rejects, and names no error type for it);
+* an update with a lower ``orderUpdateId`` than the held one, or one that does not continue
+  the held order (its first node the held base's last node, or, the base done, the AGV's
+  last node and sequence): ``orderUpdateError``; the same ``orderUpdateId`` again is ignored.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import jsonschema
+
+from agvsumo.layout import Layout
+from agvsumo.vda5050.messages import ACTIONS, schema
+
+POSITION_TOLERANCE = 0.5  # m, where a node gives no allowedDeviationXY
+
+
+class Rejected(Exception):
+    """An order not taken over; ``error`` is the state's errors entry."""
+
+    def __init__(self, kind: str, description: str, references: tuple = ()):
+        super().__init__(f"{kind}: {description}")
+        self.error = (kind, "WARNING", description, references)
+
+
+@dataclass(frozen=True)
+class Action:
+    id: str
+    type: str
+    params: dict = field(default_factory=dict, compare=False)
+
+
+@dataclass(frozen=True)
+class Step:
+    """A node (``end`` is None) or an edge of an order."""
+
+    id: str
+    sequence: int
+    released: bool
+    actions: tuple[Action, ...] = ()
+    start: str | None = None  # edges: startNodeId
+    end: str | None = None  # edges: endNodeId
+
+
+@dataclass(frozen=True)
+class Order:
+    id: str
+    update_id: int
+    nodes: tuple[Step, ...]
+    edges: tuple[Step, ...]
+
+    @property
+    def base(self) -> tuple[Step, ...]:
+        return tuple(n for n in self.nodes if n.released)
+
+    def stitched(self, update: Order) -> Order:
+        """This order's base up to its last base node, then the update (whose first node
+        is that node): the update's horizon replaces this one's."""
+        last = self.base[-1].sequence
+        nodes = tuple(n for n in self.nodes if n.sequence < last) + update.nodes
+        edges = tuple(e for e in self.edges if e.sequence < last) + update.edges
+        return Order(self.id, update.update_id, nodes, edges)
+
+
+_VALIDATOR = jsonschema.Draft202012Validator(schema("order"))
+
+
+def parse(msg: dict) -> Order:
+    """The order of a message, or :class:`Rejected` (``validationError``)."""
+    problems = sorted(_VALIDATOR.iter_errors(msg), key=lambda e: list(e.path))
+    if problems:
+        where = "/".join(str(p) for p in problems[0].path) or "order"
+        raise Rejected("validationError", f"{where}: {problems[0].message}",
+                       (("orderId", str(msg.get("orderId", ""))),))  # fmt: skip
+    nodes = tuple(Step(n["nodeId"], n["sequenceId"], n["released"], _actions(n))
+                  for n in sorted(msg["nodes"], key=lambda n: n["sequenceId"]))  # fmt: skip
+    edges = tuple(Step(e["edgeId"], e["sequenceId"], e["released"], _actions(e),
+                       e["startNodeId"], e["endNodeId"])
+                  for e in sorted(msg["edges"], key=lambda e: e["sequenceId"]))  # fmt: skip
+    return Order(msg["orderId"], msg["orderUpdateId"], nodes, edges)
+
+
+def _actions(item: dict) -> tuple[Action, ...]:
+    return tuple(Action(a["actionId"], a["actionType"],
+                        {p["key"]: p["value"] for p in a.get("actionParameters", [])})
+                 for a in item.get("actions", []))  # fmt: skip
+
+
+def check_map(msg: dict, order: Order, layout: Layout) -> None:
+    """Nodes are stations where the message puts them, edges segments, actions pick or drop."""
+    stations = layout.stations
+    for raw in msg["nodes"]:
+        sid = raw["nodeId"]
+        if sid not in stations:
+            raise Rejected("orderError", f"node {sid} is no station of the layout",
+                           (("nodeId", sid),))  # fmt: skip
+        pos = raw.get("nodePosition")
+        if pos is not None:
+            s, allowed = stations[sid], pos.get("allowedDeviationXY") or POSITION_TOLERANCE
+            off = math.hypot(pos["x"] - s.x, pos["y"] - s.y)
+            if off > allowed:
+                at_xy = f"{pos['x']},{pos['y']}"
+                raise Rejected("orderError", f"node {sid} is {off:.2f} m off its station",
+                               (("nodeId", sid), ("nodePosition", at_xy)))  # fmt: skip
+    moves = {d for g in layout.segments for d in g.directions()}
+    by_seq = {n.sequence: n.id for n in order.nodes}
+    for e in order.edges:
+        joined = (e.start, e.end) in moves
+        between = by_seq.get(e.sequence - 1) == e.start and by_seq.get(e.sequence + 1) == e.end
+        if not joined or not between:
+            raise Rejected("noRouteError", f"edge {e.id}: no segment {e.start} -> {e.end} "
+                           "between its nodes", (("edgeId", e.id),))  # fmt: skip
+    for step in order.nodes + order.edges:
+        for a in step.actions:
+            if a.type not in ACTIONS:
+                raise Rejected("orderError", f"action {a.type!r} cannot be run (pick, drop)",
+                               (("actionId", a.id), ("actionType", a.type)))  # fmt: skip
+
+
+def receive(msg: dict, layout: Layout, held: Order | None, busy: bool, at: str,
+            last_sequence: int) -> Order | None:  # fmt: skip
+    """The order to follow from now on, ``None`` for a duplicate to ignore, or
+    :class:`Rejected`. ``busy``: the held order's base not yet done (nodes to traverse or
+    actions not finished); ``at``, ``last_sequence``: the AGV's last node and its
+    sequenceId."""
+    order = parse(msg)
+    check_map(msg, order, layout)
+    refs = (("orderId", order.id), ("orderUpdateId", str(order.update_id)))
+    if held is None or order.id != held.id:
+        if busy:
+            raise Rejected("orderUpdateError", f"order {held.id} is still running", refs)
+        if order.nodes[0].id != at:
+            raise Rejected("noRouteError", f"the order starts at {order.nodes[0].id}, the AGV "
+                           f"stands at {at}", (*refs, ("nodeId", order.nodes[0].id)))  # fmt: skip
+        return order
+    if order.update_id < held.update_id:
+        raise Rejected("orderUpdateError", f"orderUpdateId {order.update_id} is older than "
+                       f"{held.update_id}", refs)  # fmt: skip
+    if order.update_id == held.update_id:
+        return None
+    first = order.nodes[0]
+    want = held.base[-1] if busy else Step(at, last_sequence, True)
+    if (first.id, first.sequence) != (want.id, want.sequence):
+        raise Rejected("orderUpdateError", f"the update starts at {first.id}/{first.sequence}, "
+                       f"not at {want.id}/{want.sequence}", refs)  # fmt: skip
+    return held.stitched(order) if busy else order

@@ -1,0 +1,77 @@
+"""How far an AGV is along its VDA 5050 order (issue 18): the state's nodeStates and
+edgeStates shrinking as it drives, its actionStates, and a cancellation (6.6.3, 6.10).
+
+A node is traversed when the AGV reaches it; it then leaves ``nodeStates``, and the edge
+that led to it leaves ``edgeStates``. The first node of an accepted order is where the AGV
+stands: traversed at once. A node's actions are WAITING until the AGV reaches it, then run
+one after another (RUNNING, then FINISHED or FAILED); an edge's actions are not used (the
+factsheet offers pick and drop on nodes only).
+"""
+
+from __future__ import annotations
+
+from agvsumo.vda5050.orders import Order, Step
+
+WAITING, RUNNING, FINISHED, FAILED = "WAITING", "RUNNING", "FINISHED", "FAILED"
+
+
+class Progress:
+    def __init__(self, order: Order):
+        self.order = order
+        self.done = order.nodes[0].sequence  # the sequenceId of the last traversed node
+        self.last_node = order.nodes[0].id
+        self.actions: dict[str, list] = {}  # actionId -> [actionType, status, result]
+        self.take(order)
+
+    def take(self, order: Order) -> None:
+        """The held order becomes ``order`` (an update stitched onto it): its new actions
+        join as WAITING, those already known keep their state."""
+        self.order = order
+        for step in order.nodes:
+            for a in step.actions:
+                self.actions.setdefault(a.id, [a.type, WAITING, ""])
+
+    def ahead(self) -> list[Step]:
+        """The base nodes still to reach, in order."""
+        return [n for n in self.order.base if n.sequence > self.done]
+
+    def reached(self, node: str) -> list:
+        """The AGV stands on ``node``, the next base node: traversed; its actions, which now
+        run in turn."""
+        step = self.ahead()[0]
+        if step.id != node:
+            raise ValueError(f"reached {node}, the order's next node is {step.id}")
+        self.done, self.last_node = step.sequence, step.id
+        return list(step.actions)
+
+    def set_action(self, action_id: str, status: str, result: str = "") -> None:
+        entry = self.actions[action_id]
+        entry[1], entry[2] = status, result
+
+    def cancel(self) -> None:
+        """cancelOrder: every action not yet finished fails; the order is dropped at the
+        next node (the caller stops the AGV there), its ids kept."""
+        for entry in self.actions.values():
+            if entry[1] in (WAITING, RUNNING):
+                entry[1], entry[2] = FAILED, "cancelled"
+        o, done = self.order, self.done
+        self.order = Order(o.id, o.update_id, tuple(n for n in o.nodes if n.sequence <= done),
+                           tuple(e for e in o.edges if e.sequence < done))  # fmt: skip
+
+    @property
+    def busy(self) -> bool:
+        """Nodes still to traverse or actions not over (figure 8, question 3)."""
+        pending = any(e[1] in (WAITING, RUNNING) for e in self.actions.values())
+        return bool(self.node_states()) or pending
+
+    def node_states(self) -> tuple:
+        return tuple((n.id, n.sequence, n.released) for n in self.order.nodes
+                     if n.sequence > self.done)  # fmt: skip
+
+    def edge_states(self) -> tuple:
+        return tuple((e.id, e.sequence, e.released) for e in self.order.edges
+                     if e.sequence > self.done)  # fmt: skip
+
+    def action_states(self) -> tuple:
+        return tuple((aid, kind, status, result)
+                     for aid, (kind, status, result) in self.actions.items())  # fmt: skip

@@ -218,7 +218,7 @@ def run(config: RunConfig) -> RunResult:
     result = RunResult(
         config,
         status,
-        {**run_p, **ctrl_p},
+        {**run_p, **getattr(controller, "params", ctrl_p)},  # as run: params=derived's values
         _measures(events, samples, fleet, dt, distances) | channel_measures(channel, fleet.time),
         events,
         samples,

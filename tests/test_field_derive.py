@@ -8,6 +8,7 @@ import pytest
 from agvsumo.controllers import field_derive
 from agvsumo.controllers.field_derive import derived, derived_params, layout_scales
 from agvsumo.controllers.field_params import PARAMS
+from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
 from tests.test_field import CROSS, D, agv, controller, view
 
@@ -49,3 +50,22 @@ def test_the_controller_derives_at_its_first_step(monkeypatch):
     assert controller().params["params"] == "default"
     with pytest.raises(AgvsumoError, match="params='x': default or derived"):
         controller(params="x")
+
+
+def test_a_run_with_derived_parameters_reports_the_values_it_ran_with():
+    from pathlib import Path
+
+    from agvsumo.scenario import load_scenario
+    from agvsumo.sim import RunConfig, run
+
+    cfg = Path(__file__).resolve().parent.parent / "scenarios" / "warehouse.sumocfg"
+    sc = load_scenario(cfg)
+    ranges = {k: p.tune for k, p in PARAMS.items() if p.tune is not None}
+    want = derived(layout_scales(sc.layout, Distances(sc.layout), sc.agvs), ranges)
+    result = run(RunConfig(cfg, controller="field", duration=60,
+                           settings=(("params", "derived"), ("lookAhead", "7.5"))))  # fmt: skip
+    assert result.status == "ok"
+    assert result.params["agvRange"] == pytest.approx(want["agvRange"])
+    assert result.params["lookAhead"] == 7.5  # given: kept
+    plain = run(RunConfig(cfg, controller="field", duration=60))
+    assert plain.params["agvRange"] == PARAMS["agvRange"].default

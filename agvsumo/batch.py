@@ -64,7 +64,7 @@ from agvsumo.results import (
     detail_columns,
     finished_keys,
 )
-from agvsumo.scenario import load_scenario
+from agvsumo.scenario import load_scenario, setting_text
 from agvsumo.sim import RUN_PARAMS, RunConfig, resolve_run_params, run
 from agvsumo.sumo_scenario import runnable
 from agvsumo.taxi import TaxiConfig, run_taxi
@@ -172,8 +172,7 @@ def read_spec(path: str | Path, profile: str | None = None) -> Spec:
         for combo in itertools.product(*(grid[n] for n in names)):
             values = dict(zip(names, combo, strict=True)) | fixed_here
             agvs = values.pop("agvs", None)
-            settings = tuple(sorted((k, repr(v) if isinstance(v, float) else str(v))
-                                    for k, v in values.items()))  # fmt: skip
+            settings = tuple(sorted((k, setting_text(v)) for k, v in values.items()))
             runs += [Run(scenario, controller, seed, duration, agvs, settings, str(base),
                          replay, demand_dir, profile, runs_as[scenario])
                      for seed in seeds]  # fmt: skip

@@ -302,9 +302,10 @@ def cmd_tune(args: argparse.Namespace) -> int:
     print(f"held-back seeds ({cfg.check_seeds}), tuned against default, 95% intervals:")
     print(table.to_string(index=False, float_format=lambda x: f"{x:.4g}"))
     out = cfg.out_path
-    frame.to_csv(out.with_name(out.name.removesuffix(".toml") + ".check.csv"), index=False)
+    stem = out.name.removesuffix(".toml")
+    frame.to_csv(out.with_name(f"{stem}.check.csv"), index=False)
     print(f"wrote {write_settings(t, best, table, out)}")
-    front = plot_front(t, out.with_name(out.name.removesuffix(".toml") + ".pareto.png"))
+    front = plot_front(t, out.with_name(f"{stem}.pareto.png"))
     if front is not None:
         print(f"wrote {front}")
     return 0

@@ -295,4 +295,9 @@ def read_settings_file(path: str | Path) -> tuple[tuple[str, str], ...]:
     for k, v in table.items():
         if isinstance(v, dict | list):
             raise ScenarioError(f"settings.{k} = {v!r}: expected one value", str(path))
-    return tuple((k, repr(v) if isinstance(v, float) else str(v)) for k, v in table.items())
+    return tuple((k, setting_text(v)) for k, v in table.items())
+
+
+def setting_text(value) -> str:
+    """A TOML value as ``--set`` writes it: floats exactly (``repr``), the rest as text."""
+    return repr(value) if isinstance(value, float) else str(value)

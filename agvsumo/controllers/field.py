@@ -126,6 +126,18 @@ class FieldController:
         self.lifetime = (q["freshHalfLife"] * math.log2(1.0 / floor)) if floor > 0 else math.inf
         self.chargers.lifetime = self.lifetime
 
+    def _adjust(self, view: View) -> None:
+        """Parameters that change as the run goes: derived at the first step (the fleet is
+        known then), paramPrior adapted online."""
+        if self._derive:
+            self._derive = False
+            scales = layout_scales(self.layout, self.distances, len(view.agvs))
+            self._configure(derived_params(self.params, self.PARAMS, scales))
+        if self.adapter is not None and self.adapter.due(view.time):
+            waiting = [t for t in view.transports.values() if t.state == "waiting"]
+            prior = self.adapter.adapt(view.time, self.p.prior, waiting)
+            self.p = dataclasses.replace(self.p, prior=prior)
+
     def gui_fields(self) -> tuple[dict[str, float], dict[str, str]]:
         """``run --gui``: transport field ranges; AGVs' most important transports."""
         ranges = {tid: a.range for tid, a in self.transports.items()}
@@ -135,14 +147,7 @@ class FieldController:
 
     def decide(self, view: View, inbox: dict[str, list[Message]]) -> list[Decision]:
         out: list[Decision] = []
-        if self._derive:
-            self._derive = False
-            scales = layout_scales(self.layout, self.distances, len(view.agvs))
-            self._configure(derived_params(self.params, self.PARAMS, scales))
-        if self.adapter is not None and self.adapter.due(view.time):
-            waiting = [t for t in view.transports.values() if t.state == "waiting"]
-            prior = self.adapter.adapt(view.time, self.p.prior, waiting)
-            self.p = dataclasses.replace(self.p, prior=prior)
+        self._adjust(view)
         transport_agents(
             self.transports,
             view,

@@ -126,7 +126,8 @@ def tune(cfg: TuneConfig) -> Tuning:
 
     scenario, space, start = prepare(cfg)
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    study = _open_study(cfg, space, 0)
+    _open_study(cfg, space)
+    study = _with_sampler(cfg, 0)
     finished = sum(t.state.is_finished() for t in study.trials)
     waiting = any(t.state == optuna.trial.TrialState.WAITING for t in study.trials)
     if not finished and not waiting:  # (a kill during trial 0 leaves it running: again)
@@ -135,9 +136,9 @@ def tune(cfg: TuneConfig) -> Tuning:
     if todo > 0:
         cfg.say(f"{cfg.study_path}: {finished} trials done, {todo} to run")
     for n in tqdm(range(finished, cfg.trials), unit="trial", disable=not cfg.progress):
-        # a sampler seeded by the trial's number: trial n is the same whether the tuning
+        # a sampler seeded by the trials finished: trial n is the same whether the tuning
         # ran straight through or was killed and resumed before it
-        study = _open_study(cfg, space, n)
+        study = _with_sampler(cfg, n)
         trial = study.ask()
         try:
             study.tell(trial, _objective(trial, cfg, scenario, space))
@@ -150,7 +151,12 @@ class TrialFailed(AgvsumoError):
     """A run of the trial did not end ``ok``: its parameters are not to be chosen."""
 
 
-def _open_study(cfg: TuneConfig, space: dict, number: int):
+def _storage(cfg: TuneConfig) -> str:
+    return f"sqlite:///{cfg.study_path.resolve()}"
+
+
+def _open_study(cfg: TuneConfig, space: dict) -> None:
+    """Create the study, or check that the one in the file has these options."""
     import optuna
 
     names = OBJECTIVES[cfg.objective]
@@ -159,21 +165,27 @@ def _open_study(cfg: TuneConfig, space: dict, number: int):
                       "seeds": cfg.seeds, "agvs": cfg.agvs, "settings": list(cfg.settings),
                       "profile": cfg.profile, "space": space}, sort_keys=True)  # fmt: skip
     cfg.study_path.parent.mkdir(parents=True, exist_ok=True)
-    storage = f"sqlite:///{cfg.study_path.resolve()}"
+    storage = _storage(cfg)
     for old in optuna.get_all_study_summaries(storage):
         if old.study_name == cfg.name and old.user_attrs.get("key") != key:
             raise AgvsumoError(f"{cfg.study_path}: holds a study of {cfg.name} with other "
                                "options (objective, seeds, duration, settings); give another "
                                "--study")  # fmt: skip
-    sampler = optuna.samplers.TPESampler(seed=cfg.seed * 1_000_003 + number)
-    study = optuna.create_study(storage=storage, study_name=cfg.name, sampler=sampler,
+    study = optuna.create_study(storage=storage, study_name=cfg.name,
                                 directions=["minimize"] * len(names),
                                 load_if_exists=True)  # fmt: skip
     study.set_user_attr("key", key)
     with warnings.catch_warnings():  # experimental since Optuna 3.2, stable in use since
         warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
         study.set_metric_names(list(names))
-    return study
+
+
+def _with_sampler(cfg: TuneConfig, number: int):
+    """The study, its sampler seeded for the trial after ``number`` finished ones."""
+    import optuna
+
+    sampler = optuna.samplers.TPESampler(seed=cfg.seed * 1_000_003 + number)
+    return optuna.load_study(study_name=cfg.name, storage=_storage(cfg), sampler=sampler)
 
 
 def _objective(trial, cfg: TuneConfig, scenario: Path, space: dict):

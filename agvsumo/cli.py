@@ -375,6 +375,9 @@ def build_parser() -> argparse.ArgumentParser:
     for add in (_layout_commands, _generate_command, _run_command, _batch_command,
                 _tune_command, _result_commands, _demand_commands):  # fmt: skip
         add(sub)
+    from agvsumo.vda5050.command import add_command
+
+    add_command(sub)
     return parser
 
 

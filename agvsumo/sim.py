@@ -16,6 +16,7 @@ import json
 import math
 import tempfile
 import time as wallclock
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -39,6 +40,7 @@ from agvsumo.sumo import Sumo, SumoError
 from agvsumo.topology import Topology
 from agvsumo.track import Track
 from agvsumo.transports import RandomDemand, ReplayDemand, TransportBook, write_demand
+from agvsumo.view import View
 
 #: Creation rate per simulated second of one empty pick location; see docs/transports.md
 #: for how it was chosen (CNET, 14 AGVs, warehouse: fleet busy 60-80% of the time) and how
@@ -165,15 +167,32 @@ def _parse_settings(known: dict[str, Param], sources: list[tuple[str, object]]) 
     return values
 
 
-def run(config: RunConfig) -> RunResult:
+@dataclass(frozen=True)
+class Driven:
+    """A run driven from outside (a VDA 5050 master control) instead of by a registered
+    controller and a demand: what it puts in their place. The fleet is then not
+    autonomous (:class:`~agvsumo.fleet.FleetSettings`)."""
+
+    #: (layout, distances, channel, rng, the AGVs' start stations) -> the controller
+    controller: Callable
+    demand: object  # with due(now, dt, busy_picks), as RandomDemand
+    #: (now, fleet, view) after each step; True ends the run (status ok)
+    step: Callable[[float, Fleet, View], bool]
+
+
+def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
     """Simulate ``config`` and compute its measures."""
     entered = wallclock.perf_counter()
     if not (math.isfinite(config.duration) and config.duration > 0):
         raise AgvsumoError(f"duration {config.duration!r} must be a positive number of seconds")
     scenario = load_scenario(config.scenario)
-    run_p, ctrl_p = resolve_params(
-        config.controller, scenario.run_settings(), config.settings, config.profile
-    )
+    if driven is None:
+        run_p, ctrl_p = resolve_params(
+            config.controller, scenario.run_settings(), config.settings, config.profile
+        )
+    else:
+        run_p = resolve_run_params(scenario.run_settings(), config.settings, config.profile)
+        ctrl_p = {}
     layout = scenario.layout
     n_agvs = config.agvs if config.agvs is not None else scenario.agvs
     topology = Topology(layout)
@@ -184,11 +203,11 @@ def run(config: RunConfig) -> RunResult:
     demand_rng, packet_rng, ctrl_rng, comm_rng = (np.random.default_rng(s) for s in seeds)
     period = distances.diameter / float(AGV_VTYPE["maxSpeed"])
     book = TransportBook(layout, period, run_p["deletion"], packet_rng)
-    demand = _demand(config, layout, run_p, demand_rng)
+    demand = _demand(config, layout, run_p, demand_rng) if driven is None else driven.demand
     rec = Recorder()
     if config.trace is not None and config.trace not in {f"agv{i}" for i in range(n_agvs)}:
         raise AgvsumoError(f"--trace {config.trace!r}: no such AGV (agv0 .. agv{n_agvs - 1})")
-    fleet_settings = _fleet_settings(run_p)
+    fleet_settings = _fleet_settings(run_p, autonomous=driven is None)
     wall0 = wallclock.perf_counter()
     with tempfile.TemporaryDirectory(prefix="agvsumo-run-") as tmp:
         routes = Path(tmp) / "fleet.rou.xml"
@@ -197,14 +216,19 @@ def run(config: RunConfig) -> RunResult:
         try:
             dt = sumo.api.simulation.getDeltaT()
             channel = _channel(run_p, comm_rng, dt)
-            controller = registry()[config.controller](
-                layout, distances, channel, ctrl_p, ctrl_rng, trace=config.trace
-            )
+            if driven is None:
+                controller = registry()[config.controller](
+                    layout, distances, channel, ctrl_p, ctrl_rng, trace=config.trace
+                )
+            else:
+                controller = driven.controller(layout, distances, channel, ctrl_rng, starts)
             fleet = Fleet(layout, distances, sumo, starts, book, rec, fleet_settings, topology)
             channel.locate = Locator(fleet, book, layout)
             try:
                 stepping = wallclock.perf_counter()
                 observers, track = _observers(config, sumo, layout, fleet, controller, rec)
+                if driven is not None:
+                    observers.append(lambda now, view: driven.step(now, fleet, view))
                 status = _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt,
                                observers)  # fmt: skip
                 stepped = wallclock.perf_counter()
@@ -232,13 +256,14 @@ def run(config: RunConfig) -> RunResult:
     return result
 
 
-def _fleet_settings(run_p: dict) -> FleetSettings:
+def _fleet_settings(run_p: dict, autonomous: bool = True) -> FleetSettings:
     return FleetSettings(
         dwell=run_p["dwell"],
         reserve_ahead=run_p["reserve_ahead"],
         park_after=run_p["park_after"],
         stall_timeout=run_p["stall_timeout"],
         battery=battery_settings(run_p),
+        autonomous=autonomous,
     )
 
 
@@ -337,8 +362,8 @@ def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt, obser
             rec.sample(now, len(book.open), channel.total_transmitted, channel.total_delivered)
             if fleet.energy is not None:
                 rec.sample_soc(now, fleet.energy.soc_pct())
-            for observe in observers:
-                observe(now, view)
+            if any([observe(now, view) for observe in observers]):
+                return "ok"  # (an outside driver's step ended the run)
             if step % 100 == 0:
                 bar.update(100)
             if fleet.status != "ok":

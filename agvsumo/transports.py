@@ -40,6 +40,8 @@ from agvsumo.layout import Layout
 MAX_PRIORITY = 10
 
 WAITING, PICKING, CARRIED, DROPPED = "waiting", "picking", "carried", "dropped"
+#: the drop of a transport a master control picks (VDA 5050): where it is dropped
+OPEN_DROP = ""
 
 
 def grown_priority(initial: int, age: float, period: float) -> int:
@@ -243,7 +245,7 @@ class TransportBook:
 
     def finish_drop(self, tid: str, station: str) -> Transport:
         t = self.all[tid]
-        t.state = DROPPED
+        t.state, t.drop = DROPPED, station  # (an open drop becomes this one)
         self.dropped_packets[station] = tid
         return t
 

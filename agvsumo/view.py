@@ -57,6 +57,8 @@ class AgvView:
     parking: bool  # driving to (or standing on) a park station by the fleet's rule
     detoured: bool  # the fleet moved it aside to resolve a deadlock this step
     soc: float | None = None  # state of charge, percent; None without batteries
+    speed: float = 0.0  # m/s, as SUMO last reported it
+    waiting_for: str | None = None  # the AGV standing in the way of its next reservation
 
     @property
     def xy(self) -> tuple[float, float]:

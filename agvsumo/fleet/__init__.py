@@ -249,11 +249,14 @@ class Fleet:
         now, agvs = self.time, self.agvs
         tick, authorise = self.parking.tick, self.motion.authorise
         parks = self.parking.park_set
+        autonomous = self.settings.autonomous
         for agv in agvs:
             # the only AGVs parking rules act on (Parking.tick's two tests, first parts):
             # most standing AGVs stand parked, and asking tick for each cost 0.05 ms a step
             # at 200 AGVs (wall, 1,800 steps of the grid)
-            if (agv.parking and agv.plan) or (agv.standing and agv.at not in parks):
+            if autonomous and (
+                (agv.parking and agv.plan) or (agv.standing and agv.at not in parks)
+            ):
                 tick(agv, agvs, now)
             if agv.request is None and len(agv.path) - agv.standing >= horizon:
                 if agv.waiting_since is not None:  # (a moving AGV: not often)

@@ -30,6 +30,10 @@ class FleetSettings:
     stall_timeout: float = 300.0  # s with AGVs wanting to move and none moving: a deadlock
     clearance: float = 1.5  # m: AGV length + min gap, the body's reach behind its front
     battery: BatterySettings | None = None  # None: no energy accounts (the report's runs)
+    #: the fleet moves AGVs on its own (parking, making way, breaking deadlocks); False
+    #: when a master control gives every move (VDA 5050): stalls are then recorded, left
+    #: to the master control, and do not end the run
+    autonomous: bool = True
 
 
 @dataclass(eq=False, slots=True)

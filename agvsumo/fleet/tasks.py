@@ -10,7 +10,7 @@ from __future__ import annotations
 from agvsumo.fleet.agv import Agv, ControllerError
 from agvsumo.fleet.energy import Energy
 from agvsumo.metrics import Recorder
-from agvsumo.transports import TransportBook
+from agvsumo.transports import OPEN_DROP, TransportBook
 
 EPS = 1e-9
 
@@ -42,7 +42,7 @@ class Tasks:
 
     def drop(self, agv: Agv, now: float) -> None:
         station = self._standing_free(agv, "drop")
-        if agv.load is None or self.book.all[agv.load].drop != station:
+        if agv.load is None or self.book.all[agv.load].drop not in (station, OPEN_DROP):
             raise ControllerError(f"{agv.id} cannot drop at {station}")
         agv.task, agv.task_transport = "wait-drop", agv.load
         if self.book.drop_free(station):

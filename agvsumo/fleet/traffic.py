@@ -24,6 +24,10 @@ In order (``docs/running.md`` states what they guarantee):
 4. **Stalls end the run**: AGVs want to move and none has moved for ``stall_timeout``
    seconds, or one that SUMO should drive has not moved for that long: the run ends with
    status ``deadlock``.
+
+A fleet that is not ``autonomous`` (a master control gives every move, VDA 5050) applies
+no rule that moves an AGV (1 and 2, the breaking in 3): cycles and stalls are recorded as
+``deadlock`` events, once each, and the run goes on (the master control must resolve them).
 """
 
 from __future__ import annotations
@@ -45,6 +49,8 @@ class Traffic:
         self.stall_timeout = fleet.settings.stall_timeout
         self.charging = fleet.settings.battery is not None  # queues for chargers may wait
         self.escapes = escapes
+        self.autonomous = fleet.settings.autonomous  # False: find and record, move no AGV
+        self._stall_told = False  # (not autonomous) this stall is recorded already
         self.mouths: dict[str, tuple[str, ...]] = {}  # station -> regions it is the mouth of
         for z in fleet.topology.regions:
             self.mouths[z.mouth] = (*self.mouths.get(z.mouth, ()), z.id)
@@ -60,8 +66,9 @@ class Traffic:
 
     def apply_rules(self, now: float) -> bool:
         """Rules 1 to 4 of the module doc; True if the fleet has stalled."""
-        self._region_yields(now)
-        self._make_way(now)
+        if self.autonomous:
+            self._region_yields(now)
+            self._make_way(now)
         self._break_cycles(now)
         self._check_stall(now)
         return self.stalled
@@ -130,12 +137,13 @@ class Traffic:
             key = frozenset(cycle)
             active.add(key)
             kind = "yield" if self._zone_entrance(cycle) else "detour"
-            if key not in self._cycles and kind == "detour":
+            if key not in self._cycles and (kind == "detour" or not self.autonomous):
                 members = [agvs[i] for i in sorted(cycle)]
                 stations = sorted({s for m in members for s in m.blocked_at if ":" not in s})
                 self.rec.event(now, "deadlock", " ".join(m.id for m in members), None,
                                " ".join(stations))  # fmt: skip
-            self._break(cycle, kind, now)
+            if self.autonomous:
+                self._break(cycle, kind, now)
         self._cycles = active
 
     def _defer_ends(self, cycle: list[int]) -> bool:
@@ -220,12 +228,17 @@ class Traffic:
         progress, culprits = deadlock.stall(self.agvs, now, self.stall_timeout, self.last_progress,
                                             self.charging)  # fmt: skip
         self.last_progress = progress
-        if culprits is None or self.stalled:
+        if culprits is None:
+            self._stall_told = False
+        if culprits is None or self.stalled or self._stall_told:
             return
         where = sorted({s for a in culprits for s in (a.blocked_at or (a.path[0][1],))
                         if ":" not in s})  # fmt: skip
         self.rec.event(now, "deadlock", " ".join(a.id for a in culprits), None, " ".join(where))
-        self.stalled = True
+        if self.autonomous:
+            self.stalled = True
+        else:  # the master control's to resolve: the run goes on
+            self._stall_told = True
 
 
 def _passes(waiter: Agv, station: str) -> bool:

@@ -65,7 +65,7 @@ class LiveAgvView:
     @property
     def load_drop(self) -> str | None:
         load = self._agv.load
-        return self._fleet.book.all[load].drop if load else None
+        return (self._fleet.book.all[load].drop or None) if load else None
 
     committed = property(attrgetter("_agv.committed"), doc="the last station it holds")
     committed_from = property(attrgetter("_agv.committed_from"), doc="the one before it")
@@ -88,6 +88,16 @@ class LiveAgvView:
     def soc(self) -> float | None:
         energy = self._fleet.energy
         return None if energy is None else energy.pct(self.index)
+
+    @property
+    def speed(self) -> float:
+        state = self._agv.state
+        return state.speed if state else 0.0
+
+    @property
+    def waiting_for(self) -> str | None:
+        other = self._agv.blocked_by
+        return None if other is None else self._fleet.agvs[other].id
 
     @property
     def plan(self) -> tuple[str, ...]:

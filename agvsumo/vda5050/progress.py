@@ -44,19 +44,27 @@ class Progress:
         self.done, self.last_node = step.sequence, step.id
         return list(step.actions)
 
+    def status(self, action_id: str) -> str:
+        return self.actions[action_id][1]
+
     def set_action(self, action_id: str, status: str, result: str = "") -> None:
         entry = self.actions[action_id]
         entry[1], entry[2] = status, result
 
-    def cancel(self) -> None:
-        """cancelOrder: every action not yet finished fails; the order is dropped at the
-        next node (the caller stops the AGV there), its ids kept."""
-        for entry in self.actions.values():
-            if entry[1] in (WAITING, RUNNING):
+    def cancel(self, stop_at: str | None = None, running: str | None = None) -> None:
+        """cancelOrder: every action not yet finished fails, but ``running``, which cannot
+        be interrupted (the dwell) and ends as it ends; the order is dropped after the node
+        the AGV stops at, ``stop_at`` (the first of the base ahead with that id; None: where
+        it stands), its ids kept."""
+        for aid, entry in self.actions.items():
+            if entry[1] in (WAITING, RUNNING) and aid != running:
                 entry[1], entry[2] = FAILED, "cancelled"
-        o, done = self.order, self.done
-        self.order = Order(o.id, o.update_id, tuple(n for n in o.nodes if n.sequence <= done),
-                           tuple(e for e in o.edges if e.sequence < done))  # fmt: skip
+        o, last = self.order, self.done
+        ahead = [n.sequence for n in self.ahead() if n.id == stop_at]
+        if stop_at is not None and stop_at != self.last_node and ahead:
+            last = ahead[0]
+        self.order = Order(o.id, o.update_id, tuple(n for n in o.nodes if n.sequence <= last),
+                           tuple(e for e in o.edges if e.sequence < last))  # fmt: skip
 
     @property
     def busy(self) -> bool:

@@ -1,0 +1,183 @@
+"""``python -m agvsumo vda5050``: a scenario's AGVs as VDA 5050 vehicles on an MQTT broker,
+driven by a master control (issue 18).
+
+The run is an ordinary :func:`agvsumo.sim.run` (SUMO moves the vehicles, the fleet's
+reservations keep them apart) in which the master control's orders take the place of a
+controller and a demand (:class:`~agvsumo.vda5050.driving.VdaController`). Simulated time
+runs at wall time x ``speed_factor`` (0: as fast as it goes). Each step, after the fleet
+has moved:
+
+* ``state`` of every AGV whose reported state changed (order, nodes, edges, actions,
+  driving, paused, load, errors; not the position alone, specification 6.10.2), and of
+  every AGV at least every ``state_every`` s of wall time, and after a reconnect;
+* ``visualization`` every ``visualization`` s of wall time (0: none);
+* ``factsheet`` on a factsheetRequest (and retained at every connect).
+
+The run ends after ``duration`` simulated seconds or on SIGINT / SIGTERM; every AGV then
+says OFFLINE. ``out`` gets what ``run --out`` writes and ``orders.csv`` (each order
+received, updated, rejected, finished or failed), whose counts and mean time per order
+join the measures.
+"""
+
+from __future__ import annotations
+
+import math
+import queue
+import signal
+import socket
+import time as wallclock
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from pathlib import Path
+
+import pandas as pd
+
+from agvsumo.errors import AgvsumoError
+from agvsumo.files import write_atomically
+from agvsumo.scenario import AGV_VTYPE
+from agvsumo.sim import Driven, RunConfig, RunResult, run, write_outputs
+from agvsumo.vda5050.agent import VdaAgv
+from agvsumo.vda5050.driving import PickDemand, VdaController
+from agvsumo.vda5050.messages import Vehicle, factsheet, state, visualization
+from agvsumo.vda5050.mqtt import Link, broker_address
+
+FOREVER = 10 * 365 * 86400.0  # s: a run until it is stopped
+
+
+@dataclass(frozen=True)
+class BridgeConfig:
+    scenario: Path
+    broker: str = "mqtt://127.0.0.1:1883"
+    manufacturer: str = "agvsumo"
+    interface: str = "uagv"
+    agvs: int | None = None
+    speed_factor: float = 1.0
+    version: str = "2.1.0"
+    out: Path | None = None
+    duration: float | None = None  # simulated s; None: until stopped
+    visualization: float = 1.0  # s of wall time between visualization messages (0: none)
+    state_every: float = 30.0  # s of wall time: the longest a state waits
+    settings: tuple[tuple[str, str], ...] = ()
+    seed: int = 0
+
+
+class Bridge:
+    """The step hook of the run: pace, publish, stop when asked."""
+
+    def __init__(self, config: BridgeConfig, agents: list[VdaAgv], links: list[Link]):
+        self.config, self.agents, self.links = config, agents, links
+        self.t0 = wallclock.monotonic()
+        self.sent_state = [(-math.inf, None)] * len(agents)  # (wall time, what it said)
+        self.sent_vis = [-math.inf] * len(agents)
+        self.was_connected = [False] * len(agents)
+        self.stop = False
+
+    def step(self, now: float, fleet, view) -> bool:
+        factor = self.config.speed_factor
+        if factor > 0:
+            wait = self.t0 + now / factor - wallclock.monotonic()
+            if wait > 0:
+                wallclock.sleep(wait)
+        self.publish(view)
+        return self.stop
+
+    def publish(self, view) -> None:
+        wall, stamp = wallclock.monotonic(), datetime.now(UTC)
+        cfg = self.config
+        for i, (agent, link) in enumerate(zip(self.agents, self.links, strict=True)):
+            v = view.agvs[i]
+            snap = agent.snapshot(v)
+            key = _key(snap)
+            fresh = link.connected and not self.was_connected[i]
+            self.was_connected[i] = link.connected
+            last_wall, last_key = self.sent_state[i]
+            if agent.dirty or fresh or key != last_key or wall - last_wall >= cfg.state_every:
+                link.publish("state", state(agent.vehicle, snap, stamp))
+                self.sent_state[i] = (wall, key)
+                agent.dirty = False
+            if cfg.visualization > 0 and wall - self.sent_vis[i] >= cfg.visualization:
+                link.publish("visualization", visualization(agent.vehicle, snap, stamp))
+                self.sent_vis[i] = wall
+            while agent.outbox:
+                agent.outbox.pop()
+                header = agent.vehicle.header("factsheet", stamp)
+                link.publish("factsheet", link.factsheet | header)
+
+
+def _key(snap) -> tuple:
+    """What a state reports besides where the AGV is and how fast it goes."""
+    return (snap.last_node, snap.last_node_sequence, snap.order_id, snap.order_update_id,
+            snap.node_states, snap.edge_states, snap.action_states, snap.driving, snap.paused,
+            snap.loaded, snap.charging, snap.errors)  # fmt: skip
+
+
+def serve(config: BridgeConfig, ready=None) -> RunResult:
+    """Connect every AGV, run until the duration or a signal, say OFFLINE, write ``out``;
+    ``ready(number of AGVs)`` is called once they are connected."""
+    host, port = broker_address(config.broker)
+    if not (config.speed_factor >= 0 and math.isfinite(config.speed_factor)):
+        raise AgvsumoError(f"--speed-factor {config.speed_factor!r} must be a number >= 0")
+    _probe(host, port)  # before SUMO starts: a one-line error
+    inbox: queue.Queue = queue.Queue()
+    made: dict = {}
+
+    def controller(layout, distances, channel, rng, starts):
+        vehicles = [Vehicle(f"agv{i}", config.manufacturer, config.interface, config.version)
+                    for i in range(len(starts))]  # fmt: skip
+        agents = [VdaAgv(veh, layout, s) for veh, s in zip(vehicles, starts, strict=True)]
+        links = [Link(i, veh, inbox, factsheet(veh, AGV_VTYPE, config.state_every))
+                 for i, veh in enumerate(vehicles)]  # fmt: skip
+        made["bridge"] = Bridge(config, agents, links)
+        for link in links:
+            link.start(host, port)
+        if ready is not None:
+            ready(len(links))
+        return VdaController(agents, inbox, made["demand"])
+
+    made["demand"] = PickDemand()
+    driven = Driven(controller, made["demand"], lambda now, fleet, view: made["bridge"].step(
+        now, fleet, view))  # fmt: skip
+    run_config = RunConfig(config.scenario, "vda5050", config.agvs,
+                           config.duration or FOREVER, config.seed, config.settings)  # fmt: skip
+    stop = lambda signum, frame: setattr(made.get("bridge"), "stop", True)  # noqa: E731
+    before = {s: signal.signal(s, stop) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        result = run(run_config, driven)
+    finally:
+        for s, handler in before.items():
+            signal.signal(s, handler)
+        if "bridge" in made:
+            for link in made["bridge"].links:
+                link.close()
+    bridge = made["bridge"]
+    log = orders_frame(bridge.agents)
+    result.measures.update(order_measures(log))
+    if config.out is not None:
+        write_outputs(result, config.out)
+        write_atomically(config.out / "orders.csv", lambda p: log.to_csv(p, index=False))
+    return result
+
+
+def _probe(host: str, port: int) -> None:
+    try:
+        socket.create_connection((host, port), timeout=5).close()
+    except OSError as exc:
+        raise AgvsumoError(f"--broker mqtt://{host}:{port}: cannot connect ({exc})") from None
+
+
+def orders_frame(agents: list[VdaAgv]) -> pd.DataFrame:
+    rows = sorted((r for a in agents for r in a.log), key=lambda r: r[0])
+    return pd.DataFrame(rows, columns=["time", "agv", "event", "order", "update", "detail"])
+
+
+def order_measures(log: pd.DataFrame) -> dict[str, float]:
+    """Counts of orders by what became of them, and the mean time from receipt to end."""
+    count = lambda e: float((log.event == e).sum())  # noqa: E731
+    got = log[log.event == "received"].set_index(["agv", "order"]).time
+    ends = log[log.event.isin(["finished", "failed"])].set_index(["agv", "order"]).time
+    both = ends.index.intersection(got.index)
+    times = (ends.loc[both] - got.loc[both]).to_numpy(float)
+    return {"orders_received": count("received"), "orders_updated": count("updated"),
+            "orders_rejected": count("rejected"), "orders_finished": count("finished"),
+            "orders_failed": count("failed"),
+            "order_time_mean_s": float(times.mean()) if times.size else math.nan}  # fmt: skip

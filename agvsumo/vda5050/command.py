@@ -1,0 +1,55 @@
+"""The ``vda5050`` subcommand: its options and what it prints (:mod:`.bridge` does it)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+
+def add_command(sub) -> None:
+    from agvsumo.cli import _duration, _positive_int, _rate, _setting
+    from agvsumo.vda5050.messages import VERSIONS
+
+    p = sub.add_parser("vda5050", help="the scenario's AGVs as VDA 5050 vehicles on MQTT")
+    p.add_argument("scenario", type=Path, help="a .sumocfg (agvsumo's, or one drawn in netedit)")
+    p.add_argument("--broker", default="mqtt://127.0.0.1:1883", metavar="mqtt://HOST:PORT",
+                   help="the MQTT broker (default mqtt://127.0.0.1:1883)")  # fmt: skip
+    p.add_argument("--manufacturer", default="agvsumo", help="the topics' manufacturer")
+    p.add_argument("--interface", default="uagv", help="the topics' interface (default uagv)")
+    p.add_argument("--agvs", type=_positive_int, default=None, help="fleet size: serial "
+                   "numbers agv0 .. agvN-1 (default: the scenario's)")  # fmt: skip
+    p.add_argument("--speed-factor", type=_rate, default=1.0, metavar="X", help="simulated "
+                   "seconds per wall second (default 1; 0: as fast as it goes)")  # fmt: skip
+    p.add_argument("--vda-version", default="2.1.0", choices=VERSIONS,
+                   help="the messages' version field (default 2.1.0)")  # fmt: skip
+    p.add_argument("--visualization", type=_rate, default=1.0, metavar="S", help="wall "
+                   "seconds between visualization messages (default 1; 0: none)")  # fmt: skip
+    p.add_argument("--duration", type=_duration, default=None, help="simulated seconds "
+                   "(default: until Ctrl-C or SIGTERM)")  # fmt: skip
+    p.add_argument("--set", type=_setting, action="append", default=[], metavar="NAME=VALUE",
+                   help="a run setting (dwell, battery, ...; repeatable)")  # fmt: skip
+    p.add_argument("--seed", type=int, default=0, help="SUMO's seed (default 0)")
+    p.add_argument("--out", type=Path, default=None, help="folder for what run --out writes "
+                   "and orders.csv")  # fmt: skip
+    p.set_defaults(func=cmd_vda5050)
+
+
+def cmd_vda5050(args: argparse.Namespace) -> int:
+    from agvsumo.sumo_scenario import runnable
+    from agvsumo.vda5050.bridge import BridgeConfig, serve
+
+    config = BridgeConfig(
+        runnable(args.scenario), args.broker, args.manufacturer, args.interface, args.agvs,
+        args.speed_factor, args.vda_version, args.out, args.duration, args.visualization,
+        settings=tuple(args.set), seed=args.seed,
+    )  # fmt: skip
+    topics = f"{args.interface}/v2/{args.manufacturer}/agv*"
+    online = f"AGVs online at {topics} on {args.broker} (Ctrl-C stops)"
+    result = serve(config, lambda n: print(f"vda5050: {n} {online}", flush=True))
+    m = result.measures
+    print(f"{result.status}: {m['simulated_s']:g} s simulated, orders received "
+          f"{m['orders_received']:g}, finished {m['orders_finished']:g}, failed "
+          f"{m['orders_failed']:g}, rejected {m['orders_rejected']:g}")  # fmt: skip
+    if args.out is not None:
+        print(f"wrote {args.out}")
+    return 0 if result.status == "ok" else 3

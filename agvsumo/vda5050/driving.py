@@ -1,0 +1,85 @@
+"""The run's side of a master control (issue 18): its messages handed to the AGVs each
+step, the AGVs' decisions to the fleet, and the packets their pick actions ask for.
+
+This is what :class:`agvsumo.sim.Driven` puts in place of a registered controller and a
+demand. It sees the fleet through the same read-only view as every controller.
+"""
+
+from __future__ import annotations
+
+import queue
+from collections.abc import Callable
+from typing import ClassVar
+
+from agvsumo.transports import OPEN_DROP, Demand
+from agvsumo.vda5050.agent import VdaAgv
+from agvsumo.vda5050.messages import schema
+
+PRIORITY = 5  # VDA 5050 orders carry none: the transports' priority (for the tables only)
+
+
+class PickDemand:
+    """A packet at each station where a pick action asked for one, in the next step."""
+
+    def __init__(self):
+        self.asked: list[str] = []
+
+    def due(self, now: float, dt: float, busy_picks: Callable) -> list[Demand]:
+        out = [Demand(now, station, OPEN_DROP, PRIORITY) for station in self.asked]
+        self.asked = []
+        return out
+
+
+class VdaController:
+    """Each step: the messages received since the last one, in their order, then each
+    AGV's decisions."""
+
+    NAME = "vda5050"
+    PARAMS: ClassVar[dict] = {}
+
+    def __init__(self, agents: list[VdaAgv], inbox: queue.Queue, demand: PickDemand):
+        self.agents = agents
+        self.inbox = inbox  # (AGV index, topic, message dict or a JSON error text)
+        self.demand = demand
+        self.params: dict = {}
+
+    def decide(self, view, _inbox) -> list:
+        now = view.time
+        while True:
+            try:
+                index, topic, msg = self.inbox.get_nowait()
+            except queue.Empty:
+                break
+            self._deliver(self.agents[index], view.agvs[index], topic, msg, now)
+        out = []
+        for agent, v in zip(self.agents, view.agvs, strict=True):
+            out += agent.step(v, view.transports, now)
+            if agent.want_pick is not None:
+                self.demand.asked.append(agent.want_pick)
+                agent.want_pick = None
+        return out
+
+    def _deliver(self, agent: VdaAgv, v, topic: str, msg, now: float) -> None:
+        if isinstance(msg, str):  # not JSON, or not an object
+            agent.errors.append(("validationError", "WARNING", f"{topic}: {msg}", ()))
+            agent.dirty = True
+        elif topic == "order":
+            agent.take_order(msg, v, now)
+        elif topic == "instantActions":
+            problem = next(_INSTANT.iter_errors(msg), None)
+            if problem is not None:
+                agent.errors.append(("validationError", "WARNING",
+                                     f"instantActions: {problem.message}", ()))  # fmt: skip
+                agent.dirty = True
+                return
+            for action in msg["actions"]:
+                agent.instant_action(action, v)
+
+
+def _instant_validator():
+    import jsonschema
+
+    return jsonschema.Draft202012Validator(schema("instantActions"))
+
+
+_INSTANT = _instant_validator()

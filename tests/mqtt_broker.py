@@ -1,0 +1,122 @@
+"""A real MQTT broker for the bridge's tests, on 127.0.0.1 and a free port: mosquitto where
+it is installed (``.ci/run`` installs it), else amqtt from PyPI (the test extra); and a
+small master control of the tests' own that records and validates every message."""
+
+import json
+import shutil
+import socket
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import jsonschema
+
+from agvsumo.vda5050.messages import schema
+
+SHARED = Path(__file__).resolve().parents[2] / "shared" / "data" / "vda5050-2.1.0"
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Broker:
+    def __init__(self, tmp: Path):
+        self.port = free_port()
+        self.tmp = tmp
+        self.kind = "mosquitto" if shutil.which("mosquitto") else "amqtt"
+        self.proc = None
+
+    def start(self) -> None:
+        if self.kind == "mosquitto":
+            conf = self.tmp / "mosquitto.conf"
+            conf.write_text(f"listener {self.port} 127.0.0.1\nallow_anonymous true\n")
+            cmd = [shutil.which("mosquitto"), "-c", str(conf)]
+        else:
+            conf = self.tmp / "amqtt.yaml"
+            conf.write_text(f"listeners:\n  default:\n    type: tcp\n    bind: 127.0.0.1:{self.port}\n"
+                            "plugins:\n  amqtt.plugins.authentication.AnonymousAuthPlugin:\n"
+                            "    allow_anonymous: true\n")  # fmt: skip
+            cmd = [sys.executable, "-c", "from amqtt.scripts.broker_script import main; main()",
+                   "-c", str(conf)]  # fmt: skip
+        self.proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        deadline = time.monotonic() + 20
+        while time.monotonic() < deadline:
+            try:
+                socket.create_connection(("127.0.0.1", self.port), timeout=0.5).close()
+                return
+            except OSError:
+                time.sleep(0.1)
+        raise RuntimeError(f"{self.kind} did not start on port {self.port}")
+
+    def stop(self) -> None:
+        if self.proc is not None:
+            self.proc.terminate()
+            self.proc.wait(10)
+            self.proc = None
+
+    @property
+    def url(self) -> str:
+        return f"mqtt://127.0.0.1:{self.port}"
+
+
+def validators() -> dict:
+    """The 2.1.0 schemas (the shared copy where it is there, else the package's)."""
+    out = {}
+    for topic in ("connection", "state", "visualization", "factsheet"):
+        path = SHARED / f"{topic}.schema.json"
+        doc = json.loads(path.read_text()) if path.is_file() else schema(topic)
+        out[topic] = jsonschema.Draft202012Validator(doc)
+    return out
+
+
+class Master:
+    """Subscribes to every AGV's topics, keeps what arrives, validates it at once."""
+
+    def __init__(self, port: int, prefix: str = "uagv/v2/agvsumo"):
+        import paho.mqtt.client as mqtt
+
+        self.prefix, self.lock = prefix, threading.Lock()
+        self.messages: list[tuple[str, str, dict, bool]] = []  # (serial, topic, msg, retained)
+        self.invalid: list[str] = []
+        self.check = validators()
+        self.client = mqtt.Client(mqtt.CallbackAPIVersion.VERSION2, client_id="test-master")
+        self.client.reconnect_delay_set(0.2, 1.0)
+        self.client.on_connect = lambda c, *a: c.subscribe(f"{prefix}/#", 1)
+        self.client.on_message = self._got
+        self.client.connect("127.0.0.1", port)
+        self.client.loop_start()
+
+    def _got(self, client, userdata, m) -> None:
+        serial, topic = m.topic.split("/")[-2:]
+        if topic in ("order", "instantActions"):
+            return  # our own
+        msg = json.loads(m.payload)
+        problems = [e.message for e in self.check[topic].iter_errors(msg)]
+        with self.lock:
+            self.messages.append((serial, topic, msg, bool(m.retain)))
+            self.invalid += [f"{topic}: {p}" for p in problems]
+
+    def of(self, serial: str, topic: str) -> list[dict]:
+        with self.lock:
+            return [m for s, t, m, _ in self.messages if s == serial and t == topic]
+
+    def send(self, serial: str, topic: str, msg: dict) -> None:
+        self.client.publish(f"{self.prefix}/{serial}/{topic}", json.dumps(msg), 0)
+
+    def wait(self, what, timeout: float = 60.0, every: float = 0.1):
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            found = what()
+            if found:
+                return found
+            time.sleep(every)
+        raise AssertionError(f"not seen within {timeout} s: {what.__doc__ or what}")
+
+    def close(self) -> None:
+        self.client.disconnect()
+        self.client.loop_stop()

@@ -1,0 +1,145 @@
+"""The bridge end to end over a real broker (mosquitto, else amqtt): ``python -m agvsumo
+vda5050`` in its own process, a master control of the tests' own (tests/mqtt_broker.py)
+that validates every message it receives against the 2.1.0 schemas. An order with a pick
+and a drop to its end, factsheet and state requests, a clean stop (OFFLINE) and what
+``--out`` holds; a broker restarted mid-order; a killed bridge (its last will); bad
+brokers."""
+
+import json
+import signal
+import subprocess
+import sys
+
+import pandas as pd
+import pytest
+
+from tests.helpers import ROOT, SPUR_AND_CORRIDOR, cli, make_scenario
+from tests.mqtt_broker import Broker, Master
+from tests.test_vda5050_drive import DROP, TO_Y_AND_BACK, actions_of, instant
+from tests.test_vda5050_orders import order, pick
+
+pytest.importorskip("paho.mqtt")
+
+
+@pytest.fixture(scope="module")
+def cfg(tmp_path_factory):
+    return make_scenario(tmp_path_factory.mktemp("vda-mqtt"), SPUR_AND_CORRIDOR, 2)
+
+
+@pytest.fixture
+def broker(tmp_path):
+    if Broker(tmp_path).kind == "amqtt":
+        pytest.importorskip("amqtt", reason="no mosquitto and no amqtt (pip install amqtt)")
+    b = Broker(tmp_path)
+    b.start()
+    yield b
+    b.stop()
+
+
+def bridge(cfg, broker, *args, agvs=1):
+    return subprocess.Popen(
+        [sys.executable, "-m", "agvsumo", "vda5050", str(cfg), "--broker", broker.url,
+         "--agvs", str(agvs), "--speed-factor", "20", "--visualization", "0.5", *args],
+        cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+
+
+def online(master, serial="agv0"):
+    def seen():
+        """the AGV ONLINE"""
+        states = master.of(serial, "connection")
+        return states and states[-1]["connectionState"] == "ONLINE" and master.of(serial, "state")
+
+    master.wait(seen, 60)
+
+
+def finished(master, *ids, serial="agv0"):
+    def seen():
+        """the order's actions FINISHED"""
+        s = master.of(serial, "state")
+        return s and all(actions_of(s[-1]).get(i) == "FINISHED" for i in ids) and s[-1]
+
+    return seen
+
+
+def test_an_order_over_the_broker_runs_to_its_end(cfg, broker, tmp_path):
+    master = Master(broker.port)
+    proc = bridge(cfg, broker, "--out", tmp_path / "out", "--vda-version", "2.0.0")
+    try:
+        online(master)
+        master.send("agv0", "order", order(TO_Y_AND_BACK, actions={"y": [pick("p1")],
+                                                                   "d": [DROP]}))  # fmt: skip
+        last = master.wait(finished(master, "p1", "d1"), 90)
+        assert last["lastNodeId"] == "d" and last["nodeStates"] == [] and not last["loads"]
+        assert last["version"] == "2.0.0"
+        master.send("agv0", "instantActions", instant(("f1", "factsheetRequest"),
+                                                      ("s1", "stateRequest")))  # fmt: skip
+        master.wait(lambda: len(master.of("agv0", "factsheet")) >= 2, 20)
+        master.wait(lambda: actions_of(master.of("agv0", "state")[-1]).get("s1") == "FINISHED")
+    finally:
+        proc.send_signal(signal.SIGTERM)
+        out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 0, err
+    assert "orders received 1, finished 1" in out
+    master.wait(lambda: master.of("agv0", "connection")[-1]["connectionState"] == "OFFLINE")
+    states = master.of("agv0", "state")
+    ids = [s["headerId"] for s in states]
+    assert ids == sorted(ids) and len(set(ids)) == len(ids)  # counted up per topic
+    seq = [s["lastNodeSequenceId"] for s in states if s["orderId"] == "o1"]
+    assert seq == sorted(seq) and seq[-1] == 18
+    p1 = [actions_of(s).get("p1") for s in states if "p1" in actions_of(s)]
+    assert p1 == sorted(p1, key=["WAITING", "RUNNING", "FINISHED"].index)
+    assert master.of("agv0", "visualization")
+    assert master.invalid == []
+    master.close()
+    orders = pd.read_csv(tmp_path / "out" / "orders.csv")
+    assert list(orders.event) == ["received", "finished"]
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["measures"]["orders_finished"] == 1 and summary["measures"]["collisions"] == 0
+    events = pd.read_csv(tmp_path / "out" / "events.csv")
+    assert list(events[events.kind.isin(["pickup", "dropped"])].station) == ["y", "d"]
+
+
+def test_the_bridge_reconnects_after_a_broker_restart_and_goes_on(cfg, broker):
+    master = Master(broker.port)
+    proc = bridge(cfg, broker)
+    try:
+        online(master)
+        master.send("agv0", "order", order(TO_Y_AND_BACK, actions={"d": [DROP]} | {
+            "y": [pick("p1")]}))  # fmt: skip
+        master.wait(lambda: master.of("agv0", "state")[-1]["lastNodeId"] in ("b", "x"), 30)
+        broker.stop()
+        broker.start()
+        before = len(master.of("agv0", "connection"))
+        master.wait(lambda: len(master.of("agv0", "connection")) > before, 30)
+        assert master.of("agv0", "connection")[-1]["connectionState"] == "ONLINE"
+        last = master.wait(finished(master, "p1", "d1"), 90)
+        assert last["lastNodeId"] == "d"
+    finally:
+        proc.send_signal(signal.SIGTERM)
+        proc.communicate(timeout=60)
+    assert proc.returncode == 0
+    assert master.invalid == []
+    master.close()
+
+
+def test_a_killed_bridge_leaves_its_last_will(cfg, broker):
+    master = Master(broker.port)
+    proc = bridge(cfg, broker, agvs=2)
+    online(master, "agv1")
+    proc.kill()
+    proc.communicate(timeout=30)
+    for serial in ("agv0", "agv1"):
+        master.wait(lambda s=serial: master.of(s, "connection")[-1]["connectionState"]
+                    == "CONNECTIONBROKEN", 40)  # fmt: skip
+    assert master.invalid == []
+    master.close()
+
+
+@pytest.mark.parametrize("url, says", [("mqtt://127.0.0.1:1", "cannot connect"),
+                                       ("http://127.0.0.1", "expected mqtt://HOST[:PORT]"),
+                                       ("mqtt://no-such-host.invalid:1883", "cannot connect")])
+def test_a_bad_broker_is_a_one_line_error(cfg, url, says):
+    r = cli("vda5050", cfg, "--broker", url, "--duration", "10", timeout=120)
+    assert r.returncode == 1
+    assert r.stderr.count("\n") == 1 and says in r.stderr and "Traceback" not in r.stderr

@@ -7,6 +7,7 @@ Each step the fleet builds a :class:`View`; the controller returns a list of dec
 * :class:`PickUp` / :class:`Drop` -- at a standing AGV's station, with an empty plan;
 * :class:`Stay` -- drop the uncommitted plan: stop at the next committed station;
 * :class:`Charge` -- at a standing AGV's charge station, with an empty plan (batteries on);
+  :class:`StopCharge` ends a charge where the AGV stands (a master control's stopCharging);
 * :class:`Assign` / :class:`Consider` -- what the AGV works for, recorded for the measures
   (a binding assignment, or the field method's current most important transport);
   ``Consider(agv, None)`` also ends a binding assignment not yet picked up (CNET's AGV
@@ -138,6 +139,11 @@ class Charge:
     """Charge on the charge station the AGV stands on, free, until the battery is at its
     full level (:class:`~agvsumo.battery.BatterySettings`) or a new plan sends it away."""
 
+    agv: str
+
+
+@dataclass(frozen=True)
+class StopCharge:
     agv: str
 
 

@@ -38,7 +38,8 @@ class Broker:
             cmd = [shutil.which("mosquitto"), "-c", str(conf)]
         else:
             conf = self.tmp / "amqtt.yaml"
-            conf.write_text(f"listeners:\n  default:\n    type: tcp\n    bind: 127.0.0.1:{self.port}\n"
+            conf.write_text("listeners:\n  default:\n    type: tcp\n"
+                            f"    bind: 127.0.0.1:{self.port}\n"
                             "plugins:\n  amqtt.plugins.authentication.AnonymousAuthPlugin:\n"
                             "    allow_anonymous: true\n")  # fmt: skip
             cmd = [sys.executable, "-c", "from amqtt.scripts.broker_script import main; main()",
@@ -65,12 +66,17 @@ class Broker:
 
 
 def validators() -> dict:
-    """The 2.1.0 schemas (the shared copy where it is there, else the package's)."""
+    """The 2.1.0 schemas (the shared copy where it is there, else the package's); and for
+    2.0.0 factsheets the same with 2.0's spelling of a navigation type, which 2.1 mended
+    (``PHYSICAL_LINDE_GUIDED``: the bridge writes it so for 2.0.0, as openTCS checks)."""
     out = {}
     for topic in ("connection", "state", "visualization", "factsheet"):
         path = SHARED / f"{topic}.schema.json"
         doc = json.loads(path.read_text()) if path.is_file() else schema(topic)
         out[topic] = jsonschema.Draft202012Validator(doc)
+    nav = doc["properties"]["typeSpecification"]["properties"]["navigationTypes"]["items"]
+    nav["enum"] = [*nav["enum"], "PHYSICAL_LINDE_GUIDED"]
+    out["factsheet 2.0.0"] = jsonschema.Draft202012Validator(doc)
     return out
 
 
@@ -96,7 +102,8 @@ class Master:
         if topic in ("order", "instantActions"):
             return  # our own
         msg = json.loads(m.payload)
-        problems = [e.message for e in self.check[topic].iter_errors(msg)]
+        check = self.check.get(f"{topic} {msg.get('version')}", self.check[topic])
+        problems = [e.message for e in check.iter_errors(msg)]
         with self.lock:
             self.messages.append((serial, topic, msg, bool(m.retain)))
             self.invalid += [f"{topic}: {p}" for p in problems]

@@ -160,3 +160,79 @@ def test_a_head_on_stalemate_is_reported_and_left_to_the_master_control(cfg):
     p = play(cfg, 2, script, 300)
     assert [p.of(i)[-1]["lastNodeId"] for i in (0, 1)] == ["e", "d"]
     assert p.result.measures["collisions"] == 0
+
+
+def test_an_edge_action_runs_at_the_edge_start_and_unknown_instant_actions_fail(cfg):
+    msg = order(["a", "f", "b", "x", "y", "x", "b", "c", "e", "d"])
+    msg["edges"][4]["actions"] = [pick("p1")]  # on y -> x: run on y, before it drives
+    msg["edges"][8]["actions"] = [DROP]  # on e -> d: dropped on e? no drop location there
+    script = [(1, 0, "order", msg), (2, 0, "instantActions", instant(("w1", "liftFork")))]
+    p = play(cfg, 1, script, 300)
+    valid(p.of(0))
+    last = p.of(0)[-1]
+    assert actions_of(last)["p1"] == "FINISHED" and actions_of(last)["w1"] == "FAILED"
+    ev = p.result.events
+    assert list(ev[ev.kind == "pickup"].station) == ["y"]
+    assert list(ev[ev.kind == "dropped"].station) == ["e"]  # a master control's drop: anywhere
+    kinds = [e["errorType"] for e in p.of(0)[2]["errors"]]
+    assert kinds == ["actionError"]  # liftFork
+
+
+CHARGER = SPUR_AND_CORRIDOR.replace('id="k" x="-16" y="0" type="park"',
+                                    'id="k" x="-16" y="0" type="charge"')  # fmt: skip
+
+
+def test_charging_actions_with_batteries_on(tmp_path):
+    cfg = make_scenario(tmp_path, CHARGER, 1)
+    start = {"actionId": "c1", "actionType": "startCharging", "blockingType": "HARD"}
+    script = [(1, 0, "order", order(["a", "k"], actions={"k": [start]})),
+              (200, 0, "instantActions", instant(("c2", "stopCharging")))]  # fmt: skip
+    settings = [("battery", "1"), ("battery_start_pct", "50")]
+    p = play(cfg, 1, script, 260, settings)
+    states = p.of(0)
+    valid(states)
+    charging = [s for s in states if s["batteryState"]["charging"]]
+    assert charging and actions_of(charging[-1])["c1"] == "FINISHED"
+    last = states[-1]
+    assert not last["batteryState"]["charging"] and actions_of(last)["c2"] == "FINISHED"
+    assert last["batteryState"]["batteryCharge"] > charging[0]["batteryState"]["batteryCharge"]
+    # without batteries it fails, saying why; the AGV is not stuck
+    p = play(cfg, 1, script[:1], 60)
+    assert actions_of(p.of(0)[-1])["c1"] == "FAILED"
+    assert "battery=1" in p.of(0)[-1]["errors"][0]["errorDescription"]
+
+
+def opentcs_order(layout, path, oid, actions):
+    """An order as openTCS's VDA 5050 driver writes one: path names ``A --- B`` as edge ids,
+    node positions in metres."""
+    msg = order(path, oid=oid, actions=actions)
+    for node in msg["nodes"]:
+        s = layout.stations[node["nodeId"]]
+        node["nodePosition"] = {"x": s.x, "y": s.y, "mapId": "plant"}
+    for edge in msg["edges"]:
+        edge["edgeId"] = f"{edge['startNodeId']} --- {edge['endNodeId']}"
+    return msg
+
+
+def test_the_plant_imported_from_opentcs_runs_orders_on_its_point_names():
+    from agvsumo.distances import Distances
+    from agvsumo.scenario import load_scenario
+    from tests.helpers import ROOT
+
+    cfg = ROOT / "scenarios" / "plant.sumocfg"
+    layout = load_scenario(cfg).layout
+    d = Distances(layout)
+    one = d.path("PK1", "RA2") + d.path("RA2", "RA1")[1:]
+    two = d.path("PK2", "RC2") + d.path("RC2", "RC3")[1:]
+    acts_one = {"RA2": [pick("p1")], "RA1": [DROP]}
+    acts_two = {"RC2": [pick("p2")], "RC3": [dict(DROP, actionId="d2")]}
+    script = [(1, 0, "order", opentcs_order(layout, one, "o1", acts_one)),
+              (1, 1, "order", opentcs_order(layout, two, "o2", acts_two))]  # fmt: skip
+    p = play(cfg, 2, script, 900)
+    for i, (end, acts) in enumerate([("RA1", {"p1", "d1"}), ("RC3", {"p2", "d2"})]):
+        valid(p.of(i))
+        last = p.of(i)[-1]
+        assert last["lastNodeId"] == end and last["nodeStates"] == []
+        assert {k for k, v in actions_of(last).items() if v == "FINISHED"} == acts
+    m = p.result.measures
+    assert m["collisions"] == 0 and m["shared_station_steps"] == 0 and m["teleports"] == 0

@@ -80,4 +80,5 @@ def test_an_idle_state_visualization_and_factsheet_are_valid():
     valid("factsheet", sheet)
     assert sheet["physicalParameters"]["speedMax"] == float(AGV_VTYPE["maxSpeed"])
     types = {a["actionType"]: a["actionScopes"] for a in sheet["protocolFeatures"]["agvActions"]}
-    assert types["pick"] == ["NODE"] and types["cancelOrder"] == ["INSTANT"]
+    assert types["pick"] == ["NODE", "EDGE"] and types["cancelOrder"] == ["INSTANT"]
+    assert types["startCharging"] == ["INSTANT", "NODE"]

@@ -136,9 +136,14 @@ def test_a_killed_bridge_leaves_its_last_will(cfg, broker):
     master.close()
 
 
-@pytest.mark.parametrize("url, says", [("mqtt://127.0.0.1:1", "cannot connect"),
-                                       ("http://127.0.0.1", "expected mqtt://HOST[:PORT]"),
-                                       ("mqtt://no-such-host.invalid:1883", "cannot connect")])
+@pytest.mark.parametrize(
+    "url, says",
+    [
+        ("mqtt://127.0.0.1:1", "cannot connect"),
+        ("http://127.0.0.1", "expected mqtt://HOST[:PORT]"),
+        ("mqtt://no-such-host.invalid:1883", "cannot connect"),
+    ],
+)
 def test_a_bad_broker_is_a_one_line_error(cfg, url, says):
     r = cli("vda5050", cfg, "--broker", url, "--duration", "10", timeout=120)
     assert r.returncode == 1

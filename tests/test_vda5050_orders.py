@@ -100,3 +100,15 @@ def test_stale_and_disconnected_updates_are_rejected():
     got = receive(order(["B", "D"], update=4, first_seq=2), LAYOUT, held, False, "B", 2)
     assert [n.id for n in got.nodes] == ["B", "D"]
     assert receive(order(["D", "B"], oid="o9"), LAYOUT, got, False, "D", 4).id == "o9"
+
+
+@pytest.mark.parametrize("version, accepted", [("2.0.0", True), ("2.1.0", False)])
+def test_a_trajectory_without_degree_is_valid_in_2_0_only(version, accepted):
+    msg = order(["A", "B"]) | {"version": version}
+    msg["edges"][0]["trajectory"] = {"knotVector": [0, 0, 1, 1],
+                                     "controlPoints": [{"x": 0, "y": 0}, {"x": 10, "y": 0}]}  # fmt: skip
+    if accepted:
+        assert receive(msg, LAYOUT, None, False, "A", 0).nodes[-1].id == "B"
+    else:
+        with pytest.raises(Rejected, match="degree"):
+            receive(msg, LAYOUT, None, False, "A", 0)

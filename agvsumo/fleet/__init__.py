@@ -48,6 +48,7 @@ from agvsumo.view import (
     PickUp,
     Reroute,
     Stay,
+    StopCharge,
     View,
 )
 
@@ -216,6 +217,9 @@ class Fleet:
                 self.tasks.drop(agv, now)
             elif isinstance(d, Charge):
                 self.tasks.charge(agv, now)
+            elif isinstance(d, StopCharge):
+                if agv.task == "charge":
+                    self.tasks.end_charge(agv, now)
             elif isinstance(d, Assign):
                 agv.assigned = d.transport
                 self.rec.event(now, "considered", agv.id, d.transport, None)

@@ -30,12 +30,14 @@ from __future__ import annotations
 
 import math
 
-from agvsumo.vda5050.messages import Snapshot, Vehicle
+from agvsumo.vda5050.messages import INSTANT_ACTIONS, Snapshot, Vehicle
 from agvsumo.vda5050.orders import Action, Order, Rejected, receive
 from agvsumo.vda5050.progress import FAILED, FINISHED, RUNNING, WAITING, Progress
-from agvsumo.view import AgvView, Append, Drop, PickUp, Stay
+from agvsumo.view import AgvView, Append, Charge, Drop, PickUp, Stay, StopCharge
 
-INSTANT = ("cancelOrder", "startPause", "stopPause", "factsheetRequest", "stateRequest")
+#: the error types of a rejected order: a master control (openTCS's driver) takes any of
+#: them in the state for a rejection, so they go once an order or update is accepted
+REJECTIONS = ("validationError", "orderError", "noRouteError", "orderUpdateError")
 BLOCKED_AFTER = 5.0  # s standing in another AGV's way before the warning
 
 
@@ -79,6 +81,7 @@ class VdaAgv:
             return
         if order is None:
             return
+        self.errors = [e for e in self.errors if e[0] not in REJECTIONS]  # (answered now)
         if held is not None and order.id == held.id:
             p.take(order)
             self._queue_at_start(order)
@@ -90,7 +93,7 @@ class VdaAgv:
     def _new_order(self, order: Order, now: float) -> None:
         self.progress = Progress(order)
         self.cancelled = False
-        self.errors.clear()  # they were about the orders before
+        self.errors.clear()  # they were about the order before
         self.instant = {k: e for k, e in self.instant.items() if e[1] == RUNNING}
         self.planned = order.nodes[0].sequence
         self.last_node, self.last_seq = order.nodes[0].id, order.nodes[0].sequence
@@ -103,13 +106,13 @@ class VdaAgv:
         (or, for an update, reaches or has reached at the held base's end): run there."""
         first, p = order.nodes[0], self.progress
         if first.sequence <= p.done:
-            self.queue += [a for a in first.actions if p.status(a.id) == WAITING
+            self.queue += [a for a in p.actions_at(first) if p.status(a.id) == WAITING
                            and a not in self.queue and a != self.current]  # fmt: skip
 
     def instant_action(self, action: dict, v: AgvView) -> None:
         aid, kind = action["actionId"], action["actionType"]
         self.dirty = True
-        if kind not in INSTANT:
+        if kind not in INSTANT_ACTIONS:
             self.instant[aid] = [kind, FAILED, "not supported"]
             refs = (("actionId", aid), ("actionType", kind))
             self.errors.append(("actionError", "WARNING", f"{kind!r} is not supported", refs))
@@ -123,6 +126,9 @@ class VdaAgv:
             self.paused = False
         elif kind == "factsheetRequest":
             self.outbox.append("factsheet")
+        elif kind in ("startCharging", "stopCharging"):  # run as node actions, where it stands
+            self.queue.insert(0, Action(aid, kind))
+            status = WAITING
         self.instant[aid] = [kind, status, ""]
 
     def _cancel(self, aid: str, v: AgvView) -> str:
@@ -138,17 +144,19 @@ class VdaAgv:
 
     # ------------------------------------------------------------ each step
 
-    def step(self, v: AgvView, transports, now: float) -> list:
-        """The fleet's decisions for this AGV after reading where it is."""
+    def step(self, v: AgvView, transports, now: float, chargers: frozenset = frozenset()) -> list:
+        """The fleet's decisions for this AGV after reading where it is; ``chargers``: the
+        charge stations in use (batteries on)."""
         self._traverse(v)
         out = []
         if self.stop:
             out.append(Stay(v.id))
             self.stop = False
             self.planned = self._sequence_of(v.committed)
-        if v.station is not None:
-            out += self._run_actions(v, transports)
-        if v.station is not None and self.current is None and not self.queue:
+        free = v.station is not None and not v.plan  # standing where its plan ends
+        if free:
+            out += self._run_actions(v, transports, chargers)
+        if free and self.current is None and not self.queue:
             self._settle_instant()
         out += self._drive(v)
         self._watch_blocking(v, now)
@@ -183,35 +191,46 @@ class VdaAgv:
         if p is None or self.paused or self.cancelled or self.current or self.queue:
             return []
         ahead = p.ahead()
-        if any(n.actions for n in ahead if n.sequence <= self.planned):
+        if any(p.actions_at(n) for n in ahead if n.sequence <= self.planned):
             return []
         stretch = []
         for n in ahead:
             if n.sequence > self.planned:
                 stretch.append(n)
-                if n.actions:
+                if p.actions_at(n):
                     break
         if not stretch:
             return []
         self.planned = stretch[-1].sequence
         return [Append(v.id, tuple(n.id for n in stretch))]
 
-    def _run_actions(self, v: AgvView, transports) -> list:
-        """Start the next action at this node, or see whether the running one is done."""
+    def _run_actions(self, v: AgvView, transports, chargers) -> list:
+        """Start the next action at this station, or carry the running one on."""
         if self.current is None and self.queue:
             self.current = self.queue.pop(0)
             self._set(self.current, RUNNING)
-            failure = self._cannot(self.current, v)
+            failure = self._cannot(self.current, v, chargers)
             if failure:
                 self._end_action(FAILED, failure)
                 return []
-            if self.current.type == "pick":
-                self.want_pick = v.station
-            else:
-                return [Drop(v.id)]
-        a = self.current
-        if a is None:
+            return self._begin(self.current, v)
+        return self._carry_on(self.current, v, transports) if self.current else []
+
+    def _begin(self, a: Action, v: AgvView) -> list:
+        if a.type == "pick":
+            self.want_pick = v.station  # a packet there in the next step
             return []
+        if a.type == "drop":
+            return [Drop(v.id)]
+        if a.type == "startCharging":
+            return [Charge(v.id)]
+        if v.task == "charge":  # stopCharging
+            return [StopCharge(v.id)]
+        self._end_action(FINISHED, "was not charging")
+        return []
+
+    def _carry_on(self, a: Action, v: AgvView, transports) -> list:
+        """The running action: over, or its next decision."""
         if a.type == "pick":
             if v.load is not None and v.task is None:
                 self._end_action(FINISHED, v.load)
@@ -220,19 +239,31 @@ class VdaAgv:
                             and t.state == "waiting"), None)  # fmt: skip
                 if tid is not None:
                     return [PickUp(v.id, tid)]
-        elif v.load is None and v.task is None:
+        elif a.type == "drop":
+            if v.load is None and v.task is None:
+                self._end_action(FINISHED)
+        elif a.type == "startCharging":  # it charges, or was full at once
+            self._end_action(FINISHED, "charging" if v.task == "charge" else "battery full")
+        elif v.task != "charge":  # stopCharging
             self._end_action(FINISHED)
         return []
 
-    def _cannot(self, a: Action, v: AgvView) -> str:
+    def _cannot(self, a: Action, v: AgvView, chargers: frozenset) -> str:
         if a.type == "pick" and v.load is not None:
             return f"already carries {v.load}"
         if a.type == "drop" and v.load is None:
             return "carries no load to drop"
+        if a.type == "startCharging" and v.soc is None:
+            return "batteries are off in this run (--set battery=1)"
+        if a.type == "startCharging" and v.station not in chargers:
+            return f"{v.station} is no charge station in use"
         return ""
 
     def _set(self, a: Action, status: str, result: str = "") -> None:
-        self.progress.set_action(a.id, status, result)
+        if a.id in self.instant:
+            self.instant[a.id][1:] = [status, result]
+        else:
+            self.progress.set_action(a.id, status, result)
         self.dirty = True
 
     def _end_action(self, status: str, result: str = "") -> None:

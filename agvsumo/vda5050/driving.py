@@ -11,6 +11,7 @@ import queue
 from collections.abc import Callable
 from typing import ClassVar
 
+from agvsumo.battery import chargers_in_use
 from agvsumo.transports import OPEN_DROP, Demand
 from agvsumo.vda5050.agent import VdaAgv
 from agvsumo.vda5050.messages import schema
@@ -42,6 +43,7 @@ class VdaController:
         self.inbox = inbox  # (AGV index, topic, message dict or a JSON error text)
         self.demand = demand
         self.params: dict = {}
+        self.chargers: frozenset | None = None  # the charge stations in use, at the first step
 
     def decide(self, view, _inbox) -> list:
         now = view.time
@@ -52,8 +54,11 @@ class VdaController:
                 break
             self._deliver(self.agents[index], view.agvs[index], topic, msg, now)
         out = []
+        if self.chargers is None:
+            self.chargers = frozenset(chargers_in_use(view.layout.charges, view.battery)
+                                      if view.battery else ())  # fmt: skip
         for agent, v in zip(self.agents, view.agvs, strict=True):
-            out += agent.step(v, view.transports, now)
+            out += agent.step(v, view.transports, now, self.chargers)
             if agent.want_pick is not None:
                 self.demand.asked.append(agent.want_pick)
                 agent.want_pick = None

@@ -18,7 +18,12 @@ from datetime import UTC, datetime
 from agvsumo.errors import AgvsumoError
 
 VERSIONS = ("2.0.0", "2.1.0")
-ACTIONS = ("pick", "drop")  # run as the dwell; anything else is FAILED with an error
+#: node and edge actions: pick and drop run as the dwell; the charging ones need batteries
+#: on (``--set battery=1``) and a charge station; anything else is rejected with the order
+ACTIONS = ("pick", "drop", "startCharging", "stopCharging")
+#: instant actions (the charging ones run as node actions do, where the AGV stands)
+INSTANT_ACTIONS = ("cancelOrder", "startPause", "stopPause", "factsheetRequest",
+                   "stateRequest", "startCharging", "stopCharging")  # fmt: skip
 CONNECTION_STATES = ("ONLINE", "OFFLINE", "CONNECTIONBROKEN")
 
 
@@ -137,24 +142,29 @@ def _error(kind: str, level: str, description: str = "", references: tuple = ())
 def factsheet(vehicle: Vehicle, vtype: dict, state_interval: float = 30.0) -> dict:
     """The factsheet (specification 6.15) of an AGV of SUMO vehicle type ``vtype`` (its
     ``length``, ``width``, ``maxSpeed``, ``accel`` and ``decel``), as agvsumo simulates it:
-    a carrier on line-guided tracks, one load, pick and drop as node actions."""
+    a carrier on line-guided tracks, one load, pick and drop as node or edge actions."""
     header = vehicle.header("factsheet", datetime.now(UTC))
+    # 2.0's schema spells it so (2.1 mended it); openTCS checks messages against 2.0's
+    navigation = "PHYSICAL_LINDE_GUIDED" if vehicle.version == "2.0.0" else "PHYSICAL_LINE_GUIDED"
     num = lambda k: float(vtype[k])  # noqa: E731
-    actions = [{"actionType": a, "actionScopes": ["NODE"],
-                "actionDescription": f"{a} a packet at the node (the run's dwell time)"}
-               for a in ACTIONS]  # fmt: skip
-    actions += [
-        {"actionType": a, "actionScopes": ["INSTANT"]}
-        for a in ("cancelOrder", "startPause", "stopPause", "factsheetRequest", "stateRequest")
-    ]
+    actions = [{"actionType": a, "actionScopes": ["NODE", "EDGE"],
+                "actionDescription": f"{a} a packet (the run's dwell time; on an edge: at "
+                                     "its start node)"}
+               for a in ("pick", "drop")]  # fmt: skip
+    actions += [{"actionType": a, "actionScopes": ["INSTANT", "NODE"],
+                 "actionDescription": "on a charge station, batteries on"}
+                for a in ("startCharging", "stopCharging")]  # fmt: skip
+    actions += [{"actionType": a, "actionScopes": ["INSTANT"]}
+                for a in INSTANT_ACTIONS if a not in ACTIONS]  # fmt: skip
     return header | {
         "typeSpecification": {"seriesName": "agvsumo simulated AGV", "agvKinematic": "DIFF",
                               "agvClass": "CARRIER", "maxLoadMass": 100.0,
                               "localizationTypes": ["NATURAL"],
-                              "navigationTypes": ["PHYSICAL_LINE_GUIDED"]},
+                              "navigationTypes": [navigation]},
         "physicalParameters": {"speedMin": 0.0, "speedMax": num("maxSpeed"),
                                "accelerationMax": num("accel"),
-                               "decelerationMax": num("decel"), "heightMax": 0.5,
+                               "decelerationMax": num("decel"), "heightMin": 0.5,
+                               "heightMax": 0.5,
                                "width": num("width"), "length": num("length")},
         "protocolLimits": {"maxStringLens": {}, "maxArrayLens": {},
                            "timing": {"minOrderInterval": 0.0,

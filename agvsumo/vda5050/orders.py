@@ -8,7 +8,8 @@ rejections (6.6.4):
 * not valid against the order schema: ``validationError``;
 * a node that is no station, a node position off its station by more than its
   ``allowedDeviationXY`` (else :data:`POSITION_TOLERANCE`), an action it cannot run
-  (anything but pick and drop): ``orderError``, with the field as a reference;
+  (anything but :data:`~agvsumo.vda5050.messages.ACTIONS`): ``orderError``, with the
+  field as a reference;
 * an edge whose nodes the layout does not join in that direction, or a new order that does
   not start where the AGV stands: ``noRouteError`` (our name: the specification's figure
   rejects, and names no error type for it);
@@ -77,12 +78,25 @@ class Order:
         return Order(self.id, update.update_id, nodes, edges)
 
 
-_VALIDATOR = jsonschema.Draft202012Validator(schema("order"))
+def _validators() -> dict[str, jsonschema.Validator]:
+    """The 2.1.0 order schema, and for orders of version 2.0.x the same less the one
+    thing 2.1 requires that 2.0 does not (an edge trajectory's ``degree``; agvsumo drives
+    its straight segments and ignores trajectories anyway)."""
+    doc = schema("order")
+    v21 = jsonschema.Draft202012Validator(doc)
+    trajectory = doc["properties"]["edges"]["items"]["properties"]["trajectory"]
+    trajectory["required"] = [k for k in trajectory["required"] if k != "degree"]
+    return {"2.1": v21, "2.0": jsonschema.Draft202012Validator(doc)}
+
+
+_VALIDATORS = _validators()
 
 
 def parse(msg: dict) -> Order:
     """The order of a message, or :class:`Rejected` (``validationError``)."""
-    problems = sorted(_VALIDATOR.iter_errors(msg), key=lambda e: list(e.path))
+    version = str(msg.get("version", "")) if isinstance(msg, dict) else ""
+    check = _VALIDATORS["2.0" if version.startswith("2.0") else "2.1"]
+    problems = sorted(check.iter_errors(msg), key=lambda e: list(e.path))
     if problems:
         where = "/".join(str(p) for p in problems[0].path) or "order"
         raise Rejected("validationError", f"{where}: {problems[0].message}",
@@ -128,7 +142,8 @@ def check_map(msg: dict, order: Order, layout: Layout) -> None:
     for step in order.nodes + order.edges:
         for a in step.actions:
             if a.type not in ACTIONS:
-                raise Rejected("orderError", f"action {a.type!r} cannot be run (pick, drop)",
+                known = ", ".join(ACTIONS)
+                raise Rejected("orderError", f"action {a.type!r} cannot be run ({known})",
                                (("actionId", a.id), ("actionType", a.type)))  # fmt: skip
 
 

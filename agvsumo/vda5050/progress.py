@@ -4,8 +4,9 @@ edgeStates shrinking as it drives, its actionStates, and a cancellation (6.6.3, 
 A node is traversed when the AGV reaches it; it then leaves ``nodeStates``, and the edge
 that led to it leaves ``edgeStates``. The first node of an accepted order is where the AGV
 stands: traversed at once. A node's actions are WAITING until the AGV reaches it, then run
-one after another (RUNNING, then FINISHED or FAILED); an edge's actions are not used (the
-factsheet offers pick and drop on nodes only).
+one after another (RUNNING, then FINISHED or FAILED); an edge's actions run at its start
+node, after the node's own, once the edge is released (a pick or a drop is a dwell: it
+cannot be done driving).
 """
 
 from __future__ import annotations
@@ -27,9 +28,16 @@ class Progress:
         """The held order becomes ``order`` (an update stitched onto it): its new actions
         join as WAITING, those already known keep their state."""
         self.order = order
-        for step in order.nodes:
+        self._edges = {e.sequence: e for e in order.edges}
+        for step in order.nodes + order.edges:
             for a in step.actions:
                 self.actions.setdefault(a.id, [a.type, WAITING, ""])
+
+    def actions_at(self, node: Step) -> list:
+        """What runs at ``node``: its actions, then those of the released edge leaving it
+        (a dwell cannot be done driving: an edge's pick or drop runs at its start)."""
+        edge = self._edges.get(node.sequence + 1)
+        return list(node.actions) + list(edge.actions if edge and edge.released else ())
 
     def ahead(self) -> list[Step]:
         """The base nodes still to reach, in order."""
@@ -42,7 +50,7 @@ class Progress:
         if step.id != node:
             raise ValueError(f"reached {node}, the order's next node is {step.id}")
         self.done, self.last_node = step.sequence, step.id
-        return list(step.actions)
+        return self.actions_at(step)
 
     def status(self, action_id: str) -> str:
         return self.actions[action_id][1]
@@ -63,8 +71,8 @@ class Progress:
         ahead = [n.sequence for n in self.ahead() if n.id == stop_at]
         if stop_at is not None and stop_at != self.last_node and ahead:
             last = ahead[0]
-        self.order = Order(o.id, o.update_id, tuple(n for n in o.nodes if n.sequence <= last),
-                           tuple(e for e in o.edges if e.sequence < last))  # fmt: skip
+        self.take(Order(o.id, o.update_id, tuple(n for n in o.nodes if n.sequence <= last),
+                        tuple(e for e in o.edges if e.sequence < last)))  # fmt: skip
 
     @property
     def busy(self) -> bool:

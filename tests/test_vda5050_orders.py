@@ -105,8 +105,8 @@ def test_stale_and_disconnected_updates_are_rejected():
 @pytest.mark.parametrize("version, accepted", [("2.0.0", True), ("2.1.0", False)])
 def test_a_trajectory_without_degree_is_valid_in_2_0_only(version, accepted):
     msg = order(["A", "B"]) | {"version": version}
-    msg["edges"][0]["trajectory"] = {"knotVector": [0, 0, 1, 1],
-                                     "controlPoints": [{"x": 0, "y": 0}, {"x": 10, "y": 0}]}  # fmt: skip
+    points = [{"x": 0, "y": 0}, {"x": 10, "y": 0}]
+    msg["edges"][0]["trajectory"] = {"knotVector": [0, 0, 1, 1], "controlPoints": points}
     if accepted:
         assert receive(msg, LAYOUT, None, False, "A", 0).nodes[-1].id == "B"
     else:

@@ -82,8 +82,8 @@ def _validators() -> dict[str, jsonschema.Validator]:
     """The 2.1.0 order schema, and for orders of version 2.0.x the same less the one
     thing 2.1 requires that 2.0 does not (an edge trajectory's ``degree``; agvsumo drives
     its straight segments and ignores trajectories anyway)."""
-    doc = schema("order")
-    v21 = jsonschema.Draft202012Validator(doc)
+    v21 = jsonschema.Draft202012Validator(schema("order"))
+    doc = schema("order")  # (a fresh copy: the validator keeps the other)
     trajectory = doc["properties"]["edges"]["items"]["properties"]["trajectory"]
     trajectory["required"] = [k for k in trajectory["required"] if k != "degree"]
     return {"2.1": v21, "2.0": jsonschema.Draft202012Validator(doc)}

@@ -224,7 +224,9 @@ def test_the_plant_imported_from_opentcs_runs_orders_on_its_point_names():
     d = Distances(layout)
     one = d.path("PK1", "RA2") + d.path("RA2", "RA1")[1:]
     two = d.path("PK2", "RC2") + d.path("RC2", "RC3")[1:]
-    acts_one = {"RA2": [pick("p1")], "RA1": [DROP]}
+    # openTCS's driver sends its operations as the actionType: its default names run too
+    load = dict(pick("p1"), actionType="Load cargo")
+    acts_one = {"RA2": [load], "RA1": [dict(DROP, actionType="Unload  CARGO")]}
     acts_two = {"RC2": [pick("p2")], "RC3": [dict(DROP, actionId="d2")]}
     script = [(1, 0, "order", opentcs_order(layout, one, "o1", acts_one)),
               (1, 1, "order", opentcs_order(layout, two, "o2", acts_two))]  # fmt: skip

@@ -112,3 +112,18 @@ def test_a_trajectory_without_degree_is_valid_in_2_0_only(version, accepted):
     else:
         with pytest.raises(Rejected, match="degree"):
             receive(msg, LAYOUT, None, False, "A", 0)
+
+
+def test_other_action_names_run_the_action_they_are_given():
+    from agvsumo.errors import AgvsumoError
+    from agvsumo.vda5050.messages import action_names
+
+    lift = dict(pick(), actionType="Lift")
+    msg = order(["A", "B"], actions={"B": [lift]})
+    with pytest.raises(Rejected, match="'Lift' cannot be run"):
+        receive(msg, LAYOUT, None, False, "A", 0)
+    names = action_names((("lift", "pick"),))
+    (action,) = receive(msg, LAYOUT, None, False, "A", 0, names).nodes[1].actions
+    assert (action.type, action.kind) == ("Lift", "pick")
+    with pytest.raises(AgvsumoError, match="--action Lift=fly: ACTION must be one of"):
+        action_names((("Lift", "fly"),))

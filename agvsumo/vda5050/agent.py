@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import math
 
-from agvsumo.vda5050.messages import INSTANT_ACTIONS, Snapshot, Vehicle
+from agvsumo.vda5050.messages import INSTANT_ACTIONS, Snapshot, Vehicle, action_names
 from agvsumo.vda5050.orders import Action, Order, Rejected, receive
 from agvsumo.vda5050.progress import FAILED, FINISHED, RUNNING, WAITING, Progress
 from agvsumo.view import AgvView, Append, Charge, Drop, PickUp, Stay, StopCharge
@@ -42,9 +42,10 @@ BLOCKED_AFTER = 5.0  # s standing in another AGV's way before the warning
 
 
 class VdaAgv:
-    def __init__(self, vehicle: Vehicle, layout, start: str):
+    def __init__(self, vehicle: Vehicle, layout, start: str, names: dict | None = None):
         self.vehicle = vehicle
         self.layout = layout
+        self.names = names or action_names()  # actionType -> the action it runs
         self.progress: Progress | None = None
         self.cancelled = False  # the held order was cancelled
         self.paused = False
@@ -72,7 +73,7 @@ class VdaAgv:
         busy = (p is not None and p.busy) or v.station is None
         try:
             order = receive(msg, self.layout, held, busy, v.station or self.last_node,
-                            self.last_seq)  # fmt: skip
+                            self.last_seq, self.names)  # fmt: skip
         except Rejected as rej:
             self.errors.append(rej.error)
             self._log(now, "rejected", msg.get("orderId", ""), msg.get("orderUpdateId", ""),
@@ -127,7 +128,7 @@ class VdaAgv:
         elif kind == "factsheetRequest":
             self.outbox.append("factsheet")
         elif kind in ("startCharging", "stopCharging"):  # run as node actions, where it stands
-            self.queue.insert(0, Action(aid, kind))
+            self.queue.insert(0, Action(aid, kind, kind=kind))
             status = WAITING
         self.instant[aid] = [kind, status, ""]
 
@@ -217,12 +218,12 @@ class VdaAgv:
         return self._carry_on(self.current, v, transports) if self.current else []
 
     def _begin(self, a: Action, v: AgvView) -> list:
-        if a.type == "pick":
+        if a.kind == "pick":
             self.want_pick = v.station  # a packet there in the next step
             return []
-        if a.type == "drop":
+        if a.kind == "drop":
             return [Drop(v.id)]
-        if a.type == "startCharging":
+        if a.kind == "startCharging":
             return [Charge(v.id)]
         if v.task == "charge":  # stopCharging
             return [StopCharge(v.id)]
@@ -231,7 +232,7 @@ class VdaAgv:
 
     def _carry_on(self, a: Action, v: AgvView, transports) -> list:
         """The running action: over, or its next decision."""
-        if a.type == "pick":
+        if a.kind == "pick":
             if v.load is not None and v.task is None:
                 self._end_action(FINISHED, v.load)
             elif self.want_pick is None and v.task is None and v.load is None:
@@ -239,23 +240,23 @@ class VdaAgv:
                             and t.state == "waiting"), None)  # fmt: skip
                 if tid is not None:
                     return [PickUp(v.id, tid)]
-        elif a.type == "drop":
+        elif a.kind == "drop":
             if v.load is None and v.task is None:
                 self._end_action(FINISHED)
-        elif a.type == "startCharging":  # it charges, or was full at once
+        elif a.kind == "startCharging":  # it charges, or was full at once
             self._end_action(FINISHED, "charging" if v.task == "charge" else "battery full")
         elif v.task != "charge":  # stopCharging
             self._end_action(FINISHED)
         return []
 
     def _cannot(self, a: Action, v: AgvView, chargers: frozenset) -> str:
-        if a.type == "pick" and v.load is not None:
+        if a.kind == "pick" and v.load is not None:
             return f"already carries {v.load}"
-        if a.type == "drop" and v.load is None:
+        if a.kind == "drop" and v.load is None:
             return "carries no load to drop"
-        if a.type == "startCharging" and v.soc is None:
+        if a.kind == "startCharging" and v.soc is None:
             return "batteries are off in this run (--set battery=1)"
-        if a.type == "startCharging" and v.station not in chargers:
+        if a.kind == "startCharging" and v.station not in chargers:
             return f"{v.station} is no charge station in use"
         return ""
 

@@ -38,7 +38,7 @@ from agvsumo.scenario import AGV_VTYPE
 from agvsumo.sim import Driven, RunConfig, RunResult, run, write_outputs
 from agvsumo.vda5050.agent import VdaAgv
 from agvsumo.vda5050.driving import PickDemand, VdaController
-from agvsumo.vda5050.messages import Vehicle, factsheet, state, visualization
+from agvsumo.vda5050.messages import Vehicle, action_names, factsheet, state, visualization
 from agvsumo.vda5050.mqtt import Link, broker_address
 
 FOREVER = 10 * 365 * 86400.0  # s: a run until it is stopped
@@ -59,6 +59,7 @@ class BridgeConfig:
     state_every: float = 30.0  # s of wall time: the longest a state waits
     settings: tuple[tuple[str, str], ...] = ()
     seed: int = 0
+    actions: tuple[tuple[str, str], ...] = ()  # --action NAME=ACTION: other actionTypes
 
 
 class Bridge:
@@ -117,6 +118,7 @@ def serve(config: BridgeConfig, ready=None) -> RunResult:
     host, port = broker_address(config.broker)
     if not (config.speed_factor >= 0 and math.isfinite(config.speed_factor)):
         raise AgvsumoError(f"--speed-factor {config.speed_factor!r} must be a number >= 0")
+    names = action_names(config.actions)
     _probe(host, port)  # before SUMO starts: a one-line error
     inbox: queue.Queue = queue.Queue()
     made: dict = {}
@@ -124,7 +126,7 @@ def serve(config: BridgeConfig, ready=None) -> RunResult:
     def controller(layout, distances, channel, rng, starts):
         vehicles = [Vehicle(f"agv{i}", config.manufacturer, config.interface, config.version)
                     for i in range(len(starts))]  # fmt: skip
-        agents = [VdaAgv(veh, layout, s) for veh, s in zip(vehicles, starts, strict=True)]
+        agents = [VdaAgv(veh, layout, s, names) for veh, s in zip(vehicles, starts, strict=True)]
         links = [Link(i, veh, inbox, factsheet(veh, AGV_VTYPE, config.state_every))
                  for i, veh in enumerate(vehicles)]  # fmt: skip
         made["bridge"] = Bridge(config, agents, links)

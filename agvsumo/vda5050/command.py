@@ -28,6 +28,10 @@ def add_command(sub) -> None:
                    "(default: until Ctrl-C or SIGTERM)")  # fmt: skip
     p.add_argument("--set", type=_setting, action="append", default=[], metavar="NAME=VALUE",
                    help="a run setting (dwell, battery, ...; repeatable)")  # fmt: skip
+    p.add_argument("--action", type=_setting, action="append", default=[],
+                   metavar="NAME=ACTION", help="an actionType that runs pick, drop, "
+                   "startCharging or stopCharging (repeatable; openTCS's Load cargo, Unload "
+                   "cargo and CHARGE are known)")  # fmt: skip
     p.add_argument("--seed", type=int, default=0, help="SUMO's seed (default 0)")
     p.add_argument("--out", type=Path, default=None, help="folder for what run --out writes "
                    "and orders.csv")  # fmt: skip
@@ -41,7 +45,7 @@ def cmd_vda5050(args: argparse.Namespace) -> int:
     config = BridgeConfig(
         runnable(args.scenario), args.broker, args.manufacturer, args.interface, args.agvs,
         args.speed_factor, args.vda_version, args.out, args.duration, args.visualization,
-        settings=tuple(args.set), seed=args.seed,
+        settings=tuple(args.set), seed=args.seed, actions=tuple(args.action),
     )  # fmt: skip
     topics = f"{args.interface}/v2/{args.manufacturer}/agv*"
     online = f"AGVs online at {topics} on {args.broker} (Ctrl-C stops)"

@@ -21,6 +21,9 @@ VERSIONS = ("2.0.0", "2.1.0")
 #: node and edge actions: pick and drop run as the dwell; the charging ones need batteries
 #: on (``--set battery=1``) and a charge station; anything else is rejected with the order
 ACTIONS = ("pick", "drop", "startCharging", "stopCharging")
+#: other names of them: openTCS's default operations, so that a plant model imported from
+#: openTCS runs unchanged (its driver sends the operation as the actionType)
+ACTION_ALIASES = {"Load cargo": "pick", "Unload cargo": "drop", "CHARGE": "startCharging"}
 #: instant actions (the charging ones run as node actions do, where the AGV stands)
 INSTANT_ACTIONS = ("cancelOrder", "startPause", "stopPause", "factsheetRequest",
                    "stateRequest", "startCharging", "stopCharging")  # fmt: skip
@@ -51,6 +54,22 @@ class Vehicle:
         return {"headerId": next(counter), "timestamp": timestamp(now),
                 "version": self.version, "manufacturer": self.manufacturer,
                 "serialNumber": self.serial}  # fmt: skip
+
+
+def action_names(extra: tuple[tuple[str, str], ...] = ()) -> dict[str, str]:
+    """actionType (case and runs of spaces ignored) -> the action it runs: each of
+    :data:`ACTIONS`, :data:`ACTION_ALIASES`, then ``extra`` (``--action NAME=ACTION``)."""
+    table = {a: a for a in ACTIONS} | ACTION_ALIASES
+    for name, kind in extra:
+        if kind not in ACTIONS:
+            raise AgvsumoError(f"--action {name}={kind}: ACTION must be one of "
+                               f"{', '.join(ACTIONS)}")  # fmt: skip
+        table[name] = kind
+    return {action_key(k): v for k, v in table.items()}
+
+
+def action_key(name: str) -> str:
+    return " ".join(name.split()).casefold()
 
 
 def timestamp(now: datetime) -> str:

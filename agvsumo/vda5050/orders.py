@@ -8,8 +8,8 @@ rejections (6.6.4):
 * not valid against the order schema: ``validationError``;
 * a node that is no station, a node position off its station by more than its
   ``allowedDeviationXY`` (else :data:`POSITION_TOLERANCE`), an action it cannot run
-  (anything but :data:`~agvsumo.vda5050.messages.ACTIONS`): ``orderError``, with the
-  field as a reference;
+  (anything but :data:`~agvsumo.vda5050.messages.ACTIONS` and the names given to them):
+  ``orderError``, with the field as a reference;
 * an edge whose nodes the layout does not join in that direction, or a new order that does
   not start where the AGV stands: ``noRouteError`` (our name: the specification's figure
   rejects, and names no error type for it);
@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import jsonschema
 
 from agvsumo.layout import Layout
-from agvsumo.vda5050.messages import ACTIONS, schema
+from agvsumo.vda5050.messages import ACTIONS, action_key, action_names, schema
 
 POSITION_TOLERANCE = 0.5  # m, where a node gives no allowedDeviationXY
 
@@ -42,8 +42,9 @@ class Rejected(Exception):
 @dataclass(frozen=True)
 class Action:
     id: str
-    type: str
+    type: str  # as the master control named it (and the state reports it)
     params: dict = field(default_factory=dict, compare=False)
+    kind: str = ""  # what it runs: one of ACTIONS ("": none, the order is rejected)
 
 
 @dataclass(frozen=True)
@@ -90,10 +91,12 @@ def _validators() -> dict[str, jsonschema.Validator]:
 
 
 _VALIDATORS = _validators()
+_NAMES = action_names()
 
 
-def parse(msg: dict) -> Order:
-    """The order of a message, or :class:`Rejected` (``validationError``)."""
+def parse(msg: dict, names: dict[str, str] = _NAMES) -> Order:
+    """The order of a message, or :class:`Rejected` (``validationError``); ``names``:
+    :func:`~agvsumo.vda5050.messages.action_names`."""
     version = str(msg.get("version", "")) if isinstance(msg, dict) else ""
     check = _VALIDATORS["2.0" if version.startswith("2.0") else "2.1"]
     problems = sorted(check.iter_errors(msg), key=lambda e: list(e.path))
@@ -101,17 +104,18 @@ def parse(msg: dict) -> Order:
         where = "/".join(str(p) for p in problems[0].path) or "order"
         raise Rejected("validationError", f"{where}: {problems[0].message}",
                        (("orderId", str(msg.get("orderId", ""))),))  # fmt: skip
-    nodes = tuple(Step(n["nodeId"], n["sequenceId"], n["released"], _actions(n))
+    nodes = tuple(Step(n["nodeId"], n["sequenceId"], n["released"], _actions(n, names))
                   for n in sorted(msg["nodes"], key=lambda n: n["sequenceId"]))  # fmt: skip
-    edges = tuple(Step(e["edgeId"], e["sequenceId"], e["released"], _actions(e),
+    edges = tuple(Step(e["edgeId"], e["sequenceId"], e["released"], _actions(e, names),
                        e["startNodeId"], e["endNodeId"])
                   for e in sorted(msg["edges"], key=lambda e: e["sequenceId"]))  # fmt: skip
     return Order(msg["orderId"], msg["orderUpdateId"], nodes, edges)
 
 
-def _actions(item: dict) -> tuple[Action, ...]:
+def _actions(item: dict, names: dict[str, str]) -> tuple[Action, ...]:
     return tuple(Action(a["actionId"], a["actionType"],
-                        {p["key"]: p["value"] for p in a.get("actionParameters", [])})
+                        {p["key"]: p["value"] for p in a.get("actionParameters", [])},
+                        names.get(action_key(a["actionType"]), ""))
                  for a in item.get("actions", []))  # fmt: skip
 
 
@@ -141,19 +145,19 @@ def check_map(msg: dict, order: Order, layout: Layout) -> None:
                            "between its nodes", (("edgeId", e.id),))  # fmt: skip
     for step in order.nodes + order.edges:
         for a in step.actions:
-            if a.type not in ACTIONS:
+            if not a.kind:
                 known = ", ".join(ACTIONS)
                 raise Rejected("orderError", f"action {a.type!r} cannot be run ({known})",
                                (("actionId", a.id), ("actionType", a.type)))  # fmt: skip
 
 
 def receive(msg: dict, layout: Layout, held: Order | None, busy: bool, at: str,
-            last_sequence: int) -> Order | None:  # fmt: skip
+            last_sequence: int, names: dict[str, str] = _NAMES) -> Order | None:  # fmt: skip
     """The order to follow from now on, ``None`` for a duplicate to ignore, or
     :class:`Rejected`. ``busy``: the held order's base not yet done (nodes to traverse or
     actions not finished); ``at``, ``last_sequence``: the AGV's last node and its
     sequenceId."""
-    order = parse(msg)
+    order = parse(msg, names)
     check_map(msg, order, layout)
     refs = (("orderId", order.id), ("orderUpdateId", str(order.update_id)))
     if held is None or order.id != held.id:

@@ -148,3 +148,26 @@ def test_a_bad_broker_is_a_one_line_error(cfg, url, says):
     r = cli("vda5050", cfg, "--broker", url, "--duration", "10", timeout=120)
     assert r.returncode == 1
     assert r.stderr.count("\n") == 1 and says in r.stderr and "Traceback" not in r.stderr
+
+
+def test_the_demo_master_control_of_the_docs_drives_the_plant(broker):
+    cfg = ROOT / "scenarios" / "plant.sumocfg"
+    proc = bridge(cfg, broker, agvs=2)
+    master = Master(broker.port)
+    try:
+        online(master, "agv1")
+        demo = subprocess.run(
+            [sys.executable, "tools/vda5050_demo.py", str(cfg), "--broker", broker.url,
+             "--agv", "agv1", "--pick", "RA2", "--drop", "RA1", "--timeout", "60"],
+            cwd=ROOT, capture_output=True, text=True, timeout=180,
+        )  # fmt: skip
+    finally:
+        proc.send_signal(signal.SIGTERM)
+        proc.communicate(timeout=60)
+    assert demo.returncode == 0, demo.stderr
+    lines = demo.stdout.splitlines()
+    assert lines[0].startswith("order demo-RA2-RA1: PK2 ")
+    assert "pick RUNNING" in demo.stdout and lines[-1].split()[1] == "RA1"
+    assert lines[-1].endswith("pick FINISHED  drop FINISHED  driving False")
+    assert master.invalid == []
+    master.close()

@@ -186,13 +186,7 @@ def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
     if not (math.isfinite(config.duration) and config.duration > 0):
         raise AgvsumoError(f"duration {config.duration!r} must be a positive number of seconds")
     scenario = load_scenario(config.scenario)
-    if driven is None:
-        run_p, ctrl_p = resolve_params(
-            config.controller, scenario.run_settings(), config.settings, config.profile
-        )
-    else:
-        run_p = resolve_run_params(scenario.run_settings(), config.settings, config.profile)
-        ctrl_p = {}
+    run_p, ctrl_p = _params(config, scenario, driven)
     layout = scenario.layout
     n_agvs = config.agvs if config.agvs is not None else scenario.agvs
     topology = Topology(layout)
@@ -220,7 +214,7 @@ def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
                 controller = registry()[config.controller](
                     layout, distances, channel, ctrl_p, ctrl_rng, trace=config.trace
                 )
-            else:
+            else:  # (a master control's: no controller parameters)
                 controller = driven.controller(layout, distances, channel, ctrl_rng, starts)
             fleet = Fleet(layout, distances, sumo, starts, book, rec, fleet_settings, topology)
             channel.locate = Locator(fleet, book, layout)
@@ -254,6 +248,14 @@ def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
     result.cost = {"startup_s": stepping - entered, "steps_s": stepped - stepping,
                    "finish_s": done - stepped, "routing_mb": distances.nbytes / 1e6}  # fmt: skip
     return result
+
+
+def _params(config: RunConfig, scenario, driven: Driven | None) -> tuple[dict, dict]:
+    """The run's and the controller's parameters (a driven run has no controller's)."""
+    if driven is not None:
+        return resolve_run_params(scenario.run_settings(), config.settings, config.profile), {}
+    return resolve_params(config.controller, scenario.run_settings(), config.settings,
+                          config.profile)  # fmt: skip
 
 
 def _fleet_settings(run_p: dict, autonomous: bool = True) -> FleetSettings:

@@ -127,3 +127,63 @@ def test_other_action_names_run_the_action_they_are_given():
     assert (action.type, action.kind) == ("Lift", "pick")
     with pytest.raises(AgvsumoError, match="--action Lift=fly: ACTION must be one of"):
         action_names((("Lift", "fly"),))
+
+
+def standing_view(station="A"):
+    from agvsumo.view import AgvView
+
+    s = LAYOUT.stations[station]
+    return AgvView("agv0", 0, station, ("C", "A"), 0.0, s.x, s.y, "idle", None, None, station,
+                   "C", 0.0, (), None, False, False)  # fmt: skip
+
+
+def mangled(draw_value, msg, path):
+    """``msg`` with the value at ``path`` (keys and indices) replaced."""
+    import copy
+
+    out = copy.deepcopy(msg)
+    here = out
+    for key in path[:-1]:
+        here = here[key]
+    here[path[-1]] = draw_value
+    return out
+
+
+def test_no_order_message_crashes_the_agv():
+    """Any change to any field of a valid order (hypothesis picks the field and the new
+    value) is taken or rejected with an error in the state, never raised."""
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    from agvsumo.vda5050.agent import VdaAgv
+
+    base = order(["A", "B", "C"], actions={"B": [pick()]})
+
+    def paths(value, prefix=()):
+        yield prefix
+        if isinstance(value, dict):
+            for k, v in value.items():
+                yield from paths(v, (*prefix, k))
+        elif isinstance(value, list):
+            for k, v in enumerate(value):
+                yield from paths(v, (*prefix, k))
+
+    where = [p for p in paths(base) if p]
+    values = st.one_of(st.none(), st.booleans(), st.integers(-3, 10**12), st.floats(),
+                       st.text(max_size=5), st.sampled_from(["A", "B", "C", "D", "Q"]),
+                       st.lists(st.integers(), max_size=2),
+                       st.dictionaries(st.text(max_size=2), st.integers()))  # fmt: skip
+    valid = jsonschema.Draft202012Validator(schema("state"))
+
+    @settings(max_examples=300, deadline=None)
+    @given(st.sampled_from(where), values, st.booleans())
+    def check(path, value, twice):
+        agent = VdaAgv(Vehicle("agv0"), LAYOUT, "A")
+        msg = mangled(value, base, path)
+        agent.take_order(msg, standing_view(), 1.0)
+        if twice:  # and again, as an update of whatever it holds
+            agent.take_order(msg, standing_view(), 2.0)
+        assert agent.progress is not None or agent.errors
+        valid.validate(state(agent.vehicle, agent.snapshot(standing_view()), datetime.now(UTC)))
+
+    check()

@@ -25,6 +25,7 @@ import math
 import queue
 import signal
 import socket
+import threading
 import time as wallclock
 from dataclasses import dataclass
 from datetime import UTC, datetime
@@ -65,13 +66,14 @@ class BridgeConfig:
 class Bridge:
     """The step hook of the run: pace, publish, stop when asked."""
 
-    def __init__(self, config: BridgeConfig, agents: list[VdaAgv], links: list[Link]):
+    def __init__(self, config: BridgeConfig, agents: list[VdaAgv], links: list[Link],
+                 stop: threading.Event):  # fmt: skip
         self.config, self.agents, self.links = config, agents, links
+        self.stop = stop  # set by SIGINT / SIGTERM
         self.t0 = wallclock.monotonic()
         self.sent_state = [(-math.inf, None)] * len(agents)  # (wall time, what it said)
         self.sent_vis = [-math.inf] * len(agents)
         self.was_connected = [False] * len(agents)
-        self.stop = False
 
     def step(self, now: float, fleet, view) -> bool:
         factor = self.config.speed_factor
@@ -80,7 +82,7 @@ class Bridge:
             if wait > 0:
                 wallclock.sleep(wait)
         self.publish(view)
-        return self.stop
+        return self.stop.is_set()
 
     def publish(self, view) -> None:
         wall, stamp = wallclock.monotonic(), datetime.now(UTC)
@@ -129,7 +131,7 @@ def serve(config: BridgeConfig, ready=None) -> RunResult:
         agents = [VdaAgv(veh, layout, s, names) for veh, s in zip(vehicles, starts, strict=True)]
         links = [Link(i, veh, inbox, factsheet(veh, AGV_VTYPE, config.state_every))
                  for i, veh in enumerate(vehicles)]  # fmt: skip
-        made["bridge"] = Bridge(config, agents, links)
+        made["bridge"] = Bridge(config, agents, links, stop)
         for link in links:
             link.start(host, port)
         if ready is not None:
@@ -141,8 +143,8 @@ def serve(config: BridgeConfig, ready=None) -> RunResult:
         now, fleet, view))  # fmt: skip
     run_config = RunConfig(config.scenario, "vda5050", config.agvs,
                            config.duration or FOREVER, config.seed, config.settings)  # fmt: skip
-    stop = lambda signum, frame: setattr(made.get("bridge"), "stop", True)  # noqa: E731
-    before = {s: signal.signal(s, stop) for s in (signal.SIGINT, signal.SIGTERM)}
+    stop = threading.Event()  # (a signal before the bridge exists stops it at its first step)
+    before = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT, signal.SIGTERM)}
     try:
         result = run(run_config, driven)
     finally:
@@ -154,6 +156,7 @@ def serve(config: BridgeConfig, ready=None) -> RunResult:
     bridge = made["bridge"]
     log = orders_frame(bridge.agents)
     result.measures.update(order_measures(log))
+    result.measures["vda_messages_sent"] = float(sum(link.sent for link in bridge.links))
     if config.out is not None:
         write_outputs(result, config.out)
         write_atomically(config.out / "orders.csv", lambda p: log.to_csv(p, index=False))

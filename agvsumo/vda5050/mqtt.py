@@ -44,6 +44,7 @@ class Link:
         self.index, self.vehicle, self.inbox = index, vehicle, inbox
         self.factsheet = factsheet
         self.connected = False
+        self.sent = 0  # messages published
         self.client = mqtt.Client(mqtt.CallbackAPIVersion.VERSION2,
                                   client_id=f"{vehicle.manufacturer}-{vehicle.serial}")  # fmt: skip
         will = connection(vehicle, "CONNECTIONBROKEN", datetime.now(UTC))
@@ -85,6 +86,7 @@ class Link:
 
     def publish(self, topic: str, msg: dict, retain: bool = False) -> None:
         qos = QOS_RETAINED if retain else QOS
+        self.sent += 1
         self.client.publish(self.vehicle.topic(topic), json.dumps(msg), qos, retain)
 
     def close(self) -> None:

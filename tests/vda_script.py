@@ -8,7 +8,7 @@ from datetime import UTC, datetime
 
 from agvsumo.sim import Driven, RunConfig, run
 from agvsumo.vda5050.agent import VdaAgv
-from agvsumo.vda5050.bridge import _key
+from agvsumo.vda5050.bridge import _key, fleet_flags
 from agvsumo.vda5050.driving import PickDemand, VdaController
 from agvsumo.vda5050.messages import Vehicle, state
 
@@ -36,6 +36,7 @@ def play(cfg, agvs: int, script, duration: float, settings=(), react=None) -> Pl
         agents = [VdaAgv(Vehicle(f"agv{i}"), layout, s) for i, s in enumerate(starts)]
         made["played"] = Played(None, agents)
         made["keys"] = [None] * len(agents)
+        made["flags"] = [None] * len(agents)
         return VdaController(agents, inbox, demand)
 
     def step(now, fleet, view):
@@ -43,9 +44,15 @@ def play(cfg, agvs: int, script, duration: float, settings=(), react=None) -> Pl
         for i, agent in enumerate(played.agents):
             snap = agent.snapshot(view.agvs[i])
             played.where.append((now, i, view.agvs[i].station))
-            if agent.dirty or _key(snap) != made["keys"][i]:
+            key = _key(snap)
+            if agent.dirty or key != made["keys"][i]:
+                # the bridge sends a state only when the agent says it changed or the
+                # fleet's flags did: every change of what a state reports is one of those
+                last = made["flags"][i]
+                assert agent.dirty or fleet_flags(view.agvs[i]) != last, (now, i, key)
                 played.states.append((now, i, state(agent.vehicle, snap, datetime.now(UTC))))
-                made["keys"][i], agent.dirty = _key(snap), False
+                made["keys"][i], agent.dirty = key, False
+                made["flags"][i] = fleet_flags(view.agvs[i])
         if react is not None:
             pending.extend(react(now, played) or ())
             pending.sort(key=lambda m: m[0])

@@ -167,8 +167,8 @@ class VdaAgv:
     def _traverse(self, v: AgvView) -> None:
         """Base nodes reached: standing on one, or the front past it."""
         p = self.progress
-        while p is not None and p.ahead():
-            node = p.ahead()[0].id
+        while p is not None and (step := p.next_node()) is not None:
+            node = step.id
             if v.station != node and (v.station is not None or v.edge[0] != node):
                 break
             actions = p.reached(node)
@@ -191,6 +191,9 @@ class VdaAgv:
         p = self.progress
         if p is None or self.paused or self.cancelled or self.current or self.queue:
             return []
+        base = p.order.base
+        if not base or self.planned >= base[-1].sequence:
+            return []  # all of the base handed over (most steps of a drive)
         ahead = p.ahead()
         if any(p.actions_at(n) for n in ahead if n.sequence <= self.planned):
             return []

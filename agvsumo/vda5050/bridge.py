@@ -85,26 +85,37 @@ class Bridge:
         return self.stop.is_set()
 
     def publish(self, view) -> None:
+        """A state where it is due (the agent changed, the fleet's flags for it changed, a
+        reconnect, 30 s), visualization at its rate, factsheets asked for. The snapshot
+        is built only then: building it for 200 AGVs every step cost more than all else."""
         wall, stamp = wallclock.monotonic(), datetime.now(UTC)
         cfg = self.config
         for i, (agent, link) in enumerate(zip(self.agents, self.links, strict=True)):
             v = view.agvs[i]
-            snap = agent.snapshot(v)
-            key = _key(snap)
+            flags = fleet_flags(v)
             fresh = link.connected and not self.was_connected[i]
             self.was_connected[i] = link.connected
-            last_wall, last_key = self.sent_state[i]
-            if agent.dirty or fresh or key != last_key or wall - last_wall >= cfg.state_every:
+            last_wall, last_flags = self.sent_state[i]
+            vis = cfg.visualization > 0 and wall - self.sent_vis[i] >= cfg.visualization
+            due = agent.dirty or fresh or flags != last_flags or wall - last_wall >= cfg.state_every
+            snap = agent.snapshot(v) if due or vis else None
+            if due:
                 link.publish("state", state(agent.vehicle, snap, stamp))
-                self.sent_state[i] = (wall, key)
+                self.sent_state[i] = (wall, flags)
                 agent.dirty = False
-            if cfg.visualization > 0 and wall - self.sent_vis[i] >= cfg.visualization:
+            if vis:
                 link.publish("visualization", visualization(agent.vehicle, snap, stamp))
                 self.sent_vis[i] = wall
             while agent.outbox:
                 agent.outbox.pop()
                 header = agent.vehicle.header("factsheet", stamp)
                 link.publish("factsheet", link.factsheet | header)
+
+
+def fleet_flags(v) -> tuple:
+    """What a state reports that the fleet changes, not the agent (which sets ``dirty``):
+    driving, loaded, charging."""
+    return (v.station is None or v.speed > 0, v.load is not None, v.state == "charging")
 
 
 def _key(snap) -> tuple:

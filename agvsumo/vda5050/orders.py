@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import jsonschema
 
@@ -66,9 +67,13 @@ class Order:
     nodes: tuple[Step, ...]
     edges: tuple[Step, ...]
 
-    @property
+    @cached_property  # (asked for each AGV every step)
     def base(self) -> tuple[Step, ...]:
         return tuple(n for n in self.nodes if n.released)
+
+    @cached_property
+    def base_sequences(self) -> tuple[int, ...]:
+        return tuple(n.sequence for n in self.base)
 
     def stitched(self, update: Order) -> Order:
         """This order's base up to its last base node, then the update (whose first node
@@ -135,10 +140,9 @@ def check_map(msg: dict, order: Order, layout: Layout) -> None:
                 at_xy = f"{pos['x']},{pos['y']}"
                 raise Rejected("orderError", f"node {sid} is {off:.2f} m off its station",
                                (("nodeId", sid), ("nodePosition", at_xy)))  # fmt: skip
-    moves = {d for g in layout.segments for d in g.directions()}
     by_seq = {n.sequence: n.id for n in order.nodes}
     for e in order.edges:
-        joined = (e.start, e.end) in moves
+        joined = layout.graph.has_edge(e.start, e.end)  # (one graph edge per direction)
         between = by_seq.get(e.sequence - 1) == e.start and by_seq.get(e.sequence + 1) == e.end
         if not joined or not between:
             raise Rejected("noRouteError", f"edge {e.id}: no segment {e.start} -> {e.end} "

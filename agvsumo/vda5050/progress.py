@@ -11,6 +11,8 @@ cannot be done driving).
 
 from __future__ import annotations
 
+from bisect import bisect_right
+
 from agvsumo.vda5050.orders import Order, Step
 
 WAITING, RUNNING, FINISHED, FAILED = "WAITING", "RUNNING", "FINISHED", "FAILED"
@@ -41,13 +43,20 @@ class Progress:
 
     def ahead(self) -> list[Step]:
         """The base nodes still to reach, in order."""
-        return [n for n in self.order.base if n.sequence > self.done]
+        base = self.order.base
+        return list(base[bisect_right(self.order.base_sequences, self.done) :])
+
+    def next_node(self) -> Step | None:
+        """The first of :meth:`ahead` (asked for each AGV every step)."""
+        base = self.order.base
+        k = bisect_right(self.order.base_sequences, self.done)
+        return base[k] if k < len(base) else None
 
     def reached(self, node: str) -> list:
         """The AGV stands on ``node``, the next base node: traversed; its actions, which now
         run in turn."""
-        step = self.ahead()[0]
-        if step.id != node:
+        step = self.next_node()
+        if step is None or step.id != node:
             raise ValueError(f"reached {node}, the order's next node is {step.id}")
         self.done, self.last_node = step.sequence, step.id
         return self.actions_at(step)
@@ -77,8 +86,10 @@ class Progress:
     @property
     def busy(self) -> bool:
         """Nodes still to traverse or actions not over (figure 8, question 3)."""
-        pending = any(e[1] in (WAITING, RUNNING) for e in self.actions.values())
-        return bool(self.node_states()) or pending
+        nodes = self.order.nodes  # (sorted by sequenceId)
+        if nodes and nodes[-1].sequence > self.done:
+            return True
+        return any(e[1] in (WAITING, RUNNING) for e in self.actions.values())
 
     def node_states(self) -> tuple:
         return tuple((n.id, n.sequence, n.released) for n in self.order.nodes

@@ -238,3 +238,19 @@ def test_the_plant_imported_from_opentcs_runs_orders_on_its_point_names():
         assert {k for k, v in actions_of(last).items() if v == "FINISHED"} == acts
     m = p.result.measures
     assert m["collisions"] == 0 and m["shared_station_steps"] == 0 and m["teleports"] == 0
+
+
+@pytest.mark.parametrize("unknown", ["reject", "fail"])
+def test_an_order_with_an_unknown_action_is_rejected_or_run_with_it_failed(cfg, unknown):
+    lift = {"actionId": "l1", "actionType": "liftFork", "blockingType": "HARD"}
+    msg = order(["a", "f", "b", "c"], actions={"f": [lift]})
+    p = play(cfg, 1, [(1, 0, "order", msg)], 120, unknown=unknown)
+    last = p.of(0)[-1]
+    valid(p.of(0))
+    if unknown == "reject":  # 6.6.4.2: not taken, an orderError naming the action
+        assert last["orderId"] == "" and last["lastNodeId"] == "a"
+        assert [e["errorType"] for e in last["errors"]] == ["orderError"]
+    else:  # driven, the action FAILED where it was due
+        assert last["lastNodeId"] == "c" and actions_of(last) == {"l1": "FAILED"}
+        assert [e["errorType"] for e in last["errors"]] == ["actionError"]
+        assert [r[2] for r in p.agents[0].log] == ["received", "failed"]

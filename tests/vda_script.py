@@ -24,7 +24,8 @@ class Played:
         return [s for _, k, s in self.states if k == i]
 
 
-def play(cfg, agvs: int, script, duration: float, settings=(), react=None) -> Played:
+def play(cfg, agvs: int, script, duration: float, settings=(), react=None,
+         unknown: str = "reject") -> Played:  # fmt: skip
     """``script``: (time, AGV index, topic, message), each delivered in the step after
     ``time``; ``react(now, played)`` may return more of them (a master control that
     answers states)."""
@@ -33,7 +34,8 @@ def play(cfg, agvs: int, script, duration: float, settings=(), react=None) -> Pl
     made: dict = {}
 
     def controller(layout, distances, channel, rng, starts):
-        agents = [VdaAgv(Vehicle(f"agv{i}"), layout, s) for i, s in enumerate(starts)]
+        agents = [VdaAgv(Vehicle(f"agv{i}"), layout, s, unknown=unknown)
+                  for i, s in enumerate(starts)]  # fmt: skip
         made["played"] = Played(None, agents)
         made["keys"] = [None] * len(agents)
         made["flags"] = [None] * len(agents)

@@ -42,10 +42,12 @@ BLOCKED_AFTER = 5.0  # s standing in another AGV's way before the warning
 
 
 class VdaAgv:
-    def __init__(self, vehicle: Vehicle, layout, start: str, names: dict | None = None):
+    def __init__(self, vehicle: Vehicle, layout, start: str, names: dict | None = None,
+                 unknown: str = "reject"):  # fmt: skip
         self.vehicle = vehicle
         self.layout = layout
         self.names = names or action_names()  # actionType -> the action it runs
+        self.unknown = unknown  # an order with other actions: "reject" it, or "fail" them
         self.progress: Progress | None = None
         self.cancelled = False  # the held order was cancelled
         self.paused = False
@@ -73,7 +75,7 @@ class VdaAgv:
         busy = (p is not None and p.busy) or v.station is None
         try:
             order = receive(msg, self.layout, held, busy, v.station or self.last_node,
-                            self.last_seq, self.names)  # fmt: skip
+                            self.last_seq, self.names, self.unknown)  # fmt: skip
         except Rejected as rej:
             self.errors.append(rej.error)
             self._log(now, "rejected", msg.get("orderId", ""), msg.get("orderUpdateId", ""),
@@ -253,6 +255,8 @@ class VdaAgv:
         return []
 
     def _cannot(self, a: Action, v: AgvView, chargers: frozenset) -> str:
+        if not a.kind:
+            return f"{a.type!r} is not supported"
         if a.kind == "pick" and v.load is not None:
             return f"already carries {v.load}"
         if a.kind == "drop" and v.load is None:

@@ -61,6 +61,8 @@ class BridgeConfig:
     settings: tuple[tuple[str, str], ...] = ()
     seed: int = 0
     actions: tuple[tuple[str, str], ...] = ()  # --action NAME=ACTION: other actionTypes
+    unknown_actions: str = "reject"  # an order with other actions: rejected, or taken and
+    # those actions FAILED ("fail")
 
 
 class Bridge:
@@ -139,7 +141,8 @@ def serve(config: BridgeConfig, ready=None) -> RunResult:
     def controller(layout, distances, channel, rng, starts):
         vehicles = [Vehicle(f"agv{i}", config.manufacturer, config.interface, config.version)
                     for i in range(len(starts))]  # fmt: skip
-        agents = [VdaAgv(veh, layout, s, names) for veh, s in zip(vehicles, starts, strict=True)]
+        agents = [VdaAgv(veh, layout, s, names, config.unknown_actions)
+                  for veh, s in zip(vehicles, starts, strict=True)]  # fmt: skip
         links = [Link(i, veh, inbox, factsheet(veh, AGV_VTYPE, config.state_every))
                  for i, veh in enumerate(vehicles)]  # fmt: skip
         made["bridge"] = Bridge(config, agents, links, stop)

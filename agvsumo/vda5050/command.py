@@ -32,6 +32,9 @@ def add_command(sub) -> None:
                    metavar="NAME=ACTION", help="an actionType that runs pick, drop, "
                    "startCharging or stopCharging (repeatable; openTCS's Load cargo, Unload "
                    "cargo and CHARGE are known)")  # fmt: skip
+    p.add_argument("--unknown-actions", choices=("reject", "fail"), default="reject",
+                   help="an order with other actions: rejected with an orderError (6.6.4.2, "
+                   "the default), or taken and those actions FAILED")  # fmt: skip
     p.add_argument("--seed", type=int, default=0, help="SUMO's seed (default 0)")
     p.add_argument("--out", type=Path, default=None, help="folder for what run --out writes "
                    "and orders.csv")  # fmt: skip
@@ -46,6 +49,7 @@ def cmd_vda5050(args: argparse.Namespace) -> int:
         runnable(args.scenario), args.broker, args.manufacturer, args.interface, args.agvs,
         args.speed_factor, args.vda_version, args.out, args.duration, args.visualization,
         settings=tuple(args.set), seed=args.seed, actions=tuple(args.action),
+        unknown_actions=args.unknown_actions,
     )  # fmt: skip
     topics = f"{args.interface}/v2/{args.manufacturer}/agv*"
     online = f"AGVs online at {topics} on {args.broker} (Ctrl-C stops)"

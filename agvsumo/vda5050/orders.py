@@ -8,8 +8,9 @@ rejections (6.6.4):
 * not valid against the order schema: ``validationError``;
 * a node that is no station, a node position off its station by more than its
   ``allowedDeviationXY`` (else :data:`POSITION_TOLERANCE`), an action it cannot run
-  (anything but :data:`~agvsumo.vda5050.messages.ACTIONS` and the names given to them):
-  ``orderError``, with the field as a reference;
+  (anything but :data:`~agvsumo.vda5050.messages.ACTIONS` and the names given to them,
+  6.6.4.2; with ``unknown="fail"`` such an order is taken and the action FAILED when
+  due): ``orderError``, with the field as a reference;
 * an edge whose nodes the layout does not join in that direction, or a new order that does
   not start where the AGV stands: ``noRouteError`` (our name: the specification's figure
   rejects, and names no error type for it);
@@ -124,8 +125,9 @@ def _actions(item: dict, names: dict[str, str]) -> tuple[Action, ...]:
                  for a in item.get("actions", []))  # fmt: skip
 
 
-def check_map(msg: dict, order: Order, layout: Layout) -> None:
-    """Nodes are stations where the message puts them, edges segments, actions pick or drop."""
+def check_map(msg: dict, order: Order, layout: Layout, unknown: str = "reject") -> None:
+    """Nodes are stations where the message puts them, edges segments, actions known
+    (``unknown="fail"``: actions of other types are taken, to be FAILED when due)."""
     stations = layout.stations
     for raw in msg["nodes"]:
         sid = raw["nodeId"]
@@ -149,20 +151,21 @@ def check_map(msg: dict, order: Order, layout: Layout) -> None:
                            "between its nodes", (("edgeId", e.id),))  # fmt: skip
     for step in order.nodes + order.edges:
         for a in step.actions:
-            if not a.kind:
+            if not a.kind and unknown == "reject":
                 known = ", ".join(ACTIONS)
                 raise Rejected("orderError", f"action {a.type!r} cannot be run ({known})",
                                (("actionId", a.id), ("actionType", a.type)))  # fmt: skip
 
 
 def receive(msg: dict, layout: Layout, held: Order | None, busy: bool, at: str,
-            last_sequence: int, names: dict[str, str] = _NAMES) -> Order | None:  # fmt: skip
+            last_sequence: int, names: dict[str, str] = _NAMES,
+            unknown: str = "reject") -> Order | None:  # fmt: skip
     """The order to follow from now on, ``None`` for a duplicate to ignore, or
     :class:`Rejected`. ``busy``: the held order's base not yet done (nodes to traverse or
     actions not finished); ``at``, ``last_sequence``: the AGV's last node and its
     sequenceId."""
     order = parse(msg, names)
-    check_map(msg, order, layout)
+    check_map(msg, order, layout, unknown)
     refs = (("orderId", order.id), ("orderUpdateId", str(order.update_id)))
     if held is None or order.id != held.id:
         if busy:

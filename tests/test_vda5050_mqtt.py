@@ -36,10 +36,10 @@ def broker(tmp_path):
     b.stop()
 
 
-def bridge(cfg, broker, *args, agvs=1):
+def bridge(cfg, broker, *args, agvs=1, speed=20):
     return subprocess.Popen(
         [sys.executable, "-m", "agvsumo", "vda5050", str(cfg), "--broker", broker.url,
-         "--agvs", str(agvs), "--speed-factor", "20", "--visualization", "0.5", *args],
+         "--agvs", str(agvs), "--speed-factor", str(speed), "--visualization", "0.5", *args],
         cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
     )  # fmt: skip
 
@@ -171,3 +171,41 @@ def test_the_demo_master_control_of_the_docs_drives_the_plant(broker):
     assert lines[-1].endswith("pick FINISHED  drop FINISHED  driving False")
     assert master.invalid == []
     master.close()
+
+
+def test_rejection_update_cancel_and_two_agvs_over_the_broker(cfg, broker, tmp_path):
+    """The scripted cases of tests/test_vda5050_drive.py once more over the broker, in
+    one bridge session with two AGVs (agv0 on a, agv1 on c)."""
+    master = Master(broker.port)
+    proc = bridge(cfg, broker, "--out", tmp_path / "out", agvs=2, speed=10)  # (the cancel
+    # must come before the AGV is at the order's end: 2 s of wall time for it)
+    last = lambda serial: master.of(serial, "state")[-1]  # noqa: E731
+    try:
+        online(master, "agv1")
+        master.send("agv0", "order", order(["a", "b", "c"], oid="bad"))  # no segment a -> b
+        master.wait(lambda: any(e["errorType"] == "noRouteError" for e in last("agv0")["errors"]))
+        assert last("agv0")["lastNodeId"] == "a" and last("agv0")["orderId"] == ""
+        master.send("agv1", "order", order(["c", "e", "d"], oid="away"))
+        master.send("agv0", "order", order(["a", "f", "b"], released=2))  # b: the horizon
+        master.wait(lambda: last("agv0")["lastNodeId"] == "f" and not last("agv0")["driving"])
+        assert [n["nodeId"] for n in last("agv0")["nodeStates"]] == ["b"]
+        master.send("agv0", "order", order(["f", "b", "c", "e"], update=1, first_seq=2))
+        master.wait(lambda: last("agv0")["lastNodeId"] == "e" and not last("agv0")["nodeStates"])
+        assert last("agv0")["orderUpdateId"] == 1 and last("agv0")["errors"] == []
+        master.wait(lambda: last("agv1")["lastNodeId"] == "d" and not last("agv1")["driving"])
+        master.send("agv1", "order", order(["d", "a", "f", "b", "x", "y"], oid="long"))
+        master.wait(lambda: last("agv1")["lastNodeId"] == "a")
+        master.send("agv1", "instantActions", instant(("c1", "cancelOrder")))
+        done = master.wait(lambda: actions_of(last("agv1")).get("c1") == "FINISHED" and last(
+            "agv1"))  # fmt: skip
+        assert done["nodeStates"] == [] and not done["driving"]
+        assert done["lastNodeId"] in ("a", "f", "b", "x") and done["orderId"] == "long"  # not y
+    finally:
+        proc.send_signal(signal.SIGTERM)
+        proc.communicate(timeout=60)
+    assert proc.returncode == 0
+    assert master.invalid == []
+    master.close()
+    m = json.loads((tmp_path / "out" / "summary.json").read_text())["measures"]
+    assert m["collisions"] == 0 and m["shared_station_steps"] == 0 and m["head_on_steps"] == 0
+    assert (m["orders_rejected"], m["orders_finished"], m["orders_failed"]) == (1, 2, 1)

@@ -181,6 +181,7 @@ def test_rejection_update_cancel_and_two_agvs_over_the_broker(cfg, broker, tmp_p
     # must come before the AGV is at the order's end: 2 s of wall time for it)
     last = lambda serial: master.of(serial, "state")[-1]  # noqa: E731
     try:
+        online(master, "agv0")
         online(master, "agv1")
         master.send("agv0", "order", order(["a", "b", "c"], oid="bad"))  # no segment a -> b
         master.wait(lambda: any(e["errorType"] == "noRouteError" for e in last("agv0")["errors"]))

@@ -126,6 +126,7 @@ def test_the_bridge_reconnects_after_a_broker_restart_and_goes_on(cfg, broker):
 def test_a_killed_bridge_leaves_its_last_will(cfg, broker):
     master = Master(broker.port)
     proc = bridge(cfg, broker, agvs=2)
+    online(master, "agv0")
     online(master, "agv1")
     proc.kill()
     proc.communicate(timeout=30)

@@ -254,3 +254,33 @@ def test_an_order_with_an_unknown_action_is_rejected_or_run_with_it_failed(cfg, 
         assert last["lastNodeId"] == "c" and actions_of(last) == {"l1": "FAILED"}
         assert [e["errorType"] for e in last["errors"]] == ["actionError"]
         assert [r[2] for r in p.agents[0].log] == ["received", "failed"]
+
+
+def test_an_update_after_a_cancel_drives_on_from_where_the_agv_stopped(cfg):
+    script = [(1, 0, "order", order(["a", "f", "b", "c", "e", "d"])),
+              (6, 0, "instantActions", instant(("c1", "cancelOrder")))]  # fmt: skip
+    stop = play(cfg, 1, script, 60).of(0)[-1]
+    at, seq = stop["lastNodeId"], stop["lastNodeSequenceId"]
+    rest = ["a", "f", "b", "c", "e", "d"][seq // 2 :]
+    assert rest[0] == at and len(rest) > 1
+    script.append((70, 0, "order", order(rest, update=1, first_seq=seq)))
+    p = play(cfg, 1, script, 200)
+    last = p.of(0)[-1]
+    assert last["lastNodeId"] == "d" and last["nodeStates"] == [] and last["orderUpdateId"] == 1
+    assert [r[2] for r in p.agents[0].log] == ["received", "failed", "updated", "finished"]
+    from agvsumo.vda5050.bridge import order_measures, orders_frame
+
+    m = order_measures(orders_frame(p.agents))
+    assert (m["orders_finished"], m["orders_failed"]) == (1, 0)  # its last end counts
+
+
+def test_an_agv_whose_battery_runs_empty_reports_a_fatal_error(tmp_path):
+    cfg = make_scenario(tmp_path, CHARGER, 1)
+    settings = [("battery", "1"), ("battery_start_pct", "0.05")]
+    p = play(cfg, 1, [(1, 0, "order", order(TO_Y_AND_BACK))], 200, settings)
+    last = p.of(0)[-1]
+    valid(p.of(0))
+    assert [(e["errorType"], e["errorLevel"]) for e in last["errors"]] == [("batteryEmpty",
+                                                                            "FATAL")]  # fmt: skip
+    assert last["nodeStates"]  # the order stays, undriven
+    assert p.result.measures["stranded_agvs"] == 1

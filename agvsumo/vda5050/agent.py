@@ -87,6 +87,8 @@ class VdaAgv:
         self.errors = [e for e in self.errors if e[0] not in REJECTIONS]  # (answered now)
         if held is not None and order.id == held.id:
             p.take(order)
+            self.cancelled = False  # (an update after a cancel: driven as a new base)
+            self._logged_end = None  # it ends again, later
             self._queue_at_start(order)
             self._log(now, "updated", order.id, order.update_id)
         else:
@@ -163,6 +165,7 @@ class VdaAgv:
             self._settle_instant()
         out += self._drive(v)
         self._watch_blocking(v, now)
+        self._watch_battery(v)
         self._log_end(now)
         return out
 
@@ -302,6 +305,14 @@ class VdaAgv:
             node = ahead[0].id if ahead else v.station
             self.errors.append(("blockedByAgv", "WARNING", f"waits for {v.waiting_for}",
                                 (("nodeId", node),)))  # fmt: skip
+            self.dirty = True
+
+    def _watch_battery(self, v: AgvView) -> None:
+        """An empty battery strands the AGV for good (the fleet's rule): a FATAL error,
+        so that the master control takes it out of service."""
+        if v.soc is not None and v.soc <= 0 and not self._has("batteryEmpty"):
+            why = "the battery is empty: the AGV stands where it is for good"
+            self.errors.append(("batteryEmpty", "FATAL", why, (("nodeId", self.last_node),)))
             self.dirty = True
 
     def _has(self, kind: str) -> bool:

@@ -190,13 +190,16 @@ def orders_frame(agents: list[VdaAgv]) -> pd.DataFrame:
 
 
 def order_measures(log: pd.DataFrame) -> dict[str, float]:
-    """Counts of orders by what became of them, and the mean time from receipt to end."""
+    """Counts of orders (per AGV and orderId) by what became of them, the last end of each
+    counting (an update may reopen a finished order), and the mean time from receipt to
+    that end."""
     count = lambda e: float((log.event == e).sum())  # noqa: E731
-    got = log[log.event == "received"].set_index(["agv", "order"]).time
-    ends = log[log.event.isin(["finished", "failed"])].set_index(["agv", "order"]).time
+    got = log[log.event == "received"].groupby(["agv", "order"]).time.first()
+    ends = log[log.event.isin(["finished", "failed"])].groupby(["agv", "order"]).last()
     both = ends.index.intersection(got.index)
-    times = (ends.loc[both] - got.loc[both]).to_numpy(float)
+    times = (ends.time.loc[both] - got.loc[both]).to_numpy(float)
     return {"orders_received": count("received"), "orders_updated": count("updated"),
-            "orders_rejected": count("rejected"), "orders_finished": count("finished"),
-            "orders_failed": count("failed"),
+            "orders_rejected": count("rejected"),
+            "orders_finished": float((ends.event == "finished").sum()),
+            "orders_failed": float((ends.event == "failed").sum()),
             "order_time_mean_s": float(times.mean()) if times.size else math.nan}  # fmt: skip

@@ -88,3 +88,16 @@ def chargers_in_use(charges: list[str], battery: BatterySettings | None) -> list
         raise AgvsumoError(f"battery_chargers = {n:g}: expected a whole number up to the "
                            f"layout's {len(charges)} charge stations")  # fmt: skip
     return list(charges[: int(n)] if n else charges)
+
+
+def supply_warning(n_agvs: int, n_chargers: int, s: BatterySettings) -> str | None:
+    """A warning when the fleet's standing draw alone is at least what its chargers give:
+    its energy then falls whatever the controller does, and AGVs run flat in the end."""
+    draw, supply = n_agvs * s.base_w, n_chargers * s.charge_kw * 1000.0
+    if draw < supply:
+        return None
+    return (
+        f"{n_agvs} AGVs draw {draw:g} W standing, at least the {supply:g} W of "
+        f"{n_chargers} charge station(s): the fleet's energy falls however it is run, "
+        "and AGVs run flat in the end (docs/batteries.md)"
+    )

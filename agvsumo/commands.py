@@ -136,6 +136,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.positions_every < 0:
         raise AgvsumoError(f"--positions-every {args.positions_every:g}: must be 0 or more")
     result = run(config)
+    for warning in result.warnings:
+        print(f"agvsumo: warning: {warning}", file=sys.stderr)
     print_summary(result)
     if args.out is not None:
         written = write_outputs(result, args.out)

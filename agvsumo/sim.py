@@ -12,34 +12,33 @@ controller's ``PARAMS``), the profile (:mod:`agvsumo.profiles`, ``--profile``), 
 
 from __future__ import annotations
 
-import json
 import math
 import tempfile
 import time as wallclock
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
-from agvsumo.battery import battery_params, battery_settings
+from agvsumo.battery import battery_params, battery_settings, chargers_in_use, supply_warning
 from agvsumo.comms import Airtime, Channel, channel_measures
 from agvsumo.comms.where import Locator, StepReceivers
 from agvsumo.controllers import Param, registry
 from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
-from agvsumo.files import write_atomically
 from agvsumo.fleet import Fleet, FleetSettings
 from agvsumo.fleet.energy import ENERGY_MEASURES
 from agvsumo.metrics import Recorder, RunInfo, measures, wait_by_pick, wait_by_priority
+from agvsumo.outputs import write_outputs  # noqa: F401  (imported from here too)
 from agvsumo.profiles import DEFAULT_PROFILE, profile_settings
 from agvsumo.scenario import AGV_VTYPE, load_scenario, routes_xml
 from agvsumo.sumo import Sumo, SumoError
 from agvsumo.topology import Topology
 from agvsumo.track import Track
-from agvsumo.transports import RandomDemand, ReplayDemand, TransportBook, write_demand
+from agvsumo.transports import RandomDemand, ReplayDemand, TransportBook
 from agvsumo.view import View
 
 #: Creation rate per simulated second of one empty pick location; see docs/transports.md
@@ -106,6 +105,7 @@ class RunResult:
     cost: dict[str, float] = field(default_factory=dict)
     #: ``stations`` and ``segments``: time and passes per place (:mod:`agvsumo.fleet.usage`)
     usage: dict[str, pd.DataFrame] = field(default_factory=dict)
+    warnings: list[str] = field(default_factory=list)  # about the run's settings
 
     def tables(self) -> dict[str, pd.DataFrame]:
         return {
@@ -244,6 +244,10 @@ def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
         wallclock.perf_counter() - wall0,
         usage=fleet.usage.tables(fleet.time) | ({"positions": track.frame()} if track else {}),
     )
+    if fleet_settings.battery is not None:
+        chargers = chargers_in_use(layout.charges, fleet_settings.battery)
+        warning = supply_warning(n_agvs, len(chargers), fleet_settings.battery)
+        result.warnings += [warning] if warning else []
     done = wallclock.perf_counter()
     result.cost = {"startup_s": stepping - entered, "steps_s": stepped - stepping,
                    "finish_s": done - stepped, "routing_mb": distances.nbytes / 1e6}  # fmt: skip
@@ -373,34 +377,3 @@ def _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt, obser
     finally:
         bar.close()
     return "ok"
-
-
-def write_outputs(result: RunResult, out: Path) -> list[Path]:
-    """Write the events, samples, tables, the demand (replay CSV) and ``summary.json``.
-
-    Each file is written to a temporary name and renamed, so an interrupted write never
-    leaves a half file behind.
-    """
-    out.mkdir(parents=True, exist_ok=True)
-    written = []
-    for name, frame in result.tables().items():
-        written.append(
-            write_atomically(out / f"{name}.csv", lambda p, f=frame: f.to_csv(p, index=False))
-        )
-    write_demand(result.transports, out / "transports.csv")
-    written.append(out / "transports.csv")
-    summary = {
-        "config": {
-            k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(result.config).items()
-        },
-        "status": result.status,
-        "params": result.params,
-        "measures": result.measures,
-        "wall_s": result.wall_s,
-    }
-    written.append(
-        write_atomically(
-            out / "summary.json", lambda p: p.write_text(json.dumps(summary, indent=2, default=str))
-        )
-    )
-    return written

@@ -178,3 +178,26 @@ def test_the_run_command_prints_the_energy(tmp_path):
     assert "energy drawn, all AGVs (kWh)" in p.stdout and "AGVs stranded" in p.stdout
     samples = pd.read_csv(tmp_path / "samples.csv")
     assert {"soc_mean_pct", "soc_min_pct"} <= set(samples.columns)
+
+
+def test_a_fleet_its_chargers_cannot_keep_up_with_is_warned_of():
+    from agvsumo.battery import BatterySettings, supply_warning
+
+    s = BatterySettings()  # 50 W standing, 0.4 kW chargers
+    assert supply_warning(7, 1, s) is None  # 350 W < 400 W
+    assert supply_warning(8, 1, s).startswith("8 AGVs draw 400 W standing, at least the 400 W")
+    assert "AGVs run flat in the end" in supply_warning(14, 1, s)
+
+
+def test_run_prints_the_warning_and_summary_json_keeps_it(tmp_path):
+    import json
+
+    from tests.helpers import cli
+
+    r = cli("run", "scenarios/warehouse.sumocfg", "--agvs", "40", "--duration", "5", "-q",
+            "--set", "battery=1", "--out", tmp_path)  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    (line,) = [ln for ln in r.stderr.splitlines() if "warning" in ln]
+    assert line.startswith("agvsumo: warning: 40 AGVs draw 2000 W standing")
+    assert json.loads((tmp_path / "summary.json").read_text())["warnings"] == [
+        line.removeprefix("agvsumo: warning: ")]  # fmt: skip

@@ -6,7 +6,9 @@ but the taxi, from 30% charged for three hours.
 ``python tools/battery_layouts.py [--out DIR] [--workers N]`` writes the layouts and their
 scenarios under DIR (default ``/tmp/agvsumo-battery-layouts``), runs them as a batch (the
 same again without batteries, for the traffic alone) and prints, per controller, the runs
-that ended ok, the AGVs stranded and the transports done, and each run that stranded an
+that ended ok, the AGVs stranded and the transports done, apart for the layouts whose
+chargers give less than their fleet draws standing (``short``: their fleets run down
+whatever is done, :func:`agvsumo.battery.supply_warning`), and each run that stranded an
 AGV with its deadlock count with and without batteries.
 """
 
@@ -20,9 +22,11 @@ from pathlib import Path
 import pandas as pd
 
 from agvsumo.batch import read_spec, run_batch
+from agvsumo.battery import BatterySettings, supply_warning
 from agvsumo.convert import convert_layout
 from agvsumo.layout import read_layout
 from agvsumo.results import read_results
+from agvsumo.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parent.parent
 TRAFFIC = ROOT / "tests" / "data" / "traffic"
@@ -47,6 +51,12 @@ def write_scenarios(out: Path) -> list[Path]:
     return configs
 
 
+def fleet_and_chargers(cfg: Path) -> tuple[int, int]:
+    """The scenario's fleet size and its charge stations."""
+    scenario = load_scenario(cfg)
+    return scenario.agvs, len(scenario.layout.charges)
+
+
 def _spec(out: Path, configs: list[Path], battery: bool) -> Path:
     name = "with" if battery else "without"
     spec = out / f"{name}.toml"
@@ -67,10 +77,14 @@ def main(argv: list[str] | None = None) -> int:
     frames = [read_results(run_batch(read_spec(_spec(args.out, configs, b)),
                                      workers=args.workers)) for b in (True, False)]  # fmt: skip
     on, off = (f.assign(layout=f.scenario.map(lambda s: Path(s).stem)) for f in frames)
-    print(on.groupby("controller").agg(runs=("status", "size"),
-                                       ok=("status", lambda s: int((s == "ok").sum())),
-                                       stranded=("stranded_agvs", "sum"),
-                                       done=("transports_done", "sum")).to_string())  # fmt: skip
+    short = {Path(c).stem: supply_warning(*fleet_and_chargers(c), BatterySettings())
+             for c in configs}  # fmt: skip
+    for name, warning in short.items():
+        print(f"{name}: {warning or 'the chargers give more than the fleet draws standing'}")
+    on = on.assign(supply=on.layout.map(lambda n: "short" if short[n] else "enough"))
+    print(on.groupby(["supply", "controller"]).agg(
+        runs=("status", "size"), ok=("status", lambda s: int((s == "ok").sum())),
+        stranded=("stranded_agvs", "sum"), done=("transports_done", "sum")).to_string())  # fmt: skip
     both = on.merge(off, on=["layout", "controller", "seed"], suffixes=("", "_without"))
     hit = both[both.stranded_agvs > 0]
     print(hit[["layout", "controller", "seed", "status", "stranded_agvs", "deadlocks",

@@ -1,0 +1,46 @@
+"""What ``run --out`` writes of a run: its tables, the demand it met, ``summary.json``."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from agvsumo.files import write_atomically
+from agvsumo.transports import write_demand
+
+if TYPE_CHECKING:
+    from agvsumo.sim import RunResult
+
+
+def write_outputs(result: RunResult, out: Path) -> list[Path]:
+    """Write the events, samples, tables, the demand (replay CSV) and ``summary.json``.
+
+    Each file is written to a temporary name and renamed, so an interrupted write never
+    leaves a half file behind.
+    """
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, frame in result.tables().items():
+        written.append(
+            write_atomically(out / f"{name}.csv", lambda p, f=frame: f.to_csv(p, index=False))
+        )
+    write_demand(result.transports, out / "transports.csv")
+    written.append(out / "transports.csv")
+    summary = {
+        "config": {
+            k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(result.config).items()
+        },
+        "status": result.status,
+        "warnings": result.warnings,
+        "params": result.params,
+        "measures": result.measures,
+        "wall_s": result.wall_s,
+    }
+    written.append(
+        write_atomically(
+            out / "summary.json", lambda p: p.write_text(json.dumps(summary, indent=2, default=str))
+        )
+    )
+    return written

@@ -82,9 +82,10 @@ def main(argv: list[str] | None = None) -> int:
     for name, warning in short.items():
         print(f"{name}: {warning or 'the chargers give more than the fleet draws standing'}")
     on = on.assign(supply=on.layout.map(lambda n: "short" if short[n] else "enough"))
-    print(on.groupby(["supply", "controller"]).agg(
+    table = on.groupby(["supply", "controller"]).agg(
         runs=("status", "size"), ok=("status", lambda s: int((s == "ok").sum())),
-        stranded=("stranded_agvs", "sum"), done=("transports_done", "sum")).to_string())  # fmt: skip
+        stranded=("stranded_agvs", "sum"), done=("transports_done", "sum"))  # fmt: skip
+    print(table.to_string())
     both = on.merge(off, on=["layout", "controller", "seed"], suffixes=("", "_without"))
     hit = both[both.stranded_agvs > 0]
     print(hit[["layout", "controller", "seed", "status", "stranded_agvs", "deadlocks",

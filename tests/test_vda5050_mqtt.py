@@ -44,6 +44,19 @@ def bridge(cfg, broker, *args, agvs=1, speed=20):
     )  # fmt: skip
 
 
+def stop(proc) -> tuple[str, str]:
+    """A clean stop (SIGTERM): the bridge says OFFLINE and writes --out."""
+    proc.send_signal(signal.SIGTERM)
+    return proc.communicate(timeout=60)
+
+
+def checked(proc, master) -> None:
+    """The bridge stopped cleanly and every message the master got was valid."""
+    assert proc.returncode == 0
+    assert master.invalid == []
+    master.close()
+
+
 def online(master, serial="agv0"):
     def seen():
         """the AGV ONLINE"""
@@ -116,11 +129,8 @@ def test_the_bridge_reconnects_after_a_broker_restart_and_goes_on(cfg, broker):
         last = master.wait(finished(master, "p1", "d1"), 90)
         assert last["lastNodeId"] == "d"
     finally:
-        proc.send_signal(signal.SIGTERM)
-        proc.communicate(timeout=60)
-    assert proc.returncode == 0
-    assert master.invalid == []
-    master.close()
+        stop(proc)
+    checked(proc, master)
 
 
 def test_a_killed_bridge_leaves_its_last_will(cfg, broker):
@@ -203,11 +213,8 @@ def test_rejection_update_cancel_and_two_agvs_over_the_broker(cfg, broker, tmp_p
         assert done["nodeStates"] == [] and not done["driving"]
         assert done["lastNodeId"] in ("a", "f", "b", "x") and done["orderId"] == "long"  # not y
     finally:
-        proc.send_signal(signal.SIGTERM)
-        proc.communicate(timeout=60)
-    assert proc.returncode == 0
-    assert master.invalid == []
-    master.close()
+        stop(proc)
+    checked(proc, master)
     m = json.loads((tmp_path / "out" / "summary.json").read_text())["measures"]
     assert m["collisions"] == 0 and m["shared_station_steps"] == 0 and m["head_on_steps"] == 0
     assert (m["orders_rejected"], m["orders_finished"], m["orders_failed"]) == (1, 2, 1)

@@ -218,3 +218,11 @@ def test_rejection_update_cancel_and_two_agvs_over_the_broker(cfg, broker, tmp_p
     m = json.loads((tmp_path / "out" / "summary.json").read_text())["measures"]
     assert m["collisions"] == 0 and m["shared_station_steps"] == 0 and m["head_on_steps"] == 0
     assert (m["orders_rejected"], m["orders_finished"], m["orders_failed"]) == (1, 2, 1)
+
+
+def test_a_bad_scenario_or_fleet_is_named_before_the_broker():
+    r = cli("vda5050", "no-such.sumocfg", "--broker", "mqtt://127.0.0.1:1")
+    assert r.returncode == 1 and "no-such.sumocfg: no such scenario file" in r.stderr
+    r = cli("vda5050", "scenarios/warehouse.sumocfg", "--agvs", "999", "--broker",
+            "mqtt://127.0.0.1:1")  # fmt: skip
+    assert r.returncode == 1 and "at most 225" in r.stderr and r.stderr.count("\n") == 1

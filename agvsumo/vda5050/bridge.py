@@ -35,8 +35,9 @@ import pandas as pd
 
 from agvsumo.errors import AgvsumoError
 from agvsumo.files import write_atomically
-from agvsumo.scenario import AGV_VTYPE
+from agvsumo.scenario import AGV_VTYPE, load_scenario
 from agvsumo.sim import Driven, RunConfig, RunResult, run, write_outputs
+from agvsumo.topology import Topology
 from agvsumo.vda5050.agent import VdaAgv
 from agvsumo.vda5050.driving import PickDemand, VdaController
 from agvsumo.vda5050.messages import Vehicle, action_names, factsheet, state, visualization
@@ -134,6 +135,7 @@ def serve(config: BridgeConfig, ready=None) -> RunResult:
     if not (config.speed_factor >= 0 and math.isfinite(config.speed_factor)):
         raise AgvsumoError(f"--speed-factor {config.speed_factor!r} must be a number >= 0")
     names = action_names(config.actions)
+    _check_fleet(config)
     _probe(host, port)  # before SUMO starts: a one-line error
     inbox: queue.Queue = queue.Queue()
     made: dict = {}
@@ -175,6 +177,15 @@ def serve(config: BridgeConfig, ready=None) -> RunResult:
         write_outputs(result, config.out)
         write_atomically(config.out / "orders.csv", lambda p: log.to_csv(p, index=False))
     return result
+
+
+def _check_fleet(config: BridgeConfig) -> None:
+    """The scenario's files and the fleet it can take, before the broker is tried (the
+    run checks them again: this only orders the errors as a user fixes them)."""
+    scenario = load_scenario(config.scenario)
+    topology = Topology(scenario.layout)
+    n = config.agvs if config.agvs is not None else scenario.agvs
+    topology.check_fleet(scenario.starts(n, topology))
 
 
 def _probe(host: str, port: int) -> None:

@@ -41,7 +41,7 @@ from agvsumo.topology import Topology
 from agvsumo.vda5050.agent import VdaAgv
 from agvsumo.vda5050.driving import PickDemand, VdaController
 from agvsumo.vda5050.messages import Vehicle, action_names, factsheet, state, visualization
-from agvsumo.vda5050.mqtt import Link, broker_address
+from agvsumo.vda5050.mqtt import Link, broker_address, close_all
 
 FOREVER = 10 * 365 * 86400.0  # s: a run until it is stopped
 
@@ -167,8 +167,7 @@ def serve(config: BridgeConfig, ready=None) -> RunResult:
         for s, handler in before.items():
             signal.signal(s, handler)
         if "bridge" in made:
-            for link in made["bridge"].links:
-                link.close()
+            close_all(made["bridge"].links)
     bridge = made["bridge"]
     log = orders_frame(bridge.agents)
     result.measures.update(order_measures(log))

@@ -89,15 +89,25 @@ class Link:
         self.sent += 1
         self.client.publish(self.vehicle.topic(topic), json.dumps(msg), qos, retain)
 
-    def close(self) -> None:
-        """OFFLINE (retained), then a clean disconnect: the broker drops the last will."""
-        if self.connected:
-            info = self.client.publish(
-                self.vehicle.topic("connection"),
-                json.dumps(connection(self.vehicle, "OFFLINE", datetime.now(UTC))),
-                QOS_RETAINED, True,
-            )  # fmt: skip
+    def say_offline(self):
+        """OFFLINE, retained (None when not connected: the broker's will says the rest)."""
+        if not self.connected:
+            return None
+        msg = json.dumps(connection(self.vehicle, "OFFLINE", datetime.now(UTC)))
+        return self.client.publish(self.vehicle.topic("connection"), msg, QOS_RETAINED, True)
+
+
+def close_all(links: list[Link]) -> None:
+    """Every AGV says OFFLINE, then disconnects cleanly (the broker drops its last will).
+    Each step is done for all links before the next: a client's network thread ends only
+    after its disconnect, and joining them one by one, each after its own disconnect, took
+    128 s for 600 AGVs (mostly select timeouts); this way it is under a second."""
+    sent = [link.say_offline() for link in links]
+    for info in sent:
+        if info is not None:
             with contextlib.suppress(RuntimeError, ValueError):  # the broker went away
                 info.wait_for_publish(2.0)  # meanwhile: its will says so
-        self.client.disconnect()
-        self.client.loop_stop()
+    for link in links:
+        link.client.disconnect()
+    for link in links:
+        link.client.loop_stop()

@@ -84,17 +84,18 @@ class Link:
             msg = "not a JSON object"
         self.inbox.put((self.index, topic, msg))
 
-    def publish(self, topic: str, msg: dict, retain: bool = False) -> None:
+    def publish(self, topic: str, msg: dict, retain: bool = False):
+        """Send ``msg`` on this AGV's ``topic``; paho's message info (to wait on)."""
         qos = QOS_RETAINED if retain else QOS
         self.sent += 1
-        self.client.publish(self.vehicle.topic(topic), json.dumps(msg), qos, retain)
+        return self.client.publish(self.vehicle.topic(topic), json.dumps(msg), qos, retain)
 
     def say_offline(self):
         """OFFLINE, retained (None when not connected: the broker's will says the rest)."""
         if not self.connected:
             return None
-        msg = json.dumps(connection(self.vehicle, "OFFLINE", datetime.now(UTC)))
-        return self.client.publish(self.vehicle.topic("connection"), msg, QOS_RETAINED, True)
+        offline = connection(self.vehicle, "OFFLINE", datetime.now(UTC))
+        return self.publish("connection", offline, retain=True)
 
 
 def close_all(links: list[Link]) -> None:

@@ -82,3 +82,17 @@ def test_an_idle_state_visualization_and_factsheet_are_valid():
     types = {a["actionType"]: a["actionScopes"] for a in sheet["protocolFeatures"]["agvActions"]}
     assert types["pick"] == ["NODE", "EDGE"] and types["cancelOrder"] == ["INSTANT"]
     assert types["startCharging"] == ["INSTANT", "NODE"]
+
+
+def test_the_factsheet_names_its_layout_and_the_layouts_top_speed_bounds_the_agvs():
+    from agvsumo.layout import parse_layout
+
+    slow = parse_layout("""<layout name="slow">
+      <station id="A" x="0" y="0" type="pick"/><station id="B" x="10" y="0" type="drop"/>
+      <segment from="A" to="B" speed="0.5"/><segment from="B" to="A" speed="0.8"/>
+    </layout>""")
+    sheet = factsheet(Vehicle("agv0"), AGV_VTYPE, layout=slow)
+    valid("factsheet", sheet)
+    assert "layout 'slow' (2 stations, 2 segments" in sheet["typeSpecification"][
+        "seriesDescription"]  # fmt: skip
+    assert sheet["physicalParameters"]["speedMax"] == min(0.8, float(AGV_VTYPE["maxSpeed"]))

@@ -145,7 +145,7 @@ def serve(config: BridgeConfig, ready=None) -> RunResult:
                     for i in range(len(starts))]  # fmt: skip
         agents = [VdaAgv(veh, layout, s, names, config.unknown_actions)
                   for veh, s in zip(vehicles, starts, strict=True)]  # fmt: skip
-        links = [Link(i, veh, inbox, factsheet(veh, AGV_VTYPE, config.state_every))
+        links = [Link(i, veh, inbox, factsheet(veh, AGV_VTYPE, config.state_every, layout))
                  for i, veh in enumerate(vehicles)]  # fmt: skip
         made["bridge"] = Bridge(config, agents, links, stop)
         for link in links:

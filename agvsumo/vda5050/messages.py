@@ -158,10 +158,13 @@ def _error(kind: str, level: str, description: str = "", references: tuple = ())
     return out | ({"errorDescription": description} if description else {})
 
 
-def factsheet(vehicle: Vehicle, vtype: dict, state_interval: float = 30.0) -> dict:
+def factsheet(vehicle: Vehicle, vtype: dict, state_interval: float = 30.0,
+              layout=None) -> dict:  # fmt: skip
     """The factsheet (specification 6.15) of an AGV of SUMO vehicle type ``vtype`` (its
     ``length``, ``width``, ``maxSpeed``, ``accel`` and ``decel``), as agvsumo simulates it:
-    a carrier on line-guided tracks, one load, pick and drop as node or edge actions."""
+    a carrier on line-guided tracks, one load, pick and drop as node or edge actions; on
+    ``layout``, named in its series description (its node ids are the layout's stations),
+    whose fastest segment bounds its top speed."""
     header = vehicle.header("factsheet", datetime.now(UTC))
     # 2.0's schema spells it so (2.1 mended it); openTCS checks messages against 2.0's
     navigation = "PHYSICAL_LINDE_GUIDED" if vehicle.version == "2.0.0" else "PHYSICAL_LINE_GUIDED"
@@ -176,11 +179,12 @@ def factsheet(vehicle: Vehicle, vtype: dict, state_interval: float = 30.0) -> di
     actions += [{"actionType": a, "actionScopes": ["INSTANT"]}
                 for a in INSTANT_ACTIONS if a not in ACTIONS]  # fmt: skip
     return header | {
-        "typeSpecification": {"seriesName": "agvsumo simulated AGV", "agvKinematic": "DIFF",
+        "typeSpecification": {"seriesName": "agvsumo simulated AGV",
+                              "seriesDescription": _on(layout), "agvKinematic": "DIFF",
                               "agvClass": "CARRIER", "maxLoadMass": 100.0,
                               "localizationTypes": ["NATURAL"],
                               "navigationTypes": [navigation]},
-        "physicalParameters": {"speedMin": 0.0, "speedMax": num("maxSpeed"),
+        "physicalParameters": {"speedMin": 0.0, "speedMax": _top_speed(num("maxSpeed"), layout),
                                "accelerationMax": num("accel"),
                                "decelerationMax": num("decel"), "heightMin": 0.5,
                                "heightMax": 0.5,
@@ -193,6 +197,24 @@ def factsheet(vehicle: Vehicle, vtype: dict, state_interval: float = 30.0) -> di
         "agvGeometry": {},
         "loadSpecification": {"loadPositions": ["top"]},
     }  # fmt: skip
+
+
+def _on(layout) -> str:
+    if layout is None:
+        return "a SUMO-driven AGV of agvsumo"
+    return (
+        f"a SUMO-driven AGV of agvsumo on layout {layout.name!r} ({len(layout.stations)} "
+        f"stations, {len(layout.segments)} segments; node ids are its station ids)"
+    )
+
+
+def _top_speed(vmax: float, layout) -> float:
+    """The vehicle type's top speed, or the fastest segment's limit if every segment has a
+    lower one."""
+    limits = [g.speed for g in layout.segments] if layout is not None else []
+    if limits and all(v is not None for v in limits):
+        return min(vmax, max(limits))
+    return vmax
 
 
 def schema(topic: str) -> dict:

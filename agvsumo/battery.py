@@ -14,6 +14,7 @@ levels (critical 15%, good 60%, fully recharged 95%), as in its sample plant mod
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, fields
 
 from agvsumo.errors import AgvsumoError
@@ -100,4 +101,41 @@ def supply_warning(n_agvs: int, n_chargers: int, s: BatterySettings) -> str | No
         f"{n_agvs} AGVs draw {draw:g} W standing, at least the {supply:g} W of "
         f"{n_chargers} charge station(s): the fleet's energy falls however it is run, "
         "and AGVs run flat in the end (docs/batteries.md)"
+    )
+
+
+def through_chargers(layout, chargers: list[str]) -> list[str]:
+    """The charge stations on a through track: for some station before one and some after
+    it, no other way between them is as short. An AGV that passes there ends the charge of
+    the AGV on it (the fleet makes a charging AGV make way), so charges there are cut short
+    whenever traffic goes by; a charger on a siding or a spur is passed by none."""
+    import networkx as nx
+
+    graph = layout.graph
+    return [c for c in chargers
+            if any(_passed_from(graph, nx.restricted_view(graph, [c], []), p, c)
+                   for p in graph.predecessors(c))]  # fmt: skip
+
+
+def _passed_from(graph, without, p: str, c: str) -> bool:
+    """Whether, from ``p``, some successor of ``c`` but ``p`` is farther without ``c``."""
+    import networkx as nx
+
+    via = {s: graph[p][c]["length"] + graph[c][s]["length"]
+           for s in graph.successors(c) if s != p}  # fmt: skip
+    if not via:
+        return False
+    other = nx.single_source_dijkstra_path_length(without, p, cutoff=max(via.values()),
+                                                  weight="length")  # fmt: skip
+    return any(other.get(s, math.inf) > d + 1e-9 for s, d in via.items())
+
+
+def through_warning(layout, chargers: list[str]) -> str | None:
+    through = through_chargers(layout, chargers)
+    if not through:
+        return None
+    return (
+        f"charge station(s) {' '.join(through)} on a through track: AGVs driving by end "
+        "the charges there (a charger on a siding or a spur is not passed; "
+        "docs/batteries.md)"
     )

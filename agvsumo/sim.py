@@ -23,7 +23,13 @@ import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
-from agvsumo.battery import battery_params, battery_settings, chargers_in_use, supply_warning
+from agvsumo.battery import (
+    battery_params,
+    battery_settings,
+    chargers_in_use,
+    supply_warning,
+    through_warning,
+)
 from agvsumo.comms import Airtime, Channel, channel_measures
 from agvsumo.comms.where import Locator, StepReceivers
 from agvsumo.controllers import Param, registry
@@ -246,8 +252,9 @@ def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
     )
     if fleet_settings.battery is not None:
         chargers = chargers_in_use(layout.charges, fleet_settings.battery)
-        warning = supply_warning(n_agvs, len(chargers), fleet_settings.battery)
-        result.warnings += [warning] if warning else []
+        warnings = (supply_warning(n_agvs, len(chargers), fleet_settings.battery),
+                    through_warning(layout, chargers))  # fmt: skip
+        result.warnings += [w for w in warnings if w]
     done = wallclock.perf_counter()
     result.cost = {"startup_s": stepping - entered, "steps_s": stepped - stepping,
                    "finish_s": done - stepped, "routing_mb": distances.nbytes / 1e6}  # fmt: skip

@@ -201,3 +201,24 @@ def test_run_prints_the_warning_and_summary_json_keeps_it(tmp_path):
     assert line.startswith("agvsumo: warning: 40 AGVs draw 2000 W standing")
     assert json.loads((tmp_path / "summary.json").read_text())["warnings"] == [
         line.removeprefix("agvsumo: warning: ")]  # fmt: skip
+
+
+def test_chargers_on_through_tracks_are_found_and_those_on_sidings_and_spurs_are_not():
+    from agvsumo.battery import through_chargers, through_warning
+    from agvsumo.layout import parse_layout
+
+    # a one-way ring a b c d with: R on the ring, S on a siding b -> S -> c beside the
+    # ring's b -> c, P on a two-way spur off d, and M in a two-way corridor d - M - a
+    lay = parse_layout("""<layout name="chargers">
+      <station id="a" x="0" y="0" type="pick"/><station id="R" x="10" y="0" type="charge"/>
+      <station id="b" x="20" y="0"/><station id="S" x="25" y="-5" type="charge"/>
+      <station id="c" x="30" y="0" type="drop"/><station id="d" x="30" y="20"/>
+      <station id="P" x="40" y="20" type="charge"/><station id="M" x="15" y="20" type="charge"/>
+      <segment from="a" to="R"/><segment from="R" to="b"/><segment from="b" to="c"/>
+      <segment from="b" to="S"/><segment from="S" to="c"/><segment from="c" to="d"/>
+      <segment from="d" to="P" bidirectional="true"/>
+      <segment from="d" to="M" bidirectional="true"/><segment from="M" to="a" bidirectional="true"/>
+    </layout>""")
+    assert through_chargers(lay, ["R", "S", "P", "M"]) == ["R", "M"]
+    assert through_warning(lay, ["S", "P"]) is None
+    assert through_warning(lay, ["R"]).startswith("charge station(s) R on a through track")

@@ -17,6 +17,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, fields
 
+import networkx as nx
+
 from agvsumo.errors import AgvsumoError
 
 
@@ -109,8 +111,6 @@ def through_chargers(layout, chargers: list[str]) -> list[str]:
     it, no other way between them is as short. An AGV that passes there ends the charge of
     the AGV on it (the fleet makes a charging AGV make way), so charges there are cut short
     whenever traffic goes by; a charger on a siding or a spur is passed by none."""
-    import networkx as nx
-
     graph = layout.graph
     return [c for c in chargers
             if any(_passed_from(graph, nx.restricted_view(graph, [c], []), p, c)
@@ -119,8 +119,6 @@ def through_chargers(layout, chargers: list[str]) -> list[str]:
 
 def _passed_from(graph, without, p: str, c: str) -> bool:
     """Whether, from ``p``, some successor of ``c`` but ``p`` is farther without ``c``."""
-    import networkx as nx
-
     via = {s: graph[p][c]["length"] + graph[c][s]["length"]
            for s in graph.successors(c) if s != p}  # fmt: skip
     if not via:

@@ -194,10 +194,7 @@ def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
     scenario = load_scenario(config.scenario)
     run_p, ctrl_p = _params(config, scenario, driven)
     layout = scenario.layout
-    n_agvs = config.agvs if config.agvs is not None else scenario.agvs
-    topology = Topology(layout)
-    starts = scenario.starts(n_agvs, topology)
-    topology.check_fleet(starts)  # before SUMO starts: a one-line error
+    n_agvs, topology, starts = fleet_of(scenario, config.agvs)
     distances = Distances(layout)
     seeds = np.random.SeedSequence(config.seed).spawn(4)
     demand_rng, packet_rng, ctrl_rng, comm_rng = (np.random.default_rng(s) for s in seeds)
@@ -250,15 +247,31 @@ def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
         wallclock.perf_counter() - wall0,
         usage=fleet.usage.tables(fleet.time) | ({"positions": track.frame()} if track else {}),
     )
-    if fleet_settings.battery is not None:
-        chargers = chargers_in_use(layout.charges, fleet_settings.battery)
-        warnings = (supply_warning(n_agvs, len(chargers), fleet_settings.battery),
-                    through_warning(layout, chargers))  # fmt: skip
-        result.warnings += [w for w in warnings if w]
+    result.warnings += _battery_warnings(layout, n_agvs, fleet_settings.battery)
     done = wallclock.perf_counter()
     result.cost = {"startup_s": stepping - entered, "steps_s": stepped - stepping,
                    "finish_s": done - stepped, "routing_mb": distances.nbytes / 1e6}  # fmt: skip
     return result
+
+
+def fleet_of(scenario, agvs: int | None) -> tuple[int, Topology, list[str]]:
+    """The fleet size (``agvs``, else the scenario's), the layout's topology and the start
+    stations, or a one-line error if the layout cannot take that fleet (before SUMO
+    starts)."""
+    n = agvs if agvs is not None else scenario.agvs
+    topology = Topology(scenario.layout)
+    starts = scenario.starts(n, topology)
+    topology.check_fleet(starts)
+    return n, topology, starts
+
+
+def _battery_warnings(layout, n_agvs: int, battery) -> list[str]:
+    """What a run with batteries should be told of its chargers (none without)."""
+    if battery is None:
+        return []
+    chargers = chargers_in_use(layout.charges, battery)
+    found = (supply_warning(n_agvs, len(chargers), battery), through_warning(layout, chargers))
+    return [w for w in found if w]
 
 
 def _params(config: RunConfig, scenario, driven: Driven | None) -> tuple[dict, dict]:

@@ -8,9 +8,18 @@ from datetime import UTC, datetime
 
 from agvsumo.sim import Driven, RunConfig, run
 from agvsumo.vda5050.agent import VdaAgv
-from agvsumo.vda5050.bridge import _key, fleet_flags
+from agvsumo.vda5050.bridge import fleet_flags
 from agvsumo.vda5050.driving import PickDemand, VdaController
 from agvsumo.vda5050.messages import Vehicle, state
+
+
+def _key(snap) -> tuple:
+    """What a state reports besides where the AGV is and how fast it goes (the bridge
+    decides by the agent's dirty flag and :func:`fleet_flags`; the harness checks that
+    those catch every change of this)."""
+    return (snap.last_node, snap.last_node_sequence, snap.order_id, snap.order_update_id,
+            snap.node_states, snap.edge_states, snap.action_states, snap.driving, snap.paused,
+            snap.loaded, snap.charging, snap.errors)  # fmt: skip
 
 
 @dataclass

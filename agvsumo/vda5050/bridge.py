@@ -36,8 +36,7 @@ import pandas as pd
 from agvsumo.errors import AgvsumoError
 from agvsumo.files import write_atomically
 from agvsumo.scenario import AGV_VTYPE, load_scenario
-from agvsumo.sim import Driven, RunConfig, RunResult, run, write_outputs
-from agvsumo.topology import Topology
+from agvsumo.sim import Driven, RunConfig, RunResult, fleet_of, run, write_outputs
 from agvsumo.vda5050.agent import VdaAgv
 from agvsumo.vda5050.driving import PickDemand, VdaController
 from agvsumo.vda5050.messages import Vehicle, action_names, factsheet, state, visualization
@@ -121,13 +120,6 @@ def fleet_flags(v) -> tuple:
     return (v.station is None or v.speed > 0, v.load is not None, v.state == "charging")
 
 
-def _key(snap) -> tuple:
-    """What a state reports besides where the AGV is and how fast it goes."""
-    return (snap.last_node, snap.last_node_sequence, snap.order_id, snap.order_update_id,
-            snap.node_states, snap.edge_states, snap.action_states, snap.driving, snap.paused,
-            snap.loaded, snap.charging, snap.errors)  # fmt: skip
-
-
 def serve(config: BridgeConfig, ready=None) -> RunResult:
     """Connect every AGV, run until the duration or a signal, say OFFLINE, write ``out``;
     ``ready(number of AGVs)`` is called once they are connected."""
@@ -181,10 +173,7 @@ def serve(config: BridgeConfig, ready=None) -> RunResult:
 def _check_fleet(config: BridgeConfig) -> None:
     """The scenario's files and the fleet it can take, before the broker is tried (the
     run checks them again: this only orders the errors as a user fixes them)."""
-    scenario = load_scenario(config.scenario)
-    topology = Topology(scenario.layout)
-    n = config.agvs if config.agvs is not None else scenario.agvs
-    topology.check_fleet(scenario.starts(n, topology))
+    fleet_of(load_scenario(config.scenario), config.agvs)
 
 
 def _probe(host: str, port: int) -> None:

@@ -333,3 +333,28 @@ def test_an_idle_agv_in_a_region_another_needs_leaves_it():
             arrived = k
     assert arrived is not None and arrived < 100 and run.at()[0] == "r4"
     assert run.fleet.status == "ok" and not run.events("deadlock")
+
+
+def test_a_cycle_is_broken_off_the_whole_need_before_the_part_held():
+    """A full one-way ring r0..r4 with a two-station spur at r1: agv0 on the mouth r1 wants
+    on to r2, agv1 on r0 wants into the spur (mouth and spur together), the others follow
+    round the ring: a cycle. Moving agv0 back into the spur is the cheapest move off what
+    agv1 needs of it (r1), but lands in the spur agv1 needs too: agv1 still could not go,
+    and the cycle would close again as soon as agv0 heads out. Moving agv1 off all that
+    agv4 behind it needs (r0: onto the mouth, pushing agv0 into the spur) lets agv4 go."""
+    lay = ring("spur5", 5, types={"r0": 'type="park"'}, extra=(
+        '<station id="p" x="8" y="-6" type="pick"/><station id="d" x="8" y="-12" type="drop"/>'
+        '<segment from="r1" to="p" bidirectional="true"/>'
+        '<segment from="p" to="d" bidirectional="true"/>'))  # fmt: skip
+    run = FakeRun(lay, ["r1", "r0", "r2", "r3", "r4"], park_after=1e9)
+    assert run.fleet.topology.capacity == 5
+    plans = {"agv0": ("r2",), "agv1": ("r1", "p", "d"), "agv2": ("r3",), "agv3": ("r4",),
+             "agv4": ("r0",)}  # fmt: skip
+    run.step([Reroute(a, p) for a, p in plans.items()])
+    assert len(run.events("deadlock")) == 1
+    assert [e[2:5] for e in run.events("detour")] == [("agv1", None, "r1"), ("agv0", None, "p")]
+    reached = []
+    for _ in range(40):
+        run.step()
+        reached.append(run.at()[4])
+    assert "r0" in reached and run.fleet.status == "ok"

@@ -3,9 +3,10 @@ layouts (``tests/data/traffic``) with the first half of their park stations made
 stations (so chargers lie on through aisles, in blocks and on spurs), every controller
 but the taxi, from 30% charged for three hours.
 
-``python tools/battery_layouts.py [--out DIR] [--workers N]`` writes the layouts and their
-scenarios under DIR (default ``/tmp/agvsumo-battery-layouts``), runs them as a batch (the
-same again without batteries, for the traffic alone) and prints, per controller, the runs
+``python tools/battery_layouts.py [--out DIR] [--workers N] [--seeds K ...]`` writes the
+layouts and their scenarios under DIR (default ``/tmp/agvsumo-battery-layouts``), runs them
+as a batch for the seeds K (default 0 and 1), the same again without batteries (for the
+traffic alone), and prints, per controller, the runs
 that ended ok, the AGVs stranded and the transports done, apart for the layouts whose
 chargers give less than their fleet draws standing (``short``: their fleets run down
 whatever is done, :func:`agvsumo.battery.supply_warning`), and each run that stranded an
@@ -57,11 +58,11 @@ def fleet_and_chargers(cfg: Path) -> tuple[int, int]:
     return scenario.agvs, len(scenario.layout.charges)
 
 
-def _spec(out: Path, configs: list[Path], battery: bool) -> Path:
+def _spec(out: Path, configs: list[Path], battery: bool, seeds: list[int]) -> Path:
     name = "with" if battery else "without"
     spec = out / f"{name}.toml"
     lines = [f"scenarios = {[str(c) for c in configs]!r}", f"controllers = {CONTROLLERS!r}",
-             "seeds = 2", "duration = 10800", f'results = "{out / name}.csv"']  # fmt: skip
+             f"seeds = {seeds!r}", "duration = 10800", f'results = "{out / name}.csv"']  # fmt: skip
     if battery:
         lines += ["", "[set]", "battery = true", "battery_start_pct = 30.0"]
     spec.write_text("\n".join(lines) + "\n")
@@ -72,9 +73,10 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=Path("/tmp/agvsumo-battery-layouts"))
     ap.add_argument("--workers", type=int, default=None)
+    ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1], help="default: 0 1")
     args = ap.parse_args(argv)
     configs = write_scenarios(args.out)
-    frames = [read_results(run_batch(read_spec(_spec(args.out, configs, b)),
+    frames = [read_results(run_batch(read_spec(_spec(args.out, configs, b, args.seeds)),
                                      workers=args.workers)) for b in (True, False)]  # fmt: skip
     on, off = (f.assign(layout=f.scenario.map(lambda s: Path(s).stem)) for f in frames)
     short = {Path(c).stem: supply_warning(*fleet_and_chargers(c), BatterySettings())

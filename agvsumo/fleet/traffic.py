@@ -15,7 +15,11 @@ In order (``docs/running.md`` states what they guarantee):
    ``deadlock`` event (time, AGVs, stations), except the pair of an AGV waiting at a zone's
    entrance for it and the zone's holder waiting for that entrance, which is a ``yield``
    as in 1. Either is broken by moving one member off what its predecessor in the cycle
-   needs, the one that moves the fewest AGVs (:meth:`Escapes.escape`); failing that, a
+   needs, the one that moves the fewest AGVs (:meth:`Escapes.escape`). Only if no member
+   can get off the whole of what its predecessor needs is one moved off the part it holds
+   (ahead along the waiter's way, where a one-way track leaves no other): such a move can
+   end on the rest of the need (the dead-end region the waiter waits to enter with its
+   mouth), so the waiter still cannot go and the same cycle closes again. Failing both, a
    member only driving to a park station gives that trip up. The member moved lets that
    predecessor have what it needs first (``Agv.gave_way``): its body still holds some of
    it as it leaves and its controller may send it straight back, which undid the break
@@ -169,18 +173,22 @@ class Traffic:
 
     def _break(self, cycle: list[int], kind: str, now: float) -> None:
         """Move the member whose way out off what its predecessor needs moves the fewest
-        AGVs (then the fewest stations, then the lowest index)."""
+        AGVs (then the fewest stations, then the lowest index); a way off only the part
+        of it the member holds counts only where no member has a way off the whole."""
         agvs, best = self.agvs, None
+        escape = self.escapes.escape
         for k, i in enumerate(cycle):
             waiter, mover = agvs[i], agvs[cycle[(k + 1) % len(cycle)]]
             held = mover.held.intersection(waiter.blocked_at) - self.res.shared
             if mover.task in ("pick", "drop") or not held:
                 continue
-            moves = self._way_out(mover, waiter.blocked_at)
-            if moves:
-                cost = (len(moves), sum(len(s) for _, s in moves), mover.index)
-                if best is None or cost < best[0]:
-                    best = (cost, moves, waiter, mover)
+            for rank, avoid in enumerate((waiter.blocked_at, held)):
+                moves = escape(mover, frozenset(avoid))
+                if moves:
+                    cost = (rank, len(moves), sum(len(s) for _, s in moves), mover.index)
+                    if best is None or cost < best[0]:
+                        best = (cost, moves, waiter, mover)
+                    break
         if best is not None:
             _, moves, waiter, mover = best
             given = (waiter.index, frozenset(waiter.blocked_at), frozenset(moves[0][1]))

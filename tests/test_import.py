@@ -13,7 +13,7 @@ from helpers import cli
 from agvsumo.errors import LayoutError
 from agvsumo.importers import import_comment, parse_any, write_import
 from agvsumo.importers.draft import safe_ids
-from agvsumo.importers.lif import nurbs, nurbs_length, nurbs_point
+from agvsumo.importers.nurbs import nurbs, nurbs_length, nurbs_point
 from agvsumo.layout import STATION_ID, Block, read_layout
 
 # ---------------------------------------------------------------- openTCS documents

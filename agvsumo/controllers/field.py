@@ -87,8 +87,26 @@ from agvsumo.view import (
     View,
 )
 
-SWEEP_EVERY = 5.0  # s between removals of stale cache entries (stale ones are never read)
 NO_TRANSPORT = (None, math.inf)  # the AGV field of an AGV with no most important transport
+
+
+@dataclasses.dataclass
+class _Step:
+    """What one step of :meth:`FieldController.decide` gathers: its decisions, and the
+    AGV fields and acknowledgements it sends at once."""
+
+    view: View
+    inbox: dict
+    good: float = math.inf  # below it an AGV thinks of charging; none without batteries
+    critical: float = 0.0  # below it an AGV counts charge stations only, no transports
+    at: dict = dataclasses.field(default_factory=dict)  # pick location -> open transports
+    out: list = dataclasses.field(default_factory=list)
+    senders: list = dataclasses.field(default_factory=list)  # the AGV fields
+    payloads: list = dataclasses.field(default_factory=list)
+    rows: list = dataclasses.field(default_factory=list)
+    ackers: list = dataclasses.field(default_factory=list)  # the acknowledgements
+    acked: list = dataclasses.field(default_factory=list)
+    dropping: list = dataclasses.field(default_factory=list)  # they listen too
 
 
 class FieldController:
@@ -146,7 +164,6 @@ class FieldController:
     # -------------------------------------------------------------- one step
 
     def decide(self, view: View, inbox: dict[str, list[Message]]) -> list[Decision]:
-        out: list[Decision] = []
         self._adjust(view)
         transport_agents(
             self.transports,
@@ -157,145 +174,107 @@ class FieldController:
             self.layout.stations,
             self.channel,
         )
-        good = math.inf  # below it an AGV thinks of charging; none without batteries
-        critical = 0.0  # below it an AGV counts charge stations only, no transports
+        step = _Step(view, inbox)
         if self.charging.on(view):
             self.chargers.broadcast(view)
-            good, critical = view.battery.good_pct, view.battery.critical_pct
-        at: dict[str, list] = {}  # pick location -> its open transports, this step
+            step.good, step.critical = view.battery.good_pct, view.battery.critical_pct
         for t in view.transports.values():
-            at.setdefault(t.pick, []).append(t)
-        agents, look_ahead, now = self.agents, self.params["lookAhead"], view.time
-        senders, payloads, rows = [], [], []  # the AGV fields, sent at once
-        length = self.distances.length
-        ackers, acked = [], []  # the acknowledgements, sent at once
-        dropping = []  # they listen as well as those that send their field
+            step.at.setdefault(t.pick, []).append(t)
         for agv in view.agvs:
             if agv.load is not None:  # carrying: no communication (report 4.3.5)
                 if agv.station is not None:  # standing: route to the drop, or drop
-                    task = agv.task
-                    if task is None:
-                        out.extend(self._carry(view, agv))
-                    elif task == "drop":  # putting its packet down: it listens again
-                        dropping.append(agv.id)
+                    if agv.task is None:
+                        step.out.extend(self._carry(view, agv))
+                    elif agv.task == "drop":  # putting its packet down: it listens again
+                        step.dropping.append(agv.id)
                 continue
-            low = good < math.inf and agv.soc < good  # (one test per step without batteries)
-            task = agv.task
-            if task is not None and (task != "charge" or (low and agents[agv.id].urgent)):
-                if task == "charge":  # keeps others off its charger
-                    senders.append(agv.id)
-                    payloads.append((agents[agv.id].mit, 0.0))
-                    rows.append(agv.index)
-                continue  # picking up, or an urgent charge below good: nothing to decide
-            agent = agents.get(agv.id)
-            if agent is None:
-                agent = agents[agv.id] = AgvAgent(agv.id)
-            station = agv.station
-            messages = inbox.get(agv.id)
-            if messages or now >= agent.next_sweep:
-                self._listen(agent, messages, now, acked, ackers)
-            if low and station in self.charging.charger_set:  # its own charger, silent for it
-                agent.chargers[station] = (now,)
-            if low and agv.plan and self.chargers.bound_for_taken(agv, agent):
-                out.append(Stay(agv.id))  # it stops at its next station and decides anew
-                self._set_mit(agent, None, out)
-                continue
-            wants = low and bool(self.chargers.counted(view, agv, agent))
-            work = not low or agv.soc >= critical  # below critical: no work
-            if not (work and agent.transports) and agent.mit is None and not wants:
-                # no transport known or wanted (most idle AGVs): no buffer to fill (what
-                # _fill_buffer would find), a pick-up only if a packet is right here
-                if station is not None and station in at and not agv.plan:
-                    picked = self._pick_up(view, agent, agv, at[station])
-                    if picked:
-                        out.extend(picked)
-                        continue
-                senders.append(agv.id)
-                payloads.append(NO_TRANSPORT)
-                rows.append(agv.index)
-                continue
-            target, came_from, dist = self._buffer_end(agv, agent, length)
-            plan = agv.plan
-            filled = False  # the fill put a station into the buffer
-            reach = look_ahead
-            if target in self.chargers.taken and agent.mit != PREFIX + target:
-                reach = max(dist, reach)  # decide past a charger another AGV charges on
-            if dist <= reach:
-                if (work and agent.transports) or wants:
-                    buffer = (target, came_from, dist)
-                    decided = self._fill_buffer(view, agv, agent, station, buffer, work, reach)
-                    filled = bool(decided) and isinstance(decided[-1], Append)
-                    out.extend(decided)
-                else:  # an empty cache: nothing to decide for, idle (what _fill_buffer does)
-                    self._set_mit(agent, None, out)
-            # report 4.3: fill the buffer, then act; a pick-up only with the buffer empty
-            if station is not None and not plan and not filled:
-                picked = self._pick_up(view, agent, agv, at[station]) if station in at else []
+            payload = self._decide_for(step, agv)
+            if payload is not None:
+                step.senders.append(agv.id)
+                step.payloads.append(payload)
+                step.rows.append(agv.index)
+        self.channel.unicast_each("ack", step.ackers, step.acked, step.acked)
+        # who listens: not loaded, not busy (all of them send their field), or dropping
+        self.channel.listen_only("agv", step.dropping + step.senders)
+        xy = view.positions()[step.rows]
+        self.channel.broadcast_each("agv-field", step.senders, step.payloads, "agv",
+                                    xy[:, 0], xy[:, 1], self.params["agvRange"])  # fmt: skip
+        return step.out
+
+    def _decide_for(self, step: _Step, agv) -> tuple | None:
+        """One unloaded AGV's decisions (into ``step.out``); returns its AGV field's
+        payload, or None if it sends none this step."""
+        view, out, now = step.view, step.out, step.view.time
+        low = step.good < math.inf and agv.soc < step.good  # (one test without batteries)
+        agents = self.agents
+        task = agv.task
+        if task is not None and (task != "charge" or (low and agents[agv.id].urgent)):
+            if task == "charge":  # keeps others off its charger
+                return (agents[agv.id].mit, 0.0)
+            return None  # picking up, or an urgent charge below good: nothing to decide
+        agent = agents.get(agv.id)
+        if agent is None:
+            agent = agents[agv.id] = AgvAgent(agv.id)
+        station = agv.station
+        messages = step.inbox.get(agv.id)
+        if messages or now >= agent.next_sweep:
+            agent.listen(messages, now, self.lifetime, step.acked, step.ackers)
+        if low and station in self.charging.charger_set:  # its own charger, silent for it
+            agent.chargers[station] = (now,)
+        if low and agv.plan and self.chargers.bound_for_taken(agv, agent):
+            out.append(Stay(agv.id))  # it stops at its next station and decides anew
+            self._set_mit(agent, None, out)
+            return None
+        wants = low and bool(self.chargers.counted(view, agv, agent))
+        work = not low or agv.soc >= step.critical  # below critical: no work
+        here = step.at.get(station) if station is not None else None
+        if not (work and agent.transports) and agent.mit is None and not wants:
+            # no transport known or wanted (most idle AGVs): no buffer to fill (what
+            # _fill_buffer would find), a pick-up only if a packet is right here
+            if here and not agv.plan:
+                picked = self._pick_up(view, agent, agv, here)
                 if picked:
                     out.extend(picked)
-                    continue
-                if agv.task is None and agent.mit == PREFIX + station:  # held on its charger
-                    out.append(Charge(agv.id))
-                    agent.urgent = agv.soc < critical
-            # report 4.3.1: the AGV field: id, most important transport, distance to it
-            pick = agent.mit_pick
-            if pick:
-                if agent.route_key != (target, pick):  # most AGVs keep both for many steps
-                    agent.route_key, agent.route_m = (target, pick), self.distances(target, pick)
-                payload = (agent.mit, dist + agent.route_m)
-            else:
-                payload = NO_TRANSPORT
-            senders.append(agv.id)
-            payloads.append(payload)
-            rows.append(agv.index)
-        self.channel.unicast_each("ack", ackers, acked, acked)
-        # who listens: not loaded, not busy (all of them send their field), or dropping
-        self.channel.listen_only("agv", dropping + senders)
-        xy = view.positions()[rows]
-        self.channel.broadcast_each("agv-field", senders, payloads, "agv", xy[:, 0], xy[:, 1],
-                                    self.params["agvRange"])  # fmt: skip
-        return out
+                    return None
+            return NO_TRANSPORT
+        target, came_from, dist = agent.buffer_end(agv, self.distances.length)
+        filled = self._decide_buffer(step, agv, agent, (target, came_from, dist), work, wants)
+        # report 4.3: fill the buffer, then act; a pick-up only with the buffer empty
+        if station is not None and not agv.plan and not filled:
+            picked = self._pick_up(view, agent, agv, here) if here else []
+            if picked:
+                out.extend(picked)
+                return None
+            if agv.task is None and agent.mit == PREFIX + station:  # held on its charger
+                out.append(Charge(agv.id))
+                agent.urgent = agv.soc < step.critical
+        return self._field_payload(agent, target, dist)
 
-    def _listen(self, agent: AgvAgent, messages, now: float, acked: list, ackers: list):
-        """Read the inbox into the cache (an ack for the most important transport heard
-        again), and every SWEEP_EVERY seconds remove stale entries (never read: see
-        :meth:`_fields_for`)."""
-        if messages:
-            transports, agvs, mit = agent.transports, agent.agvs, agent.mit
-            for kind, sender, payload, _ in messages:
-                if kind == "agv-field":
-                    agvs[sender] = (payload, now)
-                elif kind == "transport-field":
-                    tid, pick, prio = payload
-                    transports[tid] = (pick, prio, now)
-                    if tid == mit:
-                        acked.append(tid)  # an ack from this AGV to the transport
-                        ackers.append(agent.id)
-                elif kind == "charger-field":
-                    agent.chargers[payload] = (now,)
-        if now >= agent.next_sweep:
-            agent.next_sweep = now + SWEEP_EVERY
-            oldest = now - self.lifetime
-            for cache in (agent.transports, agent.agvs, agent.chargers):
-                for key in [k for k, v in cache.items() if v[-1] < oldest]:
-                    del cache[key]  # its freshness fell below the threshold
+    def _decide_buffer(self, step: _Step, agv, agent: AgvAgent, buffer, work: bool,
+                       wants: bool) -> bool:  # fmt: skip
+        """Fill the buffer when its end is within the look-ahead (past a charger another
+        AGV charges on, at once); True if a station was put into it."""
+        target, _, dist = buffer
+        reach = self.params["lookAhead"]
+        if target in self.chargers.taken and agent.mit != PREFIX + target:
+            reach = max(dist, reach)  # decide past a charger another AGV charges on
+        if dist > reach:
+            return False
+        if not ((work and agent.transports) or wants):
+            self._set_mit(agent, None, step.out)  # an empty cache: idle (as _fill_buffer)
+            return False
+        decided = self._fill_buffer(step.view, agv, agent, agv.station, buffer, work, reach)
+        step.out.extend(decided)
+        return bool(decided) and isinstance(decided[-1], Append)
 
-    @staticmethod
-    def _buffer_end(agv, agent: AgvAgent, length) -> tuple[str, str | None, float]:
-        """The end of the look-ahead buffer: the last station planned (else the last
-        committed), the one before it, and the metres to it (those along a plan kept while
-        it stays the same)."""
-        plan = agv.plan
-        if not plan or agv.parking:
-            return agv.committed, agv.committed_from, agv.committed_distance
-        committed = agv.committed
-        came_from = plan[-2] if len(plan) > 1 else committed
-        if agent.plan_key != (committed, plan):
-            agent.plan_key = (committed, plan)
-            agent.plan_m = sum(
-                length[a, b] for a, b in zip((committed, *plan[:-1]), plan, strict=True)
-            )
-        return plan[-1], came_from, agv.committed_distance + agent.plan_m
+    def _field_payload(self, agent: AgvAgent, target: str, dist: float) -> tuple:
+        """Report 4.3.1: the AGV field: id, most important transport, distance to it."""
+        pick = agent.mit_pick
+        if not pick:
+            return NO_TRANSPORT
+        if agent.route_key != (target, pick):  # most AGVs keep both for many steps
+            agent.route_key, agent.route_m = (target, pick), self.distances(target, pick)
+        return (agent.mit, dist + agent.route_m)
 
     def _fields_for(self, view: View, agent: AgvAgent, station: str | None,
                     chargers: frozenset[str] = frozenset(), work: bool = True):  # fmt: skip

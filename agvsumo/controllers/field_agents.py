@@ -9,6 +9,8 @@ from dataclasses import dataclass, field
 from agvsumo.comms import Channel, Message
 from agvsumo.view import View
 
+SWEEP_EVERY = 5.0  # s between removals of stale cache entries (stale ones are never read)
+
 
 @dataclass
 class TransportAgent:
@@ -35,6 +37,46 @@ class AgvAgent:
     plan_m: float = 0.0  # metres along that plan, kept while it stays the same
     chargers: dict[str, tuple[float]] = field(default_factory=dict)  # station -> (time,)
     urgent: bool = False  # its charge began below critical: no work until good
+
+    def listen(self, messages, now: float, lifetime: float, acked: list, ackers: list):
+        """Read the inbox into the cache (an ack for the most important transport heard
+        again: its id into ``acked``, this AGV's into ``ackers``), and every SWEEP_EVERY
+        seconds remove entries older than ``lifetime`` (stale ones are never read)."""
+        if messages:
+            transports, agvs, mit = self.transports, self.agvs, self.mit
+            for kind, sender, payload, _ in messages:
+                if kind == "agv-field":
+                    agvs[sender] = (payload, now)
+                elif kind == "transport-field":
+                    tid, pick, prio = payload
+                    transports[tid] = (pick, prio, now)
+                    if tid == mit:
+                        acked.append(tid)  # an ack from this AGV to the transport
+                        ackers.append(self.id)
+                elif kind == "charger-field":
+                    self.chargers[payload] = (now,)
+        if now >= self.next_sweep:
+            self.next_sweep = now + SWEEP_EVERY
+            oldest = now - lifetime
+            for cache in (self.transports, self.agvs, self.chargers):
+                for key in [k for k, v in cache.items() if v[-1] < oldest]:
+                    del cache[key]  # its freshness fell below the threshold
+
+    def buffer_end(self, agv, length) -> tuple[str, str | None, float]:
+        """The end of the look-ahead buffer: the last station planned (else the last
+        committed), the one before it, and the metres to it (those along a plan kept while
+        it stays the same)."""
+        plan = agv.plan
+        if not plan or agv.parking:
+            return agv.committed, agv.committed_from, agv.committed_distance
+        committed = agv.committed
+        came_from = plan[-2] if len(plan) > 1 else committed
+        if self.plan_key != (committed, plan):
+            self.plan_key = (committed, plan)
+            self.plan_m = sum(
+                length[a, b] for a, b in zip((committed, *plan[:-1]), plan, strict=True)
+            )
+        return plan[-1], came_from, agv.committed_distance + self.plan_m
 
 
 def transport_agents(agents: dict[str, TransportAgent], view: View,

@@ -3,6 +3,7 @@ the fleet's rules on a fake driver that drives exactly what the fleet authorises
 
 import dataclasses
 
+import networkx as nx
 import pytest
 from fake_driver import FakeRun
 
@@ -358,3 +359,42 @@ def test_a_cycle_is_broken_off_the_whole_need_before_the_part_held():
         run.step()
         reached.append(run.at()[4])
     assert "r0" in reached and run.fleet.status == "ok"
+
+
+# two one-way rings joined by a two-way chain l0 <-> c1 <-> c2 <-> r0
+LINKED = parse_layout(
+    '<layout name="linked">'
+    + "".join(f'<station id="l{k}" x="{-8 * k}" y="{8 * (k % 2)}"/>' for k in range(4))
+    + "".join(f'<station id="r{k}" x="{24 + 8 * k}" y="{8 * (k % 2)}"/>' for k in range(4))
+    + '<station id="c1" x="8" y="0" type="pick"/><station id="c2" x="16" y="0" type="drop"/>'
+    + "".join(f'<segment from="l{k}" to="l{(k + 1) % 4}"/>' for k in range(4))
+    + "".join(f'<segment from="r{k}" to="r{(k + 1) % 4}"/>' for k in range(4))
+    + '<segment from="l0" to="c1" bidirectional="true"/>'
+    '<segment from="c1" to="c2" bidirectional="true"/>'
+    '<segment from="c2" to="r0" bidirectional="true"/></layout>'
+)
+
+
+def test_an_agv_moved_aside_that_is_sent_straight_back_lets_the_waiter_go_first():
+    """agv0 in the chain wants r0, where agv1 waits to enter the chain for the left ring
+    (the right ring is full, so agv1 cannot step aside): agv0 is moved back out to l0. Its
+    controller sends it back into the chain while it is still on its way out (a peer plans
+    again whenever its plan runs out): that plan waits for agv1, which gets through the
+    chain first, and then agv0 gets to r0."""
+    run = FakeRun(LINKED, ["c2", "r0", "r1", "r2", "r3"], park_after=1e9)
+    run.step([Reroute("agv0", ("r0",)), Reroute("agv1", ("c2", "c1", "l0", "l1"))])
+    ends = {"agv0": "r0", "agv1": "l1"}
+    arrived = {}
+    for k in range(120):
+        decisions = []
+        for a in run.fleet.agvs[:2]:
+            end = a.path[-1][1]
+            if not a.plan and a.id not in arrived and end != ends[a.id]:
+                route = nx.shortest_path(LINKED.graph, end, ends[a.id])[1:]
+                decisions.append(Reroute(a.id, tuple(route)))
+            if a.at == ends[a.id]:
+                arrived.setdefault(a.id, k)
+        run.step(decisions)
+    assert run.events("detour") or run.events("yield")
+    assert set(arrived) == {"agv0", "agv1"} and arrived["agv1"] < arrived["agv0"]
+    assert run.fleet.status == "ok"

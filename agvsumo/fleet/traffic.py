@@ -191,9 +191,12 @@ class Traffic:
                     break
         if best is not None:
             _, moves, waiter, mover = best
-            given = (waiter.index, frozenset(waiter.blocked_at), frozenset(moves[0][1]))
+            given = (waiter.index, frozenset(waiter.blocked_at))
             self._move(moves, kind, now)
-            mover.gave_way = given  # it lets the waiter go first
+            # it lets the waiter go first; only what is left of its move aside, not yet
+            # granted, goes before the waiter: a plan its controller gives it on the way,
+            # back along the stations it was moved over, must wait like any other
+            mover.gave_way = (*given, frozenset(mover.plan))
             return
         for i in sorted(cycle):
             m = agvs[i]

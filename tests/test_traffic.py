@@ -336,6 +336,13 @@ def test_an_idle_agv_in_a_region_another_needs_leaves_it():
     assert run.fleet.status == "ok" and not run.events("deadlock")
 
 
+# a one-way ring r0..r4 with a two-station dead-end spur r1 <-> p <-> d
+SPUR5 = ring("spur5", 5, types={"r0": 'type="park"'}, extra=(
+    '<station id="p" x="8" y="-6" type="pick"/><station id="d" x="8" y="-12" type="drop"/>'
+    '<segment from="r1" to="p" bidirectional="true"/>'
+    '<segment from="p" to="d" bidirectional="true"/>'))  # fmt: skip
+
+
 def test_a_cycle_is_broken_off_the_whole_need_before_the_part_held():
     """A full one-way ring r0..r4 with a two-station spur at r1: agv0 on the mouth r1 wants
     on to r2, agv1 on r0 wants into the spur (mouth and spur together), the others follow
@@ -343,11 +350,7 @@ def test_a_cycle_is_broken_off_the_whole_need_before_the_part_held():
     agv1 needs of it (r1), but lands in the spur agv1 needs too: agv1 still could not go,
     and the cycle would close again as soon as agv0 heads out. Moving agv1 off all that
     agv4 behind it needs (r0: onto the mouth, pushing agv0 into the spur) lets agv4 go."""
-    lay = ring("spur5", 5, types={"r0": 'type="park"'}, extra=(
-        '<station id="p" x="8" y="-6" type="pick"/><station id="d" x="8" y="-12" type="drop"/>'
-        '<segment from="r1" to="p" bidirectional="true"/>'
-        '<segment from="p" to="d" bidirectional="true"/>'))  # fmt: skip
-    run = FakeRun(lay, ["r1", "r0", "r2", "r3", "r4"], park_after=1e9)
+    run = FakeRun(SPUR5, ["r1", "r0", "r2", "r3", "r4"], park_after=1e9)
     assert run.fleet.topology.capacity == 5
     plans = {"agv0": ("r2",), "agv1": ("r1", "p", "d"), "agv2": ("r3",), "agv3": ("r4",),
              "agv4": ("r0",)}  # fmt: skip
@@ -398,3 +401,21 @@ def test_an_agv_moved_aside_that_is_sent_straight_back_lets_the_waiter_go_first(
     assert run.events("detour") or run.events("yield")
     assert set(arrived) == {"agv0", "agv1"} and arrived["agv1"] < arrived["agv0"]
     assert run.fleet.status == "ok"
+
+
+def test_a_move_to_break_a_cycle_is_taken_whatever_its_controller_plans_after_it():
+    """As in the test before the last: agv1 is moved onto the spur's mouth r1 (agv0 pushed
+    into the spur) so that agv4 gets r0. Its controller at once plans on into the spur,
+    which agv0 holds; asked together with the mouth, that would keep agv1 on r0 for as
+    long as agv0 is inside. The move is asked for alone: agv1 leaves r0 for agv4."""
+    run = FakeRun(SPUR5, ["r1", "r0", "r2", "r3", "r4"], park_after=1e9)
+    plans = {"agv0": ("r2",), "agv1": ("r1", "p", "d"), "agv2": ("r3",), "agv3": ("r4",),
+             "agv4": ("r0",)}  # fmt: skip
+    run.step([Reroute(a, p) for a, p in plans.items()])
+    assert [e[2] for e in run.events("detour")] == ["agv1", "agv0"]
+    run.step([Append("agv1", ("p", "d"))])  # its plan was the move to r1
+    reached = []
+    for _ in range(40):
+        run.step()
+        reached.append(run.at()[4])
+    assert "r0" in reached and run.fleet.status == "ok"

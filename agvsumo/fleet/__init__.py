@@ -208,9 +208,11 @@ class Fleet:
                 Parking.unpark(agv)
                 self._check_path(agv, agv.path[-1][1], d.stations)
                 agv.plan = list(d.stations)
+                agv.aside = 0
             elif isinstance(d, Stay):
                 Parking.unpark(agv)
                 agv.plan.clear()
+                agv.aside = 0
             elif isinstance(d, PickUp):
                 self.tasks.pick_up(agv, d.transport, now)
             elif isinstance(d, Drop):

@@ -69,6 +69,9 @@ class Agv:
     #: (waiter index, resources, stations): moved off these along those stations to let
     #: the waiter have them; it lets the waiter go first (Reservations.blocker)
     gave_way: tuple[int, frozenset[str], frozenset[str]] | None = None
+    #: the first stations of its plan are a move to break a cycle, not yet granted: the
+    #: move's last station is asked for without what its controller planned after it
+    aside: int = 0
     stranded: bool = False  # its battery ran empty: it stands where it is for good
     prev: Direction | None = None  # the direction it drove before path[0]
     tail: list[str] = field(default_factory=list)  # stations its body may still cover

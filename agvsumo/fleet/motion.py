@@ -99,7 +99,7 @@ class Motion:
         first = plan[0]
         steps, dirs = [first], [(start, first)]
         zones = self.enters.get(dirs[0], ())
-        if len(plan) > 1:
+        if len(plan) > 1 and agv.aside != 1:
             ahead = self.enters.get((first, plan[1]))
             if ahead and not all(z in zones or z in agv.zones for z in ahead):
                 steps.append(plan[1])  # it would wait in front of a zone: take it too
@@ -146,6 +146,8 @@ class Motion:
             res.dequeue(agv)
             res.acquire(agv, need, ways)
             del plan[: len(steps)]
+            if agv.aside:
+                agv.aside = max(0, agv.aside - len(steps))
             agv.extend(dirs)
             changed = True
         if changed:

@@ -23,8 +23,12 @@ In order (``docs/running.md`` states what they guarantee):
    member only driving to a park station gives that trip up. The member moved lets that
    predecessor have what it needs first (``Agv.gave_way``): its body still holds some of
    it as it leaves and its controller may send it straight back, which undid the break
-   and brought the same deadlock back, hundreds of times in a run. A cycle closed only by
-   such deferring is no deadlock: the deferring ends.
+   and brought the same deadlock back, hundreds of times in a run. Only what is left of
+   its move aside goes before the waiter (a plan back along it waits like any other). Each
+   AGV moved asks for the rest of its move alone, whatever its controller plans after it
+   (``Agv.aside``): asked together with a dead-end region planned next, the move's last
+   station could wait for as long as the AGV pushed into that region stays there. A cycle
+   closed only by such deferring is no deadlock: the deferring ends.
 4. **Stalls end the run**: AGVs want to move and none has moved for ``stall_timeout``
    seconds, or one that SUMO should drive has not moved for that long: the run ends with
    status ``deadlock``.
@@ -197,6 +201,8 @@ class Traffic:
             # granted, goes before the waiter: a plan its controller gives it on the way,
             # back along the stations it was moved over, must wait like any other
             mover.gave_way = (*given, frozenset(mover.plan))
+            for agv, _ in moves:  # the rest of each move is taken as it is (Agv.aside)
+                agv.aside = len(agv.plan)
             return
         for i in sorted(cycle):
             m = agvs[i]
@@ -224,6 +230,7 @@ class Traffic:
             self.tasks.cancel_wait(agv)
             agv.parking, agv.park_target = False, None
             agv.plan = list(stations)
+            agv.aside = 0
             agv.blocked_by, agv.blocked_at = None, ()
             self.res.dequeue(agv)
             if not agv.detoured:

@@ -66,8 +66,9 @@ class Agv:
     blocked_at: tuple[str, ...] = ()  # that request
     waiting_since: float | None = None  # standing, its request refused since
     detoured: bool = False  # moved aside by the fleet this step
-    #: (waiter index, resources, stations): moved off these along those stations to let
-    #: the waiter have them; it lets the waiter go first (Reservations.blocker)
+    #: (waiter index, resources, stations): moved off these to let the waiter have them,
+    #: it lets the waiter go first (Reservations.blocker), but for those stations of its
+    #: move aside that were not yet granted
     gave_way: tuple[int, frozenset[str], frozenset[str]] | None = None
     #: the first stations of its plan are a move to break a cycle, not yet granted: the
     #: move's last station is asked for without what its controller planned after it

@@ -120,7 +120,7 @@ class Traffic:
                 self.rec.event(now, "make_way", other.id, None, other.path[0][1])
                 self.motion.authorise(other, now)
                 continue
-            moves = self._way_out(other, agv.blocked_at)
+            moves = self._way_out(other, agv.blocked_at)[1]
             if not moves:  # no way out now: it waits for one, so cycles show
                 route = self.escapes.route_out(other, avoid)
                 moves = [(other, route)] if route else None
@@ -180,27 +180,24 @@ class Traffic:
         AGVs (then the fewest stations, then the lowest index); a way off only the part
         of it the member holds counts only where no member has a way off the whole."""
         agvs, best = self.agvs, None
-        escape = self.escapes.escape
         for k, i in enumerate(cycle):
             waiter, mover = agvs[i], agvs[cycle[(k + 1) % len(cycle)]]
             held = mover.held.intersection(waiter.blocked_at) - self.res.shared
             if mover.task in ("pick", "drop") or not held:
                 continue
-            for rank, avoid in enumerate((waiter.blocked_at, held)):
-                moves = escape(mover, frozenset(avoid))
-                if moves:
-                    cost = (rank, len(moves), sum(len(s) for _, s in moves), mover.index)
-                    if best is None or cost < best[0]:
-                        best = (cost, moves, waiter, mover)
-                    break
+            rank, moves = self._way_out(mover, waiter.blocked_at)
+            if moves:
+                cost = (rank, len(moves), sum(len(s) for _, s in moves), mover.index)
+                if best is None or cost < best[0]:
+                    best = (cost, moves, waiter, mover)
         if best is not None:
             _, moves, waiter, mover = best
-            given = (waiter.index, frozenset(waiter.blocked_at))
+            need = frozenset(waiter.blocked_at)  # (before the moves: one may push the waiter)
             self._move(moves, kind, now)
             # it lets the waiter go first; only what is left of its move aside, not yet
             # granted, goes before the waiter: a plan its controller gives it on the way,
             # back along the stations it was moved over, must wait like any other
-            mover.gave_way = (*given, frozenset(mover.plan))
+            mover.gave_way = (waiter.index, need, frozenset(mover.plan))
             for agv, _ in moves:  # the rest of each move is taken as it is (Agv.aside)
                 agv.aside = len(agv.plan)
             return
@@ -214,14 +211,16 @@ class Traffic:
                 self.res.dequeue(m)
                 return
 
-    def _way_out(self, mover: Agv, need: tuple[str, ...]):
-        """The moves that take ``mover`` to a station outside what a waiter needs, else to
-        one outside what it holds of that (ahead along the waiter's way, where a one-way
-        track leaves no other): :meth:`Escapes.escape`."""
+    def _way_out(self, mover: Agv, need: tuple[str, ...]) -> tuple[int, list | None]:
+        """``(0, moves)`` that take ``mover`` to a station outside what a waiter needs,
+        else ``(1, moves)`` to one outside what it holds of that (ahead along the waiter's
+        way, where a one-way track leaves no other), else ``(1, None)``:
+        :meth:`Escapes.escape`."""
         escape = self.escapes.escape
-        return escape(mover, frozenset(need)) or escape(
-            mover, frozenset(mover.held.intersection(need))
-        )
+        moves = escape(mover, frozenset(need))
+        if moves:
+            return 0, moves
+        return 1, escape(mover, frozenset(mover.held.intersection(need)))
 
     def _move(self, moves: list[tuple[Agv, list[str]]], kind: str, now: float) -> None:
         """Send each AGV along its stations (its plan dropped, its controller plans again

@@ -5,7 +5,8 @@ they find. An AGV refused a request waits for one AGV (``blocked_by``): the hold
 it needs, or an earlier waiter. A cycle of standing AGVs waiting on each other is broken
 by moving one member off what its predecessor needs (:meth:`Escapes.escape`): through free
 units to the nearest station it may stop on, pushing the AGV of each unit on the way one
-unit on, up to the first free unit. With at most ``capacity`` AGVs no trap is full
+unit on, up to the first free unit, never into a unit the mover drives through (the two
+would meet head on on a two-way track). With at most ``capacity`` AGVs no trap is full
 (:mod:`agvsumo.topology`), so the units a member reaches through units holding an AGV
 include a free one: such a way exists unless AGVs busy at a station (for the dwell) or
 driving stand on it; those finish, so the cycle is broken later.
@@ -94,6 +95,8 @@ class Escapes:
                 if inner is None or not self._may_enter(driver.index, u, t):
                     continue
                 m = self.unit_of[t]
+                if phase and _on_way(parent, node, m):
+                    continue  # a pushed AGV cannot take a unit the mover drives through
                 occ = self._occupant(m)
                 if occ is None:  # a free unit
                     if phase or self._lands(t, avoid):
@@ -166,6 +169,16 @@ class Escapes:
         moves = [(mover, [s for n, st in legs if n[1] == 0 for s in st])]
         moves += [(n[3], st) for n, st in legs if n[1] == 1]
         return moves
+
+
+def _on_way(parent, node, k: int) -> bool:
+    """Whether unit ``k`` is on the way to ``node`` in an :meth:`Escapes.escape` search."""
+    while node is not None:
+        if node[0] == k:
+            return True
+        link = parent[node[:2]]
+        node = link[0] if link else None
+    return False
 
 
 def shortest_route(successors, start: str, goal, allowed=None) -> list[str] | None:

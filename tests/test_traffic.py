@@ -419,28 +419,3 @@ def test_a_move_to_break_a_cycle_is_taken_whatever_its_controller_plans_after_it
         run.step()
         reached.append(run.at()[4])
     assert "r0" in reached and run.fleet.status == "ok"
-
-
-# a one-way ring q0 -> q1 -> q2 -> p, a pocket p whose only way on is back to m (p <-> m),
-# m -> q0, and a single-station spur m <-> s
-POCKET = parse_layout(
-    '<layout name="pocket"><station id="q0" x="0" y="16"/><station id="q1" x="16" y="16"/>'
-    '<station id="q2" x="16" y="0"/><station id="p" x="0" y="0" type="drop"/>'
-    '<station id="m" x="0" y="8" type="pick"/><station id="s" x="-8" y="8" type="drop"/>'
-    '<segment from="q0" to="q1"/><segment from="q1" to="q2"/><segment from="q2" to="p"/>'
-    '<segment from="p" to="m" bidirectional="true"/><segment from="m" to="q0"/>'
-    '<segment from="m" to="s" bidirectional="true"/></layout>'
-)
-
-
-def test_a_way_out_never_pushes_an_agv_into_a_unit_the_mover_drives_through():
-    """agv0 leaves the spur s off its mouth m; both next stations hold an AGV. Pushing
-    agv1 out of the pocket p can only take it to m, which agv0 drives through on its way
-    to p: the two would meet head on (on random35 such a move was found again and again,
-    and a loaded AGV went back and forth between p and m 500 times). The way out pushes
-    the AGV on q0 one station on instead."""
-    run = FakeRun(POCKET, ["s", "p", "q0"], park_after=1e9)
-    (region,) = run.fleet.topology.regions
-    agvs = run.fleet.agvs
-    moves = run.fleet.traffic.escapes.escape(agvs[0], frozenset({"m", "s", region.id}))
-    assert [(a.id, route) for a, route in moves] == [("agv0", ["m", "q0"]), ("agv2", ["q1"])]

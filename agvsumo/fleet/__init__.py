@@ -268,8 +268,9 @@ class Fleet:
                 if agv.waiting_since is not None:  # (a moving AGV: not often)
                     self.usage.wait_ends(agv, now)
                 agv.blocked_by = agv.waiting_since = None  # full horizon: nothing to reserve
-            elif agv.plan or agv.request is not None or agv.blocked_by is not None:
-                authorise(agv, now)
+            elif (agv.plan or agv.request is not None or agv.blocked_by is not None
+                  or agv.waiting_since is not None):  # fmt: skip
+                authorise(agv, now)  # (the last: its wait ends, a task having begun)
             if agv.blocked_by is not None and agv.request is None and is_idle(agv):
                 agv.blocked_by, agv.blocked_at = None, ()  # waits for nothing: blocks nobody
         if self.traffic.apply_rules(now):

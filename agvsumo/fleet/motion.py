@@ -130,6 +130,9 @@ class Motion:
         if agv.task or not agv.plan:
             res.dequeue(agv)
         if agv.task:
+            if agv.waiting_since is not None:  # a task began (a charge): it waits no more,
+                self.usage.wait_ends(agv, now)  # and a stall must not count it waiting
+                agv.waiting_since = None
             return
         changed = False
         plan, path = agv.plan, agv.path

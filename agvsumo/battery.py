@@ -9,7 +9,9 @@ driving all the time at 1 m/s runs about 8 h on a charge; a 0.4 kW charger, 2.9 
 empty to full with the base load drawn meanwhile. Those are near the averages reported for
 commercial AMRs (about 8.4 h of operation and 2.7 h of charging: esdtronix.com,
 "Autonomous mobile robots (AMRs) and power source"). The thresholds are openTCS's energy
-levels (critical 15%, good 60%, fully recharged 95%), as in its sample plant model.
+levels (critical 15%, good 60%, fully recharged 95%), as in its sample plant model. The
+hold level (25%) is ours: below it a charging AGV makes way for nobody
+(:mod:`agvsumo.fleet.traffic`, rule 2), so that every charge gets at least that far.
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ class BatterySettings:
     critical_pct: float = 15.0  # below: go and charge (openTCS: critical)
     good_pct: float = 60.0  # above: may leave the charger for work (openTCS: good)
     full_pct: float = 95.0  # charging ends (openTCS: fully recharged)
+    hold_pct: float = 25.0  # below: a charging AGV makes way for no AGV driving through
     chargers: int = 0  # charge stations in use: the layout's first N, in file order; 0: all
 
 
@@ -49,6 +52,8 @@ _HELP = {
     "critical_pct": "below this state of charge an AGV goes and charges, percent",
     "good_pct": "above this a charging AGV may leave for work, percent",
     "full_pct": "charging ends at this state of charge, percent",
+    "hold_pct": "below this a charging AGV keeps its charger from AGVs driving through "
+    "(0: it always makes way), percent",
     "chargers": "charge stations in use: the layout's first N in file order (0: all)",
 }
 
@@ -78,6 +83,8 @@ def battery_settings(run: dict) -> BatterySettings | None:
             f"battery levels must satisfy 0 <= critical <= good <= full <= 100 and start <= "
             f"100 (got {', '.join(f'{v:g}' for v in levels)}, start {s.start_pct:g})"
         )
+    if not 0 <= s.hold_pct <= 100:
+        raise AgvsumoError(f"battery_hold_pct = {s.hold_pct:g}: expected 0 to 100")
     if s.capacity_kwh <= 0:
         raise AgvsumoError("battery_capacity_kwh must be above 0")
     return s
@@ -133,7 +140,7 @@ def through_warning(layout, chargers: list[str]) -> str | None:
     if not through:
         return None
     return (
-        f"charge station(s) {' '.join(through)} on a through track: AGVs driving by end "
-        "the charges there (a charger on a siding or a spur is not passed; "
-        "docs/batteries.md)"
+        f"charge station(s) {' '.join(through)} on a through track: AGVs driving by queue "
+        "behind a charge there up to battery_hold_pct and end it above (a charger on a "
+        "siding or a spur is not passed; docs/batteries.md)"
     )

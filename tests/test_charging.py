@@ -212,3 +212,28 @@ def test_chargers_on_the_only_way_round_do_not_stop_the_fleet(controller, tmp_pa
     # each AGV falls below critical within the two hours and keeps working: the field
     # method's AGVs stood queued behind charging ones before (2 transports in two hours)
     assert m["transports_done"] >= 20
+
+
+def _cut_charges(result):
+    """The state of charge at which each charge ended by a passer ended (a ``charged``
+    event at the same time as a ``make_way`` of the same AGV)."""
+    ev = result.events
+    cut = ev[ev.kind == "charged"].merge(ev[ev.kind == "make_way"], on=["time", "agv"])
+    return cut.value_x
+
+
+def test_below_the_hold_level_a_charging_agv_keeps_its_charger_from_passers(tmp_path):
+    from agvsumo.convert import convert_layout
+    from agvsumo.layout import read_layout
+
+    src = tmp_path / "through.xml"
+    src.write_text(THROUGH)
+    _, cfg = convert_layout(read_layout(src), tmp_path / "scenario", agvs=3)
+    base = (("battery", "1"), ("battery_start_pct", "25"), ("creation_rate", "0.003"))
+    runs = {hold: run(RunConfig(cfg, controller="central", duration=7200,
+                                settings=(*base, ("battery_hold_pct", str(hold)))))
+            for hold in (0, 25)}  # fmt: skip
+    assert (_cut_charges(runs[0]) < 25).any()  # passers cut charges short below 25% ...
+    held = _cut_charges(runs[25])
+    assert len(held) >= 10 and (held >= 25).all()  # ... but not with the hold at 25%
+    assert all(r.status == "ok" and r.measures["stranded_agvs"] == 0 for r in runs.values())

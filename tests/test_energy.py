@@ -17,7 +17,7 @@ from agvsumo.fleet.energy import WH, Energy
 from agvsumo.layout import parse_layout
 from agvsumo.sim import RunConfig, run
 from agvsumo.sumo import VehicleState
-from agvsumo.view import Charge, Reroute
+from agvsumo.view import Charge, Reroute, Stay
 
 ROOT = Path(__file__).resolve().parent.parent
 WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"
@@ -116,6 +116,22 @@ def test_charging_on_a_charge_station_until_full():
     assert e.level[0] == pytest.approx(e.start[0] - e.used[0] + e.charged[0])
 
 
+def test_an_agv_that_begins_to_charge_while_it_waits_waits_no_more():
+    """agv0 on the charger c waits for d, where agv1 stands; its controller gives the trip
+    up and charges instead. It waits for nothing now: had it still counted as waiting (on
+    random35, a charging AGV did so for 300 s), the stall rule would end the run."""
+    r = FakeRun(RING, ["c", "d"], battery=BatterySettings(start_pct=20.0), stall_timeout=5.0,
+                park_after=1e9)  # fmt: skip
+    r.step([Reroute("agv0", ("d",))])
+    a = r.fleet.agvs[0]
+    assert a.waiting_since is not None or a.plan  # refused d (agv1 may be made to go)
+    r.step([Stay("agv0"), Charge("agv0")])
+    assert a.task == "charge" and a.waiting_since is None
+    for _ in range(20):
+        r.step()
+    assert r.fleet.status == "ok" and not r.events("deadlock")
+
+
 def test_a_new_plan_ends_a_charge():
     r = battery_run(start_pct=20.0)
     drive_to_c(r)
@@ -159,7 +175,7 @@ def test_a_battery_table_in_the_scenario_turns_them_on(tmp_path):
 @pytest.mark.parametrize(
     ("setting", "needle"),
     [("battery_good_pct=10", "critical <= good"), ("battery_capacity_kwh=0", "above 0"),
-     ("battery_full_pct=120", "<= 100")],
+     ("battery_full_pct=120", "<= 100"), ("battery_hold_pct=101", "battery_hold_pct = 101")],
 )  # fmt: skip
 def test_bad_battery_settings_are_one_line(setting, needle):
     p = cli("run", WAREHOUSE, "--duration", "10", "--set", "battery=1", "--set", setting)

@@ -3,11 +3,13 @@ layouts (``tests/data/traffic``) with the first half of their park stations made
 stations (so chargers lie on through aisles, in blocks and on spurs), every controller
 but the taxi, from 30% charged for three hours.
 
-``python tools/battery_layouts.py [--out DIR] [--workers N] [--seeds K ...]`` writes the
-layouts and their scenarios under DIR (default ``/tmp/agvsumo-battery-layouts``), runs them
-as a batch for the seeds K (default 0 and 1), the same again without batteries (for the
-traffic alone), and prints, per controller, the runs
-that ended ok, the AGVs stranded and the transports done, apart for the layouts whose
+``python tools/battery_layouts.py [--out DIR] [--workers N] [--seeds K ...] [--set
+KEY=VALUE ...] [--tag TAG]`` writes the layouts and their scenarios under DIR (default
+``/tmp/agvsumo-battery-layouts``), runs them as a batch for the seeds K (default 0 and 1)
+with the battery settings given (into ``with-TAG.csv``: settings compared in one folder
+share the runs without), the same again without batteries (for the traffic alone), and
+prints, per controller, the runs that ended ok, the AGVs stranded, the lowest state of
+charge and the transports done, apart for the layouts whose
 chargers give less than their fleet draws standing (``short``: their fleets run down
 whatever is done, :func:`agvsumo.battery.supply_warning`), and each run that stranded an
 AGV with its deadlock count with and without batteries.
@@ -58,13 +60,14 @@ def fleet_and_chargers(cfg: Path) -> tuple[int, int]:
     return scenario.agvs, len(scenario.layout.charges)
 
 
-def _spec(out: Path, configs: list[Path], battery: bool, seeds: list[int]) -> Path:
-    name = "with" if battery else "without"
+def _spec(out: Path, configs: list[Path], battery: bool, seeds: list[int],
+          extra: list[str] = (), tag: str = "") -> Path:  # fmt: skip
+    name = ("with" + (tag and f"-{tag}")) if battery else "without"
     spec = out / f"{name}.toml"
     lines = [f"scenarios = {[str(c) for c in configs]!r}", f"controllers = {CONTROLLERS!r}",
              f"seeds = {seeds!r}", "duration = 10800", f'results = "{out / name}.csv"']  # fmt: skip
     if battery:
-        lines += ["", "[set]", "battery = true", "battery_start_pct = 30.0"]
+        lines += ["", "[set]", "battery = true", "battery_start_pct = 30.0", *extra]
     spec.write_text("\n".join(lines) + "\n")
     return spec
 
@@ -74,9 +77,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=Path("/tmp/agvsumo-battery-layouts"))
     ap.add_argument("--workers", type=int, default=None)
     ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1], help="default: 0 1")
+    ap.add_argument("--set", dest="extra", action="append", default=[], metavar="KEY=VALUE",
+                    help="a battery setting of the runs with batteries")  # fmt: skip
+    ap.add_argument("--tag", default="", help="the runs with batteries go to with-TAG.csv "
+                    "(those without are shared)")  # fmt: skip
     args = ap.parse_args(argv)
     configs = write_scenarios(args.out)
-    frames = [read_results(run_batch(read_spec(_spec(args.out, configs, b, args.seeds)),
+    frames = [read_results(run_batch(read_spec(_spec(args.out, configs, b, args.seeds,
+                                                     args.extra if b else (), args.tag)),
                                      workers=args.workers)) for b in (True, False)]  # fmt: skip
     on, off = (f.assign(layout=f.scenario.map(lambda s: Path(s).stem)) for f in frames)
     short = {Path(c).stem: supply_warning(*fleet_and_chargers(c), BatterySettings())
@@ -86,7 +94,8 @@ def main(argv: list[str] | None = None) -> int:
     on = on.assign(supply=on.layout.map(lambda n: "short" if short[n] else "enough"))
     table = on.groupby(["supply", "controller"]).agg(
         runs=("status", "size"), ok=("status", lambda s: int((s == "ok").sum())),
-        stranded=("stranded_agvs", "sum"), done=("transports_done", "sum"))  # fmt: skip
+        stranded=("stranded_agvs", "sum"), min_soc=("min_soc_pct", "min"),
+        done=("transports_done", "sum"))  # fmt: skip
     print(table.to_string())
     both = on.merge(off, on=["layout", "controller", "seed"], suffixes=("", "_without"))
     hit = both[both.stranded_agvs > 0]

@@ -10,7 +10,9 @@ In order (``docs/running.md`` states what they guarantee):
    region and its first station are reserved together, see :mod:`~agvsumo.fleet.motion`.)
 2. **Idle AGVs make way** for an AGV waiting for them (:mod:`~agvsumo.fleet.parking`), and
    so does a charging AGV (it ends its charge) for one that plans to drive on through its
-   charge station; one whose plan ends there queues for it.
+   charge station; one whose plan ends there queues for it. Below ``battery_hold_pct`` a
+   charging AGV makes way for nobody: passers queue behind it too, or a charger on a
+   through track would have its charges cut at once, again and again, until AGVs ran flat.
 3. **Cycles are broken.** A cycle of standing AGVs waiting on each other is recorded as a
    ``deadlock`` event (time, AGVs, stations), except the pair of an AGV waiting at a zone's
    entrance for it and the zone's holder waiting for that entrance, which is a ``yield``
@@ -56,6 +58,8 @@ class Traffic:
         self.zones = fleet.topology.zones
         self.stall_timeout = fleet.settings.stall_timeout
         self.charging = fleet.settings.battery is not None  # queues for chargers may wait
+        self.energy = fleet.energy
+        self.hold_pct = fleet.settings.battery.hold_pct if self.charging else 0.0
         self.escapes = escapes
         self.autonomous = fleet.settings.autonomous  # False: find and record, move no AGV
         self._stall_told = False  # (not autonomous) this stall is recorded already
@@ -110,6 +114,8 @@ class Traffic:
                 continue
             other = agvs[agv.blocked_by]
             charging = other.task == "charge" and _passes(agv, other.at)
+            if charging and self.energy.pct(other.index) < self.hold_pct:
+                continue  # it keeps its charger: agv queues behind it
             if not (is_idle(other) or charging) or other.load or other.assigned or other.blocked_by:
                 continue
             avoid = frozenset(agv.blocked_at)

@@ -265,9 +265,9 @@ class Fleet:
             ):
                 tick(agv, agvs, now)
             if agv.request is None and len(agv.path) - agv.standing >= horizon:
-                if agv.waiting_since is not None:  # (a moving AGV: not often)
-                    self.usage.wait_ends(agv, now)
-                agv.blocked_by = agv.waiting_since = None  # full horizon: nothing to reserve
+                agv.blocked_by = None  # full horizon: nothing to reserve
+                if agv.waiting_since is not None:  # (a moving AGV: not often; no call else)
+                    self.motion.end_wait(agv, now)
             elif (agv.plan or agv.request is not None or agv.blocked_by is not None
                   or agv.waiting_since is not None):  # fmt: skip
                 authorise(agv, now)  # (the last: its wait ends, a task having begun)

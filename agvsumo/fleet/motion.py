@@ -121,18 +121,15 @@ class Motion:
         ``reserve_ahead`` ahead; an AGV refused waits for the holder (``blocked_by``)."""
         horizon = self.settings.reserve_ahead
         if agv.request is None and not agv.task and len(agv.path) - agv.standing >= horizon:
-            if agv.waiting_since is not None:
-                self.usage.wait_ends(agv, now)
-            agv.blocked_by, agv.waiting_since = None, None
+            agv.blocked_by = None
+            self.end_wait(agv, now)
             return  # cruising with a full horizon: nothing to reserve yet
         agv.blocked_by, agv.blocked_at = None, ()
         res = self.res
         if agv.task or not agv.plan:
             res.dequeue(agv)
-        if agv.task:
-            if agv.waiting_since is not None:  # a task began (a charge): it waits no more,
-                self.usage.wait_ends(agv, now)  # and a stall must not count it waiting
-                agv.waiting_since = None
+        if agv.task:  # a task began (a charge): it waits no more, nor may a stall count it
+            self.end_wait(agv, now)
             return
         changed = False
         plan, path = agv.plan, agv.path
@@ -160,7 +157,12 @@ class Motion:
             if agv.waiting_since is None:
                 agv.waiting_since = now
                 self.usage.wait_starts(agv, agv.blocked_at, now)
-        elif agv.waiting_since is not None:
+        else:
+            self.end_wait(agv, now)
+
+    def end_wait(self, agv: Agv, now: float) -> None:
+        """The AGV waits no more: its time waiting is counted where it stood."""
+        if agv.waiting_since is not None:
             self.usage.wait_ends(agv, now)
             agv.waiting_since = None
 

@@ -43,6 +43,16 @@ def _positive_float(text: str) -> float:
     return value
 
 
+def _share(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not 0.0 <= value <= 1.0:
+        raise argparse.ArgumentTypeError(f"{text!r} must be a share from 0 to 1")
+    return value
+
+
 def _setting(text: str) -> tuple[str, str]:
     name, sep, value = text.partition("=")
     if not sep or not name.strip() or not value.strip():
@@ -338,8 +348,8 @@ def _demand_commands(sub) -> None:
 
 
 def _generate_command(sub) -> None:
-    """generate grid|warehouse|random: a layout file from one of agvsumo's generators."""
-    p = sub.add_parser("generate", help="write a generated layout: grid, warehouse or random")
+    """generate grid|warehouse|random|mesh: a layout file from one of agvsumo's generators."""
+    p = sub.add_parser("generate", help="write a generated layout: grid, warehouse, random or mesh")
     kinds = p.add_subparsers(dest="kind", required=True, parser_class=_Parser)
     g = kinds.add_parser("grid", help="a Manhattan grid of one-way aisles (the benchmark's)")
     g.add_argument("--rows", type=_positive_int, default=40, help="rows of stations, an even "
@@ -360,11 +370,21 @@ def _generate_command(sub) -> None:
     w.add_argument("--sidings", type=_positive_int, default=10,
                    help="pick/drop sidings per aisle, at least 9 (default 10)")  # fmt: skip
     r = kinds.add_parser("random", help="a random valid layout (the traffic tests' kind)")
-    r.add_argument("--seed", type=int, default=0, help="its seed (default 0)")
+    m = kinds.add_parser("mesh", help="a random street mesh with dead-end trees at its border")
+    m.add_argument("--rows", type=_positive_int, help="rows of junctions (default: 4-6 drawn)")
+    m.add_argument("--cols", type=_positive_int, help="columns of junctions (default: 4-6 drawn)")
+    m.add_argument("--two-way", type=_share, default=1 / 3, metavar="P",
+                   help="share of two-way streets before mending (default 1/3)")  # fmt: skip
+    m.add_argument("--middle", type=_share, default=0.5, metavar="P",
+                   help="share of streets with a middle station (default 0.5)")  # fmt: skip
+    m.add_argument("--trees", type=_positive_int, help="dead-end trees of 3-7 stations, "
+                   "at least 2 (default: 3-6 drawn)")  # fmt: skip
+    for k in (r, m):
+        k.add_argument("--seed", type=int, default=0, help="its seed (default 0)")
     for k, spacing in ((g, 8.0), (w, 8.0)):
         k.add_argument("--spacing", type=_positive_float, default=spacing,
                        help=f"metres between stations (default {spacing:g})")  # fmt: skip
-    for k in (g, w, r):
+    for k in (g, w, r, m):
         k.add_argument("-o", "--out", type=Path, required=True, help="layout XML file to write")
         k.set_defaults(func=commands.cmd_generate)
 

@@ -67,6 +67,11 @@ def cmd_generate(args: argparse.Namespace) -> int:
                                           args.park_every, args.pick_every, args.spurs)  # fmt: skip
         elif args.kind == "warehouse":
             layout = generate.warehouse_layout(args.aisles, args.sidings, args.spacing)
+        elif args.kind == "mesh":
+            choose = generate.rng_chooser(np.random.default_rng(args.seed))
+            layout = generate.mesh_layout(choose, f"mesh{args.seed}", rows=args.rows,
+                                          cols=args.cols, two_way=args.two_way,
+                                          middle=args.middle, trees=args.trees)  # fmt: skip
         else:
             choose = generate.rng_chooser(np.random.default_rng(args.seed))
             layout = generate.random_layout(choose, f"random{args.seed}")
@@ -107,6 +112,10 @@ def cmd_show(args: argparse.Namespace) -> int:
     return 0
 
 
+#: run's exit status by the run's status (1 and 2 are bad input)
+EXIT_STATUS = {"ok": 0, "deadlock": 3, "livelock": 4}
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     from agvsumo.profiles import DEFAULT_PROFILE
     from agvsumo.report import print_summary
@@ -142,7 +151,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.out is not None:
         written = write_outputs(result, args.out)
         print(f"wrote {len(written)} files to {args.out}")
-    return 0 if result.status == "ok" else 3
+    return EXIT_STATUS.get(result.status, 3)
 
 
 def _screenshot(value: str) -> tuple[float, str]:
@@ -273,7 +282,7 @@ def cmd_peer_taxi(args: argparse.Namespace) -> int:
             args.out / "summary.json", lambda p: p.write_text(json.dumps(summary, indent=2))
         )
         print(f"wrote {path}")
-    return 0 if result.status == "ok" else 3
+    return EXIT_STATUS.get(result.status, 3)
 
 
 def pd_options():

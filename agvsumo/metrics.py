@@ -24,6 +24,8 @@ deadlock   AGVs waited on each other in a cycle (``station`` = the stations they
            for, ``agv`` = the AGVs), or a stall ended the run (``station`` ``teleport``:
            SUMO teleported an AGV)
 detour     the fleet moved an AGV on to break a deadlock (``station`` = where it stops)
+livelock   work waited and no pick-up or drop began for ``progress_timeout`` s: the run
+           ends (``value`` = the seconds without progress; :mod:`agvsumo.fleet.progress`)
 odometer   an AGV's odometer at the end of the run
 ========== ===========================================================================
 
@@ -159,29 +161,38 @@ def measures(
 
 
 def livelocks(ev: pd.DataFrame, repeats: int = LIVELOCK_REPEATS) -> int:
-    """Deadlocks that keep coming back: the same AGVs in a cycle at the same stations met
-    ``repeats`` times in a row with no pick-up or drop by any of them in between. Each
-    break moved them, but nothing got done: a live-lock, counted once per such cycle."""
+    """Deadlocks that keep coming back, and yield loops: the same AGVs in a cycle at the
+    same stations met ``repeats`` times in a row with no pick-up or drop by any of them in
+    between (each break moved them, but nothing got done), or one AGV yielding at the same
+    station ``repeats`` times in a row with no pick-up or drop of its own in between;
+    counted once per such cycle and once per such AGV and station."""
     cycles = ev[(ev.kind == "deadlock") & ev.agv.notna()]
-    if len(cycles) < repeats:
+    yields = ev[ev.kind == "yield"]
+    if len(cycles) < repeats and len(yields) < repeats:
         return 0
     work = ev[ev.kind.isin(("picked", "dropped"))]
     done = {agv: times.to_numpy() for agv, times in work.groupby("agv").time}
     found = 0
-    for (agvs, _), times in cycles.groupby(["agv", "station"], sort=False).time:
-        if len(times) < repeats:
-            continue
-        members = [done.get(a, np.empty(0)) for a in agvs.split()]
-        streak, last = 1, None
-        for t in times:
-            if last is not None:
-                worked = any(((d > last) & (d <= t)).any() for d in members)
-                streak = 1 if worked else streak + 1
-            last = t
-            if streak >= repeats:
-                found += 1
-                break
+    for frame in (cycles, yields):
+        for (agvs, _), times in frame.groupby(["agv", "station"], sort=False).time:
+            if len(times) >= repeats:
+                members = [done.get(a, np.empty(0)) for a in agvs.split()]
+                found += _streak(times.to_numpy(), members, repeats)
     return found
+
+
+def _streak(times: np.ndarray, members: list[np.ndarray], repeats: int) -> int:
+    """1 if ``repeats`` of ``times`` follow each other with no time of ``members``' work
+    after one and up to the next, else 0."""
+    streak, last = 1, None
+    for t in times:
+        if last is not None:
+            worked = any(((d > last) & (d <= t)).any() for d in members)
+            streak = 1 if worked else streak + 1
+        last = t
+        if streak >= repeats:
+            return 1
+    return 0
 
 
 def _waits_all(created: pd.DataFrame, pickups: pd.DataFrame, end: float) -> np.ndarray:

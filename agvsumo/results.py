@@ -38,7 +38,7 @@ MEASURE_COLUMNS = [
     "receptions", "receptions_per_100s", "receptions_per_100_steps",
     "transports_created", "transports_picked", "transports_done", "transports_open_at_end",
     "distance_m", "deadlocks", "detours", "livelocks", "collisions", "shared_station_steps",
-    "head_on_steps", "teleports", "simulated_s",
+    "head_on_steps", "teleports", "longest_no_progress_s", "simulated_s",
     "lost_messages", "dropped_messages", "channel_load_pct", "airtime_wait_s",
     "energy_kwh", "charged_kwh", "charging_pct", "charges_per_agv_hour", "min_soc_pct",
     "stranded_agvs",

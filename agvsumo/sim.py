@@ -63,6 +63,12 @@ RUN_PARAMS: dict[str, Param] = {
     "stall_timeout": Param(
         300.0, "seconds with AGVs wanting to move and none moving: a deadlock", 1.0
     ),
+    "progress_timeout": Param(
+        0.0,
+        "seconds with work waiting and no pick-up or drop: a live-lock (0: twice the time "
+        "to drive the layout's diameter and dwell, at least stall_timeout)",
+        0.0,
+    ),
     "msg_loss": Param(0.0, "probability that a message is lost", 0.0),
     "msg_delay": Param(0, "steps by which every message is delayed", 0),
     "msg_bandwidth": Param(
@@ -204,7 +210,7 @@ def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
     rec = Recorder()
     if config.trace is not None and config.trace not in {f"agv{i}" for i in range(n_agvs)}:
         raise AgvsumoError(f"--trace {config.trace!r}: no such AGV (agv0 .. agv{n_agvs - 1})")
-    fleet_settings = _fleet_settings(run_p, autonomous=driven is None)
+    fleet_settings = _fleet_settings(run_p, period, autonomous=driven is None)
     wall0 = wallclock.perf_counter()
     with tempfile.TemporaryDirectory(prefix="agvsumo-run-") as tmp:
         routes = Path(tmp) / "fleet.rou.xml"
@@ -282,15 +288,26 @@ def _params(config: RunConfig, scenario, driven: Driven | None) -> tuple[dict, d
                           config.profile)  # fmt: skip
 
 
-def _fleet_settings(run_p: dict, autonomous: bool = True) -> FleetSettings:
+def _fleet_settings(run_p: dict, crossing_s: float, autonomous: bool = True) -> FleetSettings:
+    """The fleet's settings; ``crossing_s``: the time to drive the layout's diameter."""
     return FleetSettings(
         dwell=run_p["dwell"],
         reserve_ahead=run_p["reserve_ahead"],
         park_after=run_p["park_after"],
         stall_timeout=run_p["stall_timeout"],
+        progress_timeout=progress_timeout(run_p, crossing_s),
         battery=battery_settings(run_p),
         autonomous=autonomous,
     )
+
+
+def progress_timeout(run_p: dict, crossing_s: float) -> float:
+    """``progress_timeout`` as set, or by default (0) twice the time an AGV needs to cross
+    the layout and dwell once, at least ``stall_timeout``: one transport far from every
+    AGV must not end a light run (warehouse: 1,088 s)."""
+    if run_p["progress_timeout"] > 0:
+        return run_p["progress_timeout"]
+    return max(run_p["stall_timeout"], 2.0 * (crossing_s + run_p["dwell"]))
 
 
 def _channel(run_p: dict, rng: np.random.Generator, dt: float) -> Channel:
@@ -326,6 +343,7 @@ def _measures(events: pd.DataFrame, samples: pd.DataFrame, fleet: Fleet, dt: flo
         shared_station_steps=float(fleet.shared_station_steps),
         head_on_steps=float(fleet.head_on_steps),
         teleports=float(fleet.teleports),
+        longest_no_progress_s=fleet.progress.longest,
         agvs=float(n_agvs),
         simulated_s=fleet.time,
     )

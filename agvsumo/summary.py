@@ -40,8 +40,8 @@ def ci95(values: pd.Series) -> float:
 
 
 def summarize(frame: pd.DataFrame, measures: list[str] | None = None) -> pd.DataFrame:
-    """One row per configuration: ``runs``, ``failed``, ``deadlocked`` and per measure
-    ``M`` and ``M_ci95``, over the runs that ended cleanly."""
+    """One row per configuration: ``runs``, ``failed``, ``deadlocked``, ``livelocked`` and
+    per measure ``M`` and ``M_ci95``, over the runs that ended cleanly."""
     measures = measures or [m for m in DEFAULT_MEASURES if m in frame]
     missing = [m for m in measures if m not in frame]
     if missing:
@@ -56,6 +56,7 @@ def summarize(frame: pd.DataFrame, measures: list[str] | None = None) -> pd.Data
         row["runs"] = len(group)
         row["failed"] = int((group.status == "failed").sum())
         row["deadlocked"] = int((group.status == "deadlock").sum())
+        row["livelocked"] = int((group.status == "livelock").sum())
         for m in measures:
             row[m] = float(good[m].mean()) if len(good) else math.nan
             row[f"{m}_ci95"] = ci95(good[m])
@@ -67,7 +68,8 @@ def against_baseline(summary: pd.DataFrame, baseline: dict[str, str],
                      measures: list[str]) -> pd.DataFrame:  # fmt: skip
     """Add ``M_vs_base_pct``: each configuration's mean against the baseline configuration
     that matches it in every other column (e.g. ``controller=cnet``, or ``paramPrior=5``)."""
-    keys = [c for c in config_columns(summary) if c not in ("runs", "failed", "deadlocked")
+    counts = ("runs", "failed", "deadlocked", "livelocked")
+    keys = [c for c in config_columns(summary) if c not in counts
             and not any(c.startswith(m) for m in measures)]  # fmt: skip
     for name in baseline:
         if name not in keys:

@@ -150,3 +150,26 @@ def test_a_deadlock_back_ten_times_with_no_work_between_is_a_livelock():
     # the same AGVs at other stations are another cycle
     other = _cycles(ten[:5], stations="c d")
     assert livelocks(pd.concat([_cycles(ten[:5]), other])) == 0
+
+
+def _yields(times, agv="agv3", station="r4", work=()):
+    rows = [(t, "yield", agv, None, station, N) for t in times]
+    rows += [(t, kind, who, "t9", "a", N) for t, kind, who in work]
+    return pd.DataFrame(sorted(rows, key=lambda r: r[0]), columns=EVENT_COLUMNS)
+
+
+def test_an_agv_yielding_at_one_station_ten_times_with_no_work_between_is_a_livelock():
+    from agvsumo.metrics import livelocks
+
+    ten = [50.0 + 30 * k for k in range(10)]
+    assert livelocks(_yields(ten)) == 1
+    assert livelocks(_yields(ten[:9])) == 0
+    # its own pick-up between the 4th and the 5th breaks the loop; another AGV's does not
+    assert livelocks(_yields(ten, work=[(150.0, "picked", "agv3")])) == 0
+    assert livelocks(_yields(ten, work=[(150.0, "picked", "agv1")])) == 1
+    # at two stations by turns: two places, neither ten times
+    split = pd.concat([_yields(ten[::2]), _yields(ten[1::2], station="r5")])
+    assert livelocks(split) == 0
+    # two AGVs in one loop, each ten times at its own station: two
+    both = pd.concat([_yields(ten), _yields(ten, agv="agv4", station="r5")])
+    assert livelocks(both) == 2

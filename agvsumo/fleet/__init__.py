@@ -29,6 +29,7 @@ from agvsumo.fleet.energy import Energy
 from agvsumo.fleet.monitor import Coverage, Monitor
 from agvsumo.fleet.motion import Driver, Motion
 from agvsumo.fleet.parking import Parking
+from agvsumo.fleet.progress import Progress
 from agvsumo.fleet.reservations import Reservations
 from agvsumo.fleet.tasks import Tasks
 from agvsumo.fleet.traffic import Traffic
@@ -94,8 +95,9 @@ class Fleet:
                              self.agvs, row_of, self.usage)  # fmt: skip
         self.energy = Energy(settings.battery, len(self.agvs)) if settings.battery else None
         chargers = chargers_in_use(layout.charges, settings.battery)
+        self.progress = Progress(settings.progress_timeout)
         self.tasks = Tasks(book, recorder, sumo.odometer, settings.dwell, self.energy,
-                           frozenset(chargers))  # fmt: skip
+                           frozenset(chargers), self.progress)  # fmt: skip
         succ = distances.successors
         self.parking = Parking(distances, self.res, recorder, settings, topo, succ)
         escapes = Escapes(self.agvs, self.res, topo, succ)
@@ -275,6 +277,10 @@ class Fleet:
                 agv.blocked_by, agv.blocked_at = None, ()  # waits for nothing: blocks nobody
         if self.traffic.apply_rules(now):
             self.status = "deadlock"
+        if self.progress.step(now, len(self.book.open), agvs):
+            self.rec.event(now, "livelock", None, None, None, now - self.progress.since)
+            if autonomous and self.status == "ok":
+                self.status = "livelock"  # (under a master control: recorded, it goes on)
 
     def odometers(self) -> dict[str, float]:
         return {a.id: self.sumo.odometer(a.id) for a in self.agvs}

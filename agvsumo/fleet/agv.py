@@ -28,6 +28,8 @@ class FleetSettings:
     reserve_ahead: int = 2  # stations authorised ahead of a moving AGV
     park_after: float = 10.0  # s idle before an AGV drives to a park station
     stall_timeout: float = 300.0  # s with AGVs wanting to move and none moving: a deadlock
+    #: s with work some AGV could do and no pick-up or drop: a live-lock (fleet/progress.py)
+    progress_timeout: float = math.inf
     clearance: float = 1.5  # m: AGV length + min gap, the body's reach behind its front
     battery: BatterySettings | None = None  # None: no energy accounts (the report's runs)
     #: the fleet moves AGVs on its own (parking, making way, breaking deadlocks); False

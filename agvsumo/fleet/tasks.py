@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from agvsumo.fleet.agv import Agv, ControllerError
 from agvsumo.fleet.energy import Energy
+from agvsumo.fleet.progress import Progress
 from agvsumo.metrics import Recorder
 from agvsumo.transports import OPEN_DROP, TransportBook
 
@@ -17,8 +18,10 @@ EPS = 1e-9
 
 class Tasks:
     def __init__(self, book: TransportBook, recorder: Recorder, odometer, dwell: float,
-                 energy: Energy | None = None, chargers: frozenset[str] = frozenset()):  # fmt: skip
+                 energy: Energy | None = None, chargers: frozenset[str] = frozenset(),
+                 progress: Progress | None = None):  # fmt: skip
         self.book = book
+        self.progress = progress or Progress(float("inf"))  # told of each pick-up and drop
         self.rec = recorder
         self.odometer = odometer  # vehicle id -> metres driven
         self.dwell = dwell
@@ -38,6 +41,7 @@ class Tasks:
         agv.task, agv.task_transport = "pick", tid
         agv.task_until = now + self.dwell
         agv.parking = False
+        self.progress.worked = True
         self.rec.event(now, "pickup", agv.id, tid, station, self.odometer(agv.id))
 
     def drop(self, agv: Agv, now: float) -> None:
@@ -51,6 +55,7 @@ class Tasks:
     def _start_drop(self, agv: Agv, now: float) -> None:
         agv.task = "drop"
         agv.task_until = now + self.dwell
+        self.progress.worked = True
         self.rec.event(now, "drop", agv.id, agv.task_transport, agv.at)
 
     def finish(self, agv: Agv, now: float) -> None:

@@ -127,26 +127,13 @@ def _layout_commands(sub) -> None:
     """Convert, import and show: layouts in, networks and pictures out."""
     p = sub.add_parser("convert", help="convert a layout into a SUMO network and scenario")
     p.add_argument("layout", type=Path, help=_LAYOUT_FILE)
-    p.add_argument(
-        "-o",
-        "--out",
-        type=Path,
-        required=True,
-        help="folder for NAME.sumocfg, its routes and agvsumo settings",
-    )
-    p.add_argument(
-        "--net-dir",
-        type=Path,
-        default=None,
-        help="folder for NAME.net.xml (default: the --out folder)",
-    )
-    p.add_argument(
-        "--agvs",
-        type=_positive_int,
-        default=None,
-        help="default fleet size written to the scenario (default: an openTCS model's "
-        "vehicles, else 14)",
-    )
+    p.add_argument("-o", "--out", type=Path, required=True,
+                   help="folder for NAME.sumocfg, its routes and agvsumo settings")  # fmt: skip
+    p.add_argument("--net-dir", type=Path, default=None,
+                   help="folder for NAME.net.xml (default: the --out folder)")  # fmt: skip
+    p.add_argument("--agvs", type=_positive_int, default=None, help="default fleet size "
+                   "written to the scenario (default: an openTCS model's vehicles, else "
+                   "14)")  # fmt: skip
     _import_options(p)
     p.set_defaults(func=commands.cmd_convert)
     p = sub.add_parser("import", help="import an openTCS plant model or a LIF file")
@@ -395,8 +382,10 @@ def build_parser() -> argparse.ArgumentParser:
     for add in (_layout_commands, _generate_command, _run_command, _batch_command,
                 _tune_command, _result_commands, _demand_commands):  # fmt: skip
         add(sub)
+    from agvsumo.size_command import add_command as add_size
     from agvsumo.vda5050.command import add_command
 
+    add_size(sub)
     add_command(sub)
     return parser
 

@@ -38,8 +38,14 @@ def _write_import(result, path: Path) -> Path:
     return write_import(result, path)
 
 
+#: what show and convert say after the capacity: it is a limit, not advice
+CAPACITY_NOTE = ("(capacity: the largest fleet the traffic rules keep deadlock-free, a safety "
+                 "limit, not a recommended size: see 'agvsumo size')")  # fmt: skip
+
+
 def cmd_convert(args: argparse.Namespace) -> int:
     from agvsumo.convert import convert_import
+    from agvsumo.topology import Topology
 
     result = _load(args)
     path = (args.net_dir or args.out) / f"{result.layout.name}.xml"  # beside the network
@@ -50,7 +56,8 @@ def cmd_convert(args: argparse.Namespace) -> int:
         print(f"wrote {path} ({result.format})")
     print(
         f"wrote {net} and {cfg} ({len(layout.stations)} stations, "
-        f"{sum(1 for _ in layout.directions())} edges)"
+        f"{sum(1 for _ in layout.directions())} edges); capacity "
+        f"{Topology(layout).capacity} AGVs {CAPACITY_NOTE}"
     )
     return 0
 
@@ -108,7 +115,7 @@ def cmd_show(args: argparse.Namespace) -> int:
     layout = _load(args).layout
     out = draw_layout(layout, args.out, labels=not args.no_labels)
     print(f"wrote {out}")
-    print(f"{layout.name}: {Topology(layout).describe()}")
+    print(f"{layout.name}: {Topology(layout).describe()} {CAPACITY_NOTE}")
     return 0
 
 

@@ -25,6 +25,9 @@ PROFILES: dict[str, dict[str, str]] = {
         # either (6.2.1). 1e9 s is longer than any run (a setting must be finite). Idle
         # AGVs still make way for those waiting for them (the fleet's rules, not parking).
         "park_after": "1e9",
+        # The report's AGV "locks the station it drives to" (2.2.2): one AGV per segment,
+        # none queued behind another on it (our lanes, agvsumo/fleet/lanes.py).
+        "lanes": "false",
     },
 }
 DEFAULT_PROFILE = "default"

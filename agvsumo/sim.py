@@ -63,6 +63,11 @@ RUN_PARAMS: dict[str, Param] = {
     "stall_timeout": Param(
         300.0, "seconds with AGVs wanting to move and none moving: a deadlock", 1.0
     ),
+    "lanes": Param(
+        True,
+        "AGVs may queue one behind the other on one-way segments (false: one AGV per "
+        "segment, the station it drives to locked)",
+    ),
     "progress_timeout": Param(
         0.0,
         "seconds with work waiting and no pick-up or drop: a live-lock (0: twice the time "
@@ -296,6 +301,7 @@ def _fleet_settings(run_p: dict, crossing_s: float, autonomous: bool = True) -> 
         park_after=run_p["park_after"],
         stall_timeout=run_p["stall_timeout"],
         progress_timeout=progress_timeout(run_p, crossing_s),
+        lanes=run_p["lanes"],
         battery=battery_settings(run_p),
         autonomous=autonomous,
     )

@@ -1,8 +1,8 @@
 """A stand-in for SUMO that satisfies the fleet's driver protocol, for rule tests.
 
-Each vehicle drives its route at 1 m/s, never past its hold stop, with no car following:
-it moves exactly as far as the fleet authorised, so whatever safety a test sees comes from
-the fleet's rules alone.
+Each vehicle drives its route at 1 m/s, never past its hold stop, and stops ``GAP`` behind
+the vehicle ahead on its edge (the car following that lanes rely on, as in SUMO); nothing
+else keeps vehicles apart: whatever safety a test sees comes from the fleet's rules.
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ from agvsumo.sumo import VehicleState
 from agvsumo.transports import TransportBook
 
 SPEED = 1.0  # m per step
+GAP = 1.5  # m from a vehicle's front to the front of the one it follows (length + min gap)
 
 
 class FakeDriver:
@@ -30,30 +31,45 @@ class FakeDriver:
                                    "hold": (edge, self.length[edge]), "odo": 0.0}  # fmt: skip
 
     def step(self) -> None:
+        # car following: a vehicle stops GAP behind the front of the one ahead on its edge
+        # (fronts as they were at the start of the step: the one ahead only gets further)
+        fronts: dict[str, list[float]] = {}
         for v in self.veh.values():
+            fronts.setdefault(v["route"][v["k"]], []).append(v["offset"])
+        for v in self.veh.values():
+            v["moved"] = 0.0
             if v.get("halted"):
                 continue
             left = SPEED
             while left > 0:
                 edge = v["route"][v["k"]]
                 end = v["hold"][1] if edge == v["hold"][0] else self.length[edge]
+                ahead = [f for f in fronts.get(edge, ()) if f > v["offset"] + 1e-9]
+                if ahead:
+                    end = min(end, min(ahead) - GAP)
                 room = end - v["offset"]
                 if room > left:
                     v["offset"] += left
                     v["odo"] += left
+                    v["moved"] += left
                     break
-                v["offset"] = end
+                v["offset"] = max(v["offset"], end)
                 v["odo"] += max(room, 0.0)
+                v["moved"] += max(room, 0.0)
                 left -= max(room, 0.0)
-                if edge == v["hold"][0] or v["k"] + 1 >= len(v["route"]):
+                at_end = v["offset"] >= self.length[edge] - 1e-9
+                if edge == v["hold"][0] or v["k"] + 1 >= len(v["route"]) or not at_end:
                     break
+                nxt = v["route"][v["k"] + 1]
+                if any(f < GAP for f in fronts.get(nxt, ())):
+                    break  # no room to enter the next edge
                 v["k"] += 1
                 v["offset"] = 0.0
 
     def _state(self, v: dict) -> VehicleState:
         edge = v["route"][v["k"]]
         stopped = edge == v["hold"][0] and v["offset"] >= v["hold"][1] - 1e-9
-        still = stopped or v.get("halted", False)
+        still = stopped or v.get("halted", False) or v.get("moved", SPEED) < 1e-9
         return VehicleState(edge, v["offset"], stopped, 0.0 if still else SPEED)
 
     # ---------------------------------------------------------------- the protocol

@@ -119,9 +119,10 @@ def test_charging_on_a_charge_station_until_full():
 def test_an_agv_that_begins_to_charge_while_it_waits_waits_no_more():
     """agv0 on the charger c waits for d, where agv1 stands; its controller gives the trip
     up and charges instead. It waits for nothing now: had it still counted as waiting (on
-    random35, a charging AGV did so for 300 s), the stall rule would end the run."""
+    random35, a charging AGV did so for 300 s), the stall rule would end the run. (Without
+    lanes: with them agv0 would take a place on the segment to d instead of waiting on c.)"""
     r = FakeRun(RING, ["c", "d"], battery=BatterySettings(start_pct=20.0), stall_timeout=5.0,
-                park_after=1e9)  # fmt: skip
+                park_after=1e9, lanes=False)  # fmt: skip
     r.step([Reroute("agv0", ("d",))])
     a = r.fleet.agvs[0]
     assert a.waiting_since is not None or a.plan  # refused d (agv1 may be made to go)

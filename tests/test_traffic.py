@@ -349,8 +349,9 @@ def test_a_cycle_is_broken_off_the_whole_need_before_the_part_held():
     round the ring: a cycle. Moving agv0 back into the spur is the cheapest move off what
     agv1 needs of it (r1), but lands in the spur agv1 needs too: agv1 still could not go,
     and the cycle would close again as soon as agv0 heads out. Moving agv1 off all that
-    agv4 behind it needs (r0: onto the mouth, pushing agv0 into the spur) lets agv4 go."""
-    run = FakeRun(SPUR5, ["r1", "r0", "r2", "r3", "r4"], park_after=1e9)
+    agv4 behind it needs (r0: onto the mouth, pushing agv0 into the spur) lets agv4 go.
+    Without lanes: with them the ring's AGVs queue on its segments and meet no cycle."""
+    run = FakeRun(SPUR5, ["r1", "r0", "r2", "r3", "r4"], park_after=1e9, lanes=False)
     assert run.fleet.topology.capacity == 5
     plans = {"agv0": ("r2",), "agv1": ("r1", "p", "d"), "agv2": ("r3",), "agv3": ("r4",),
              "agv4": ("r0",)}  # fmt: skip
@@ -407,8 +408,9 @@ def test_a_move_to_break_a_cycle_is_taken_whatever_its_controller_plans_after_it
     """As in the test before the last: agv1 is moved onto the spur's mouth r1 (agv0 pushed
     into the spur) so that agv4 gets r0. Its controller at once plans on into the spur,
     which agv0 holds; asked together with the mouth, that would keep agv1 on r0 for as
-    long as agv0 is inside. The move is asked for alone: agv1 leaves r0 for agv4."""
-    run = FakeRun(SPUR5, ["r1", "r0", "r2", "r3", "r4"], park_after=1e9)
+    long as agv0 is inside. The move is asked for alone: agv1 leaves r0 for agv4. (Without
+    lanes, as there.)"""
+    run = FakeRun(SPUR5, ["r1", "r0", "r2", "r3", "r4"], park_after=1e9, lanes=False)
     plans = {"agv0": ("r2",), "agv1": ("r1", "p", "d"), "agv2": ("r3",), "agv3": ("r4",),
              "agv4": ("r0",)}  # fmt: skip
     run.step([Reroute(a, p) for a, p in plans.items()])

@@ -6,9 +6,10 @@
   ring segments, cross aisles one-way or two-way, dead-end spurs of 1-4 stations, some
   branching, single-station spurs off one-way aisles, corridors, blocks), a fleet from one
   AGV up to the layout's capacity and a controller; one simulated hour must end without a
-  stall and with no collision, shared station, head-on meeting or teleport, checked from
-  SUMO's own positions every step. CI runs ``AGVSUMO_EXAMPLES`` draws (default 12, the same
-  ones every time); ``python tools/stress_traffic.py`` runs thousands.
+  stall (below the capacity, without a livelock either: see docs/running.md on what the
+  capacity promises) and with no collision, shared station, head-on meeting or teleport,
+  checked from SUMO's own positions every step. CI runs ``AGVSUMO_EXAMPLES`` draws (default
+  12, the same ones every time); ``python tools/stress_traffic.py`` runs thousands.
 """
 
 import os
@@ -47,14 +48,14 @@ REGRESSIONS = [
 ]
 
 
-def simulate(layout, n_agvs, controller, duration, seed, tmp: Path):
+def simulate(layout, n_agvs, controller, duration, seed, tmp: Path, settings=()):
     tmp.mkdir(parents=True, exist_ok=True)
     src = tmp / f"{layout.name}.xml"
     write_layout(layout, src)
     _, cfg = convert_layout(read_layout(src), tmp / "scenario", agvs=n_agvs)
     with recording() as steps:
         result = run(RunConfig(cfg, controller=controller, agvs=n_agvs, duration=duration,
-                               seed=seed))  # fmt: skip
+                               seed=seed, settings=settings))  # fmt: skip
     return result, steps
 
 
@@ -69,10 +70,16 @@ def assert_safe_and_live(result, steps, layout, n_agvs):
 @pytest.mark.parametrize(("name", "agvs", "why"), REGRESSIONS, ids=[f"{n}-{a}" for n, a, _ in
                                                                      REGRESSIONS])  # fmt: skip
 def test_regression_layouts_run_an_hour_without_a_stall(name, agvs, why, tmp_path):
+    """Below the capacity the run must also make progress (no livelock); at the capacity
+    the rules promise no lasting deadlock, not progress (docs/running.md), so the hour is
+    run to its end whatever gets done (no progress timeout)."""
     layout = read_layout(DATA / f"{name}.xml")
-    assert agvs <= Topology(layout).capacity
+    capacity = Topology(layout).capacity
+    assert agvs <= capacity
+    settings = (("progress_timeout", "1e9"),) if agvs == capacity else ()
     for k, controller in enumerate(CONTROLLERS):
-        result, steps = simulate(layout, agvs, controller, 3600, k, tmp_path / controller)
+        result, steps = simulate(layout, agvs, controller, 3600, k, tmp_path / controller,
+                                 settings)  # fmt: skip
         assert_safe_and_live(result, steps, layout, agvs)
 
 
@@ -89,6 +96,8 @@ def scenarios(draw):
 @given(scenarios())
 def test_random_layouts_and_fleets_never_stall(scenario):
     layout, agvs, controller, seed = scenario
+    full = agvs == Topology(layout).capacity  # (progress is not promised there)
+    settings = (("progress_timeout", "1e9"),) if full else ()
     with tempfile.TemporaryDirectory(prefix="agvsumo-prop-") as tmp:
-        result, steps = simulate(layout, agvs, controller, 3600, seed, Path(tmp))
+        result, steps = simulate(layout, agvs, controller, 3600, seed, Path(tmp), settings)
     assert_safe_and_live(result, steps, layout, agvs)

@@ -111,6 +111,8 @@ def follow(client, states: queue.Queue, layout, prefix: str, args) -> int:
         except queue.Empty:
             print(f"nothing from {prefix} for {args.timeout:g} s", file=sys.stderr)
             return 1
+        if "lastNodeId" not in s:
+            continue  # not a state: amqtt passed the AGV's retained connection message on
         if sent is None:  # the first state: where the AGV is
             d = Distances(layout)
             path = d.path(s["lastNodeId"], args.pick) + d.path(args.pick, args.drop)[1:]

@@ -26,6 +26,7 @@ from agvsumo.errors import AgvsumoError
 from agvsumo.fleet.agv import Agv, ControllerError, FleetSettings, is_idle
 from agvsumo.fleet.deadlock import Escapes
 from agvsumo.fleet.energy import Energy
+from agvsumo.fleet.lanes import Lanes
 from agvsumo.fleet.monitor import Coverage, Monitor
 from agvsumo.fleet.motion import Driver, Motion
 from agvsumo.fleet.parking import Parking
@@ -91,16 +92,17 @@ class Fleet:
         #: time per station and passes per direction (heatmaps), from time 0 on
         self.usage = Usage(layout.stations, frozenset(topo.zones))
         self.usage.start(self.agvs)
+        self.lanes = Lanes(topo if settings.lanes else None, self.length, settings.clearance)
         self.motion = Motion(topo, self.length, self.res, sumo, settings, self.monitor.coverage,
-                             self.agvs, row_of, self.usage)  # fmt: skip
+                             self.agvs, row_of, self.usage, self.lanes)  # fmt: skip
         self.energy = Energy(settings.battery, len(self.agvs)) if settings.battery else None
         chargers = chargers_in_use(layout.charges, settings.battery)
         self.progress = Progress(settings.progress_timeout)
         self.tasks = Tasks(book, recorder, sumo.odometer, settings.dwell, self.energy,
                            frozenset(chargers), self.progress)  # fmt: skip
         succ = distances.successors
-        self.parking = Parking(distances, self.res, recorder, settings, topo, succ)
-        escapes = Escapes(self.agvs, self.res, topo, succ)
+        self.parking = Parking(distances, self.res, recorder, settings, topo, succ, self.lanes)
+        escapes = Escapes(self.agvs, self.res, topo, succ, self.lanes)
         self.traffic = Traffic(self, escapes)
         self._views = tuple(LiveAgvView(self, a) for a in self.agvs)
         self._transport_views = TransportViews(book)
@@ -266,12 +268,13 @@ class Fleet:
                 (agv.parking and agv.plan) or (agv.standing and agv.at not in parks)
             ):
                 tick(agv, agvs, now)
-            if agv.request is None and len(agv.path) - agv.standing >= horizon:
+            if (agv.request is None and not agv.queued
+                    and len(agv.path) - agv.standing >= horizon):  # fmt: skip
                 agv.blocked_by = None  # full horizon: nothing to reserve
                 if agv.waiting_since is not None:  # (a moving AGV: not often; no call else)
                     self.motion.end_wait(agv, now)
             elif (agv.plan or agv.request is not None or agv.blocked_by is not None
-                  or agv.waiting_since is not None):  # fmt: skip
+                  or agv.waiting_since is not None or agv.queued):  # fmt: skip
                 authorise(agv, now)  # (the last: its wait ends, a task having begun)
             if agv.blocked_by is not None and agv.request is None and is_idle(agv):
                 agv.blocked_by, agv.blocked_at = None, ()  # waits for nothing: blocks nobody

@@ -36,6 +36,8 @@ class FleetSettings:
     #: when a master control gives every move (VDA 5050): stalls are then recorded, left
     #: to the master control, and do not end the run
     autonomous: bool = True
+    #: AGVs may queue one behind the other on one-way segments (fleet/lanes.py)
+    lanes: bool = True
 
 
 @dataclass(eq=False, slots=True)
@@ -76,6 +78,9 @@ class Agv:
     #: move's last station is asked for without what its controller planned after it
     aside: int = 0
     stranded: bool = False  # its battery ran empty: it stands where it is for good
+    #: path[-1] is a place in a lane's queue (fleet/lanes.py), not a drive to its end
+    #: station, which it does not hold
+    queued: bool = False
     prev: Direction | None = None  # the direction it drove before path[0]
     tail: list[str] = field(default_factory=list)  # stations its body may still cover
     state: VehicleState | None = None  # as SUMO last reported it
@@ -120,7 +125,7 @@ def state_of(agv: Agv) -> str:
     if task == "pick" or task == "drop":
         return DWELLING
     if not agv.standing:
-        return MOVING
+        return WAITING if agv.waiting_since is not None else MOVING  # (queued in a lane)
     if task == "charge":
         return CHARGING
     return WAITING if agv.plan or task == "wait-drop" else IDLE

@@ -18,6 +18,7 @@ import math
 from collections import deque
 
 from agvsumo.fleet.agv import Agv
+from agvsumo.fleet.lanes import Lanes
 from agvsumo.fleet.reservations import Reservations
 from agvsumo.topology import Topology
 
@@ -36,8 +37,9 @@ def cycle_from(agvs: list[Agv], start: Agv) -> list[int] | None:
 
 
 def cycles(agvs: list[Agv]) -> list[list[int]]:
-    """Every wait-for cycle of standing AGVs, each once, in the order first met (a moving
-    member still frees what its body leaves behind, so it is no deadlock)."""
+    """Every wait-for cycle of standing AGVs (or queued in a lane and stopped), each once,
+    in the order first met (a moving member still frees what its body leaves behind, so
+    it is no deadlock)."""
     found, keys = [], set()
     for agv in agvs:
         if agv.blocked_by is None:
@@ -45,7 +47,7 @@ def cycles(agvs: list[Agv]) -> list[list[int]]:
         cycle = cycle_from(agvs, agv)
         if cycle is None or frozenset(cycle) in keys:
             continue
-        if all(agvs[i].standing for i in cycle):
+        if all(agvs[i].standing or agvs[i].waiting_since is not None for i in cycle):
             keys.add(frozenset(cycle))
             found.append(cycle)
     return found
@@ -61,8 +63,10 @@ class Escapes:
     """Ways out for an AGV over the fleet's current state, unit by unit: a unit
     (:attr:`Topology.units`) holds one AGV, which drives through it alone."""
 
-    def __init__(self, agvs: list[Agv], res: Reservations, topology: Topology, successors):
+    def __init__(self, agvs: list[Agv], res: Reservations, topology: Topology, successors,
+                 lanes: Lanes | None = None):  # fmt: skip
         self.agvs, self.res = agvs, res
+        self.lanes = lanes if lanes is not None else Lanes(None, {}, 1.0)
         self.successors = successors  # station -> next stations, in name order
         self.enters = topology.enters
         self.station_zones = topology.station_zones
@@ -97,6 +101,11 @@ class Escapes:
                 m = self.unit_of[t]
                 if phase and _on_way(parent, node, m):
                     continue  # a pushed AGV cannot take a unit the mover drives through
+                lane = self._lane(driver.index, u, t, phase, avoid)
+                if lane is not None:  # it takes a place in the lane's queue, off its unit
+                    if lane:
+                        return self._moves(parent, node, [*inner, t])
+                    continue  # the lane's queue, full: nobody drives past it
                 occ = self._occupant(m)
                 if occ is None:  # a free unit
                     if phase or self._lands(t, avoid):
@@ -110,6 +119,19 @@ class Escapes:
                     parent[nxt[:2]] = (node, [*inner, t])
                     frontier.append(nxt)
         return None
+
+    def _lane(self, driver: int, u: str, t: str, phase: int,
+              avoid: frozenset[str]) -> bool | None:  # fmt: skip
+        """Where ``u -> t`` is a lane that cannot be driven to its end now (AGVs queue on
+        it, or ``t`` is held): True if the driver may take a place in its queue (one is
+        free, and the mover would wait there for a station outside ``avoid``), False if
+        it may not; None where the lane does not decide (no lane, or a free way to ``t``)."""
+        lanes, d = self.lanes, (u, t)
+        if d not in lanes.slots:
+            return None
+        if not lanes.queued(d) and self.res.owner.get(t, driver) == driver:
+            return None
+        return lanes.room(d) and (phase == 1 or self._lands(t, avoid))
 
     def route_out(self, mover: Agv, avoid: frozenset[str]) -> list[str] | None:
         """The fewest stations from ``mover`` to a station outside ``avoid``, whoever
@@ -221,7 +243,7 @@ def stall(agvs: list[Agv], now: float, limit: float, last_progress: float,
         if not a.standing:
             anyone = True
             latest = max(latest, a.still_since)
-            if now - a.still_since >= limit:
+            if now - a.still_since >= limit and since is None:  # (queued: it waits)
                 stuck.append(a)
     progress = max(latest, last_progress) if anyone else now
     if stuck or (waiting and now - progress >= limit):

@@ -110,7 +110,10 @@ class Monitor:
             if task == "pick" or task == "drop":
                 dwelling += 1
             elif not agv.standing:
-                moving += 1
+                if agv.waiting_since is None:
+                    moving += 1
+                else:  # queued in a lane, stopped
+                    waiting += 1
             elif task == "charge":
                 charging += 1
             elif agv.plan or task:  # task: wait-drop

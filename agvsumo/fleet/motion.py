@@ -19,6 +19,7 @@ from __future__ import annotations
 from typing import Protocol
 
 from agvsumo.fleet.agv import HOLD, HOLD_SLACK, Agv, Direction, FleetSettings
+from agvsumo.fleet.lanes import Lanes
 from agvsumo.fleet.monitor import Coverage
 from agvsumo.fleet.reservations import Reservations
 from agvsumo.fleet.usage import Usage
@@ -70,7 +71,8 @@ class Motion:
     def __init__(self, topology: Topology, length: dict[Direction, float],
                  reservations: Reservations, driver: Driver, settings: FleetSettings,
                  coverage: Coverage, agvs: list[Agv], row_of: dict[Direction, int],
-                 usage: Usage):  # fmt: skip
+                 usage: Usage, lanes: Lanes):  # fmt: skip
+        self.lanes = lanes
         self.enters = topology.enters
         self.station_zones = topology.station_zones
         self.senses = reservations.senses
@@ -118,47 +120,103 @@ class Motion:
 
     def authorise(self, agv: Agv, now: float) -> None:
         """Authorise the stations of the plan that the reservations grant, up to
-        ``reserve_ahead`` ahead; an AGV refused waits for the holder (``blocked_by``)."""
+        ``reserve_ahead`` ahead, or a place in a lane's queue where the next station is
+        refused; an AGV refused waits for the holder (``blocked_by``)."""
         horizon = self.settings.reserve_ahead
-        if agv.request is None and not agv.task and len(agv.path) - agv.standing >= horizon:
+        if (agv.request is None and not agv.task and not agv.queued
+                and len(agv.path) - agv.standing >= horizon):  # fmt: skip
             agv.blocked_by = None
             self.end_wait(agv, now)
             return  # cruising with a full horizon: nothing to reserve yet
         agv.blocked_by, agv.blocked_at = None, ()
         res = self.res
-        if agv.task or not agv.plan:
+        if agv.task or not (agv.plan or agv.queued):
             res.dequeue(agv)
         if agv.task:  # a task began (a charge): it waits no more, nor may a stall count it
             self.end_wait(agv, now)
             return
-        changed = False
-        plan, path = agv.plan, agv.path
-        horizon += 1 if agv.standing else 0
-        while plan and len(path) < horizon:
-            steps, dirs, need, ways = self.needs(agv, path[-1][1], plan)
-            if any(d in path for d in dirs):
-                break  # SUMO would put the hold stop on the first occurrence of the edge
-            blocker = res.blocker(agv, need, now, ways)
-            if blocker is not None:
-                agv.blocked_by, agv.blocked_at = blocker, need
-                res.enqueue(agv, need, now, ways)
-                break
-            res.dequeue(agv)
-            res.acquire(agv, need, ways)
-            del plan[: len(steps)]
-            if agv.aside:
-                agv.aside = max(0, agv.aside - len(steps))
-            agv.extend(dirs)
-            changed = True
+        changed = agv.queued and self._leave_lane(agv, now)
+        if not agv.queued:
+            changed = self._extend(agv, now, horizon + (1 if agv.standing else 0)) or changed
         if changed:
             self.send_route(agv, now)
-        # waiting = standing with somewhere to go; blocked further ahead while moving is not
-        if agv.blocked_by is not None and agv.standing and not changed:
+        # waiting = standing (or queued, stopped) with somewhere to go; blocked further
+        # ahead while moving is not
+        stopped = agv.standing or (agv.queued and agv.state is not None
+                                   and agv.state.speed < 1e-3)  # fmt: skip
+        if agv.blocked_by is not None and stopped and not changed:
             if agv.waiting_since is None:
                 agv.waiting_since = now
                 self.usage.wait_starts(agv, agv.blocked_at, now)
         else:
             self.end_wait(agv, now)
+
+    def _extend(self, agv: Agv, now: float, horizon: int) -> bool:
+        """Grant the plan's steps while the path is shorter than ``horizon``; a step
+        refused onto a lane with room takes a place in its queue. True if the path grew."""
+        res, lanes, plan, path = self.res, self.lanes, agv.plan, agv.path
+        changed = False
+        while plan and len(path) < horizon:
+            steps, dirs, need, ways = self.needs(agv, path[-1][1], plan)
+            if any(d in path for d in dirs):
+                break  # SUMO would put the hold stop on the first occurrence of the edge
+            lane = dirs[0] if dirs[0] in lanes.slots else None
+            if lane is not None and lanes.queued(lane):
+                blocker = lanes.head(lane)  # behind the queue: nobody drives past it
+            else:
+                blocker = res.blocker(agv, need, now, ways)
+            if blocker is None:
+                res.dequeue(agv)
+                res.acquire(agv, need, ways)
+                del plan[: len(steps)]
+                if agv.aside:
+                    agv.aside = max(0, agv.aside - len(steps))
+                agv.extend(dirs)
+                changed = True
+                continue
+            if lane is not None and lanes.room(lane):
+                res.dequeue(agv)  # a place in the queue instead of a wait where it is
+                lanes.join(lane, agv.index)
+                agv.queued = True
+                del plan[0]
+                if agv.aside:
+                    agv.aside -= 1
+                agv.extend([lane])
+                return True
+            agv.blocked_by = blocker
+            if lane is None or not lanes.queued(lane):
+                agv.blocked_at = need
+                res.enqueue(agv, need, now, ways)
+            break
+        return changed
+
+    def _leave_lane(self, agv: Agv, now: float) -> bool:
+        """A queued AGV at the head of its lane is granted the lane's end station (and
+        what the rules ask with it); the others wait for the one ahead. True if granted."""
+        lane = agv.path[-1]
+        ahead = self.lanes.ahead(lane, agv.index)
+        if ahead is not None:
+            agv.blocked_by = ahead
+            return False
+        u, v = lane
+        steps, dirs, need, ways = self.needs(agv, u, [v, *agv.plan])
+        if any(d in agv.path for d in dirs[1:]):
+            return False  # (as in _extend: its front is still before that edge)
+        blocker = self.res.blocker(agv, need, now, ways)
+        if blocker is not None:
+            agv.blocked_by, agv.blocked_at = blocker, need
+            self.res.enqueue(agv, need, now, ways)
+            return False
+        self.res.dequeue(agv)
+        self.res.acquire(agv, need, ways)
+        self.lanes.leave(lane, agv.index)
+        agv.queued = False
+        del agv.plan[: len(steps) - 1]
+        if agv.aside:
+            agv.aside = max(0, agv.aside - (len(steps) - 1))
+        if len(dirs) > 1:
+            agv.extend(dirs[1:])
+        return True
 
     def end_wait(self, agv: Agv, now: float) -> None:
         """The AGV waits no more: its time waiting is counted where it stood."""
@@ -170,10 +228,13 @@ class Motion:
         if agv.standing:  # what sync leaves on a standing AGV, one at rest included
             agv.still_since = now
             self.usage.go(agv, now)
+        elif agv.waiting_since is not None:  # queued in a lane, stopped: it sets off now
+            agv.still_since = now
         last = agv.path[-1]
         name = self.edge_name
+        back = self.lanes.spacing if agv.queued else HOLD_SLACK  # queued: short of the end
         self.driver.drive(agv.id, [name[d] for d in agv.path], name[last],
-                          self.length[last] - HOLD_SLACK, hold=HOLD)  # fmt: skip
+                          self.length[last] - back, hold=HOLD)  # fmt: skip
         agv.go()
 
     # ------------------------------------------------------------ following SUMO

@@ -7,8 +7,8 @@ takes that station meanwhile, it picks the next free one). An idle AGV that anot
 waits for makes way at once: to a free park station whose route uses nothing the other
 needs, else to a free next station outside what the other needs (stations and zones: not
 deeper into a region the other waits for), else to such a station held by another idle
-AGV (which then makes way in turn), else along the shortest way out
-(:meth:`Escapes.escape`).
+AGV (which then makes way in turn), else into a lane's queue towards one
+(:mod:`~agvsumo.fleet.lanes`), else along the shortest way out (:meth:`Escapes.escape`).
 """
 
 from __future__ import annotations
@@ -17,21 +17,30 @@ from itertools import pairwise
 
 from agvsumo.distances import Distances
 from agvsumo.fleet.agv import Agv, FleetSettings, is_idle
+from agvsumo.fleet.lanes import Lanes
 from agvsumo.fleet.reservations import Reservations
 from agvsumo.metrics import Recorder
 from agvsumo.topology import Topology
 
+WORK = frozenset({"pick", "drop", "charge"})
+
 
 class Parking:
     def __init__(self, distances: Distances, res: Reservations, rec: Recorder,
-                 settings: FleetSettings, topology: Topology, successors):  # fmt: skip
+                 settings: FleetSettings, topology: Topology, successors,
+                 lanes: Lanes | None = None):  # fmt: skip
         self.distances = distances
+        self.lanes = lanes if lanes is not None else Lanes(None, {}, 1.0)
         self.res = res
         self.rec = rec
         self.settings = settings
         self.enters = topology.enters
         self.successors = successors
-        self.parks = distances.layout.parks
+        # park stations in a zone holding one AGV (a dead-end region, say) that also holds
+        # a pick, drop or charge station are left out: an AGV parked there keeps every
+        # AGV out that has work there (on random25 idle AGVs took such a spur's park again
+        # and again while a loaded AGV waited to drop in it, for the rest of the hour)
+        self.parks = [p for p in distances.layout.parks if not _hides_work(topology, p)]
         # the zones holding one AGV that each park station is in: taken while another
         # AGV is inside (a park in a dead-end region another AGV stands in is not free)
         self.park_zones = {p: topology.exclusive_zones(p) for p in self.parks}
@@ -102,8 +111,9 @@ class Parking:
 
     def step_aside(self, agv: Agv, agvs: list[Agv], avoid: frozenset[str]) -> bool:
         """Plan a move to a next station outside ``avoid``: a free one if there is one, else
-        one whose holders are idle and will make way in turn."""
-        here, owner, shared = agv.at, self.res.owner, self.res.shared
+        one whose holders are idle and will make way in turn, else a place in the queue of
+        a lane to one (off its station, it queues there)."""
+        here, owner, shared, lanes = agv.at, self.res.owner, self.res.shared, self.lanes
         options = []
         for nxt in self.successors[here]:
             zones = self.enters.get((here, nxt), ())
@@ -111,7 +121,11 @@ class Parking:
                 continue  # it would stand in what the waiter needs (a region it is in, say)
             need = [nxt, *zones]
             holders = {owner[r] for r in need if r in owner} - {agv.index}
-            if not holders:
+            lane = (here, nxt)
+            if lanes.queued(lane) or (holders and lane in lanes.slots):
+                if lanes.room(lane):
+                    options.append((2, nxt))
+            elif not holders:
                 options.append((0, nxt))
             elif all(is_idle(agvs[h]) for h in holders):
                 options.append((1, nxt))
@@ -119,3 +133,14 @@ class Parking:
             return False
         agv.plan = [min(options)[1]]
         return True
+
+
+def _hides_work(topology: Topology, park: str) -> bool:
+    """Whether ``park`` lies in a zone holding one AGV with a pick, drop or charge station
+    other than itself."""
+    stations = topology.layout.stations
+    return any(
+        s != park and stations[s].types & WORK
+        for z in topology.exclusive_zones(park)
+        for s in topology.zones[z].stations
+    )

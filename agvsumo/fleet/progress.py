@@ -3,8 +3,9 @@
 *Progress* is a pick-up or a drop beginning (an AGV reached its work). The clock of a
 stretch without progress runs only while there is work some AGV could do now: a transport
 waiting to be picked up and an AGV that is not loaded, or a loaded AGV (its drop waits);
-AGVs stranded (battery empty) or charging cannot do it now, so a fleet that is all
-charging is not counted as idle-while-needed. A run whose stretch reaches
+AGVs stranded (battery empty) or charging cannot do it now, nor can one queued behind a
+charging AGV (as for stalls), so a fleet that is charging is not counted as
+idle-while-needed. A run whose stretch reaches
 ``progress_timeout`` seconds ends with status ``livelock`` (a ``livelock`` event, value the
 stretch's length): the fleet went on moving, the stall rule did not fire, and nothing got
 done. The longest stretch of the run is the measure ``longest_no_progress_s``.
@@ -13,6 +14,7 @@ done. The longest stretch of the run is the measure ``longest_no_progress_s``.
 from __future__ import annotations
 
 from agvsumo.fleet.agv import Agv
+from agvsumo.fleet.deadlock import waits_for_charging
 
 
 class Progress:
@@ -41,10 +43,14 @@ class Progress:
 
 
 def _work_waits(open_transports: int, agvs: list[Agv]) -> bool:
-    """Some AGV could do work now: pick up a waiting transport, or drop its load."""
+    """Some AGV could do work now: pick up a waiting transport, or drop its load (not one
+    that waits, through the AGVs it waits for, for one that charges: a queue behind a
+    charger on a through track moves when the charge ends)."""
     for a in agvs:
         if a.stranded or a.task == "charge":
             continue
-        if a.load is not None or open_transports:
+        if (a.load is not None or open_transports) and not (
+            a.blocked_by is not None and waits_for_charging(a, agvs)
+        ):
             return True
     return False

@@ -266,6 +266,9 @@ class Traffic:
 
 def _passes(waiter: Agv, station: str) -> bool:
     """Whether ``waiter`` plans to drive on through ``station``, not to stop there: a
-    charging AGV there then makes way; one that waits to charge there queues."""
+    charging AGV there then makes way; one that waits to charge there queues. (A waiter
+    queued in a lane waits for the lane's end, which is no longer in its plan.)"""
     plan = waiter.plan
+    if waiter.queued and waiter.path[-1][1] == station:
+        return bool(plan)
     return bool(plan) and plan[-1] != station and station in plan

@@ -64,7 +64,8 @@ class Usage:
         wait = self._waits.pop(agv.index, None)
         if wait is not None:
             at, wanted, since = wait
-            self.waiting_at[at] += now - since
+            if at is not None:  # (None: queued in a lane, not on a station)
+                self.waiting_at[at] += now - since
             for s in wanted:
                 self.waited_for[s] += now - since
 
@@ -75,7 +76,8 @@ class Usage:
         for station, since in self._stood.values():
             occupied[station] += now - since
         for at, wanted, since in self._waits.values():
-            waiting_at[at] += now - since
+            if at is not None:
+                waiting_at[at] += now - since
             for s in wanted:
                 waited_for[s] += now - since
         stations = pd.DataFrame(

@@ -26,12 +26,15 @@ def test_a_way_out_never_pushes_an_agv_into_a_unit_the_mover_drives_through():
     agv1 out of the pocket p can only take it to m, which agv0 drives through on its way
     to p: the two would meet head on (on random35 such a move was found again and again,
     and a loaded AGV went back and forth between p and m 500 times). The way out pushes
-    the AGV on q0 one station on instead."""
-    run = FakeRun(POCKET, ["s", "p", "q0"], park_after=1e9)
-    (region,) = run.fleet.topology.regions
-    agvs = run.fleet.agvs
-    moves = run.fleet.traffic.escapes.escape(agvs[0], frozenset({"m", "s", region.id}))
-    assert [(a.id, route) for a, route in moves] == [("agv0", ["m", "q0"]), ("agv2", ["q1"])]
+    the AGV on q0 one station on instead (without lanes); with lanes agv0 takes a place
+    in the lane m -> q0 behind it and nobody is pushed."""
+    for lanes, expected in ((False, [("agv0", ["m", "q0"]), ("agv2", ["q1"])]),
+                            (True, [("agv0", ["m", "q0"])])):  # fmt: skip
+        run = FakeRun(POCKET, ["s", "p", "q0"], park_after=1e9, lanes=lanes)
+        (region,) = run.fleet.topology.regions
+        agvs = run.fleet.agvs
+        moves = run.fleet.traffic.escapes.escape(agvs[0], frozenset({"m", "s", region.id}))
+        assert [(a.id, route) for a, route in moves] == expected
 
 
 @st.composite
@@ -56,16 +59,22 @@ def fleets(draw):
           suppress_health_check=list(HealthCheck))  # fmt: skip
 @given(fleets())
 def test_every_way_out_can_be_driven(fleet):
-    """The mover ends off ``avoid``; each AGV moved ends in a unit of its own, and none in a
-    unit another one moved drives through on its way from its own unit (they would meet)."""
+    """The mover ends off ``avoid``; each AGV moved ends in a unit of its own, or queued
+    in a lane with room towards a station held by an AGV not moved; and none in a unit
+    another one moved drives through on its way from its own unit (they would meet)."""
     layout, starts, mover, avoid = fleet
     run = FakeRun(layout, starts, park_after=1e9)
-    escapes, agvs = run.fleet.traffic.escapes, run.fleet.agvs
+    escapes, agvs, lanes = run.fleet.traffic.escapes, run.fleet.agvs, run.fleet.lanes
     moves = escapes.escape(agvs[mover], avoid)
     if moves is None:
         return
-    unit_of = escapes.unit_of
+    unit_of, owner = escapes.unit_of, run.fleet.res.owner
     assert moves[0][0] is agvs[mover] and moves[0][1][-1] not in avoid
+    moved = {a.index for a, _ in moves}
+    for a, route in moves:
+        end = route[-1]
+        if owner.get(end, a.index) not in (a.index, *moved):  # queued before it
+            assert lanes.room(((route[-2] if len(route) > 1 else a.at), end))
     ends = [unit_of[route[-1]] for _, route in moves]
     assert len(set(ends)) == len(ends)
     for a, route in moves:

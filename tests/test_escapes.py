@@ -26,15 +26,14 @@ def test_a_way_out_never_pushes_an_agv_into_a_unit_the_mover_drives_through():
     agv1 out of the pocket p can only take it to m, which agv0 drives through on its way
     to p: the two would meet head on (on random35 such a move was found again and again,
     and a loaded AGV went back and forth between p and m 500 times). The way out pushes
-    the AGV on q0 one station on instead (without lanes); with lanes agv0 takes a place
-    in the lane m -> q0 behind it and nobody is pushed."""
-    for lanes, expected in ((False, [("agv0", ["m", "q0"]), ("agv2", ["q1"])]),
-                            (True, [("agv0", ["m", "q0"])])):  # fmt: skip
+    the AGV on q0 one station on instead, lanes or not (a place in a lane's queue is a
+    way out only behind AGVs already queued there, and none is)."""
+    for lanes in (False, True):
         run = FakeRun(POCKET, ["s", "p", "q0"], park_after=1e9, lanes=lanes)
         (region,) = run.fleet.topology.regions
         agvs = run.fleet.agvs
         moves = run.fleet.traffic.escapes.escape(agvs[0], frozenset({"m", "s", region.id}))
-        assert [(a.id, route) for a, route in moves] == expected
+        assert [(a.id, r) for a, r in moves] == [("agv0", ["m", "q0"]), ("agv2", ["q1"])]
 
 
 @st.composite

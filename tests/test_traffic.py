@@ -13,7 +13,8 @@ from agvsumo.fleet.reservations import Reservations
 from agvsumo.layout import parse_layout
 from agvsumo.profiles import PROFILES
 from agvsumo.topology import Topology
-from agvsumo.view import Append, Reroute
+from agvsumo.transports import Demand
+from agvsumo.view import Append, PickUp, Reroute
 
 
 def ring(name, n, step=8.0, extra="", types=None, bidi=()):
@@ -421,3 +422,50 @@ def test_a_move_to_break_a_cycle_is_taken_whatever_its_controller_plans_after_it
         run.step()
         reached.append(run.at()[4])
     assert "r0" in reached and run.fleet.status == "ok"
+
+
+# a one-way ring a -> b -> c -> d -> a, crossed by a two-way street a <-> m <-> c (a
+# one-track chain with the inner station m)
+CROSSED = parse_layout(
+    '<layout name="crossed"><station id="a" x="0" y="0"/><station id="b" x="16" y="0"/>'
+    '<station id="c" x="16" y="16" type="pick"/><station id="d" x="0" y="16" type="park"/>'
+    '<station id="m" x="8" y="8" type="drop"/>'
+    '<segment from="a" to="b"/><segment from="b" to="c"/><segment from="c" to="d"/>'
+    '<segment from="d" to="a"/><segment from="a" to="m" bidirectional="true"/>'
+    '<segment from="m" to="c" bidirectional="true"/></layout>'
+)
+
+
+def test_a_one_track_chain_is_entered_with_the_station_it_is_left_by():
+    """agv0 on a wants through the chain a - m - c; agv1 picks a packet up on c, the far
+    end. agv0 does not drive in to m and wait there for c (where an AGV wanting into the
+    chain the other way would be its only way out): it asks for m, c and the chain
+    together and waits on a until agv1 has gone. A plan that ends inside the chain (at m)
+    asks only for that."""
+    run = FakeRun(CROSSED, ["a", "c"], park_after=1e9)
+    motion, agv0 = run.fleet.motion, run.fleet.agvs[0]
+    assert motion.needs(agv0, "a", ["m", "c", "d"])[0] == ["m", "c"]
+    assert motion.needs(agv0, "a", ["m"])[0] == ["m"]
+    run.book.create(Demand(0.0, "c", "m", 1), 0.0)
+    run.step([PickUp("agv1", "t0"), Reroute("agv0", ("m", "c", "d"))])
+    for _ in range(8):
+        run.step()
+        assert agv0.at == "a" and "m" not in agv0.held and agv0.blocked_by == 1
+    run.step([Reroute("agv1", ("d",))])
+    for _ in range(40):
+        run.step()
+    assert agv0.at == "d" or agv0.path[-1][1] == "d"
+    assert run.fleet.status == "ok" and not run.fleet.monitor.coverage.head_on
+
+
+def test_of_two_agvs_that_must_let_each_other_by_the_one_with_less_right_of_way_moves():
+    """Loaded beats assigned beats free; among equals the one whose work began first."""
+    from agvsumo.fleet.agv import right_of_way
+
+    loaded, assigned, free = (Agv(f"agv{i}", i, [("a", "b")]) for i in range(3))
+    loaded.load, assigned.assigned = "t1", "t2"
+    assert right_of_way(loaded) > right_of_way(assigned) > right_of_way(free)
+    early, late = Agv("agv3", 3, [("a", "b")]), Agv("agv4", 4, [("a", "b")])
+    early.load = late.load = "t3"
+    early.work_since, late.work_since = 10.0, 50.0
+    assert right_of_way(early) > right_of_way(late)

@@ -227,6 +227,8 @@ class Fleet:
                 if agv.task == "charge":
                     self.tasks.end_charge(agv, now)
             elif isinstance(d, Assign):
+                if agv.assigned != d.transport:
+                    agv.work_since = now
                 agv.assigned = d.transport
                 self.rec.event(now, "considered", agv.id, d.transport, None)
                 self.rec.event(now, "assigned", agv.id, d.transport, None)

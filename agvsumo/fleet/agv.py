@@ -81,6 +81,9 @@ class Agv:
     #: path[-1] is a place in a lane's queue (fleet/lanes.py), not a drive to its end
     #: station, which it does not hold
     queued: bool = False
+    #: when its current work began (assigned, or picking up): the older, the higher its
+    #: right of way when a cycle is broken (Traffic._break)
+    work_since: float = 0.0
     prev: Direction | None = None  # the direction it drove before path[0]
     tail: list[str] = field(default_factory=list)  # stations its body may still cover
     state: VehicleState | None = None  # as SUMO last reported it
@@ -135,6 +138,15 @@ def is_idle(agv: Agv) -> bool:
     """Standing with nothing to do (:func:`state_of` is ``idle``). A standing AGV has only
     the direction it stands on in its path: any authorised station sets it going."""
     return agv.standing and not agv.plan and not agv.task
+
+
+def right_of_way(agv: Agv) -> tuple[int, float]:
+    """Who goes first when one of two AGVs must move aside, higher first: loaded, then
+    assigned, then the rest; among those, the one whose work began first. Moving the
+    lowest each time lets the highest go on and on (PIBT's priorities, Okumura et al.
+    2022), where moving whoever was cheapest moved the two of a head-on pair by turns."""
+    tier = 2 if agv.load else 1 if agv.assigned else 0
+    return tier, -agv.work_since
 
 
 def is_busy(agv: Agv) -> bool:

@@ -82,14 +82,16 @@ class Escapes:
     def escape(self, mover: Agv, avoid: frozenset[str]) -> list[tuple[Agv, list[str]]] | None:
         """Moves that take ``mover`` to a station outside ``avoid`` (station and zone ids):
         through free units, then pushing the AGV of each unit on the way one unit on, up to
-        the first free unit; the fewest units, ties to the ways out in name order. Returns
-        ``(agv, stations to drive)`` for each AGV that moves (the mover first), or None if
-        there is no way."""
+        the first free unit; the fewest units, ties to the ways out in name order. Failing
+        that, one that ends queued in a lane behind AGVs already queued there (nobody
+        drives past a lane's queue). Returns ``(agv, stations to drive)`` for each AGV
+        that moves (the mover first), or None if there is no way."""
         start = mover.at
         if start is None:
             return None
         first = (self.unit_of[start], 0, start, mover)
         parent: dict[tuple, tuple | None] = {first[:2]: None}
+        queue_way = None  # the first way found that ends queued in a lane
         frontier = deque([first])
         while frontier:
             node = frontier.popleft()
@@ -101,11 +103,11 @@ class Escapes:
                 m = self.unit_of[t]
                 if phase and _on_way(parent, node, m):
                     continue  # a pushed AGV cannot take a unit the mover drives through
-                lane = self._lane(driver.index, u, t, phase, avoid)
-                if lane is not None:  # it takes a place in the lane's queue, off its unit
-                    if lane:
-                        return self._moves(parent, node, [*inner, t])
-                    continue  # the lane's queue, full: nobody drives past it
+                lane = self._lane(u, t, phase, avoid)
+                if lane is not None:  # AGVs queue on u -> t: nobody drives past them
+                    if lane and queue_way is None:  # a place behind them, if nothing better
+                        queue_way = self._moves(parent, node, [*inner, t])
+                    continue
                 occ = self._occupant(m)
                 if occ is None:  # a free unit
                     if phase or self._lands(t, avoid):
@@ -118,18 +120,14 @@ class Escapes:
                 if nxt[:2] not in parent:
                     parent[nxt[:2]] = (node, [*inner, t])
                     frontier.append(nxt)
-        return None
+        return queue_way
 
-    def _lane(self, driver: int, u: str, t: str, phase: int,
-              avoid: frozenset[str]) -> bool | None:  # fmt: skip
-        """Where ``u -> t`` is a lane that cannot be driven to its end now (AGVs queue on
-        it, or ``t`` is held): True if the driver may take a place in its queue (one is
-        free, and the mover would wait there for a station outside ``avoid``), False if
-        it may not; None where the lane does not decide (no lane, or a free way to ``t``)."""
+    def _lane(self, u: str, t: str, phase: int, avoid: frozenset[str]) -> bool | None:
+        """Where AGVs queue on the lane ``u -> t`` (nobody may drive past them): True if
+        the driver may take a place behind them (one is free, and the mover would wait
+        there for a station outside ``avoid``), False if not; None for no such queue."""
         lanes, d = self.lanes, (u, t)
-        if d not in lanes.slots:
-            return None
-        if not lanes.queued(d) and self.res.owner.get(t, driver) == driver:
+        if not lanes.queued(d):
             return None
         return lanes.room(d) and (phase == 1 or self._lands(t, avoid))
 

@@ -25,7 +25,7 @@ from agvsumo.fleet.reservations import Reservations
 from agvsumo.fleet.usage import Usage
 from agvsumo.layout import edge_id
 from agvsumo.sumo import VehicleState
-from agvsumo.topology import Topology
+from agvsumo.topology import CHAIN, Topology
 
 NO_WAYS: dict = {}
 
@@ -73,6 +73,11 @@ class Motion:
                  coverage: Coverage, agvs: list[Agv], row_of: dict[Direction, int],
                  usage: Usage, lanes: Lanes):  # fmt: skip
         self.lanes = lanes
+        #: the inner stations of each one-track chain: an AGV enters a chain only with the
+        #: station it leaves it by (it never waits inside for the far end, where an AGV
+        #: waiting to come the other way would be its only way out)
+        self.chain_stations = {z.id: z.stations for z in topology.zones.values()
+                               if z.kind == CHAIN}  # fmt: skip
         self.enters = topology.enters
         self.station_zones = topology.station_zones
         self.senses = reservations.senses
@@ -101,12 +106,14 @@ class Motion:
         first = plan[0]
         steps, dirs = [first], [(start, first)]
         zones = self.enters.get(dirs[0], ())
-        if len(plan) > 1 and agv.aside != 1:
-            ahead = self.enters.get((first, plan[1]))
+        zones = self._through_chain(agv, plan, steps, dirs, zones)
+        k = len(steps)
+        if len(plan) > k and agv.aside != 1:
+            ahead = self.enters.get((steps[-1], plan[k]))
             if ahead and not all(z in zones or z in agv.zones for z in ahead):
-                steps.append(plan[1])  # it would wait in front of a zone: take it too
-                dirs.append((first, plan[1]))
-                zones = (*zones, *ahead)
+                dirs.append((steps[-1], plan[k]))  # it would wait in front of a zone:
+                steps.append(plan[k])  # take that too
+                zones = self._through_chain(agv, plan, steps, dirs, (*zones, *ahead))
         need = (*steps, *sorted(set(zones))) if zones else tuple(steps)
         ways = NO_WAYS
         if zones and self.senses:
@@ -117,6 +124,25 @@ class Motion:
                     if way is not None:
                         ways.setdefault(z, way)
         return steps, dirs, need, ways
+
+    def _through_chain(self, agv: Agv, plan: list[str], steps: list[str], dirs: list,
+                       zones: tuple[str, ...]) -> tuple[str, ...]:  # fmt: skip
+        """Where the last of ``steps`` lies inside a one-track chain among ``zones`` that
+        ``agv`` does not hold yet, the steps of ``plan`` on through it to the station it
+        leaves it by (or to the plan's end inside it) are added; returns the zones."""
+        chain = next((z for z in zones if z in self.chain_stations and z not in agv.zones),
+                     None)  # fmt: skip
+        if chain is None:
+            return zones
+        inner = self.chain_stations[chain]
+        while steps[-1] in inner and len(steps) < len(plan):
+            d = (steps[-1], plan[len(steps)])
+            if d in dirs or d in agv.path:
+                break  # a U-turn in the chain: SUMO's hold stop would go on its first pass
+            dirs.append(d)
+            steps.append(d[1])
+            zones = (*zones, *self.enters.get(d, ()))
+        return zones
 
     def authorise(self, agv: Agv, now: float) -> None:
         """Authorise the stations of the plan that the reservations grant, up to

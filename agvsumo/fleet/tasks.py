@@ -39,6 +39,8 @@ class Tasks:
         if t is None:
             raise ControllerError(f"{agv.id} cannot pick up {tid} at {station}")
         agv.task, agv.task_transport = "pick", tid
+        if agv.assigned != tid:  # (the field method assigns at the pick-up)
+            agv.work_since = now
         agv.task_until = now + self.dwell
         agv.parking = False
         self.progress.worked = True

@@ -43,8 +43,12 @@ no rule that moves an AGV (1 and 2, the breaking in 3): cycles and stalls are re
 from __future__ import annotations
 
 from agvsumo.fleet import deadlock
-from agvsumo.fleet.agv import Agv, is_idle
+from agvsumo.fleet.agv import Agv, is_idle, right_of_way
 from agvsumo.fleet.deadlock import Escapes
+
+#: stations of a waiter's plan after what it waits for that an AGV moved out of its way
+#: avoids, where it can (Traffic._onward)
+ONWARD = 4
 
 
 class Traffic:
@@ -56,6 +60,7 @@ class Traffic:
         self.tasks = fleet.tasks
         self.rec = fleet.rec
         self.zones = fleet.topology.zones
+        self.enters = fleet.topology.enters
         self.stall_timeout = fleet.settings.stall_timeout
         self.charging = fleet.settings.battery is not None  # queues for chargers may wait
         self.energy = fleet.energy
@@ -97,9 +102,17 @@ class Traffic:
             need = agv.request[0] if agv.request else ()
             held = [z for z in mouths[agv.at] if z in need and owner.get(z, agv.index) != agv.index]
             if held:
-                moves = self.escapes.escape(agv, frozenset((agv.at, *held)))
+                mouth = agv.at
+                moves = self.escapes.escape(agv, frozenset((mouth, *held)))
                 if moves:
                     self._move(moves, "yield", now)
+                    # the region's AGV goes out first: a controller that plans a station at
+                    # a time sent the AGV straight back onto the mouth, which its body had
+                    # not yet left, and the region's loaded AGV never got out (random4, the
+                    # field method: 20 yields in 300 s, even with two AGVs)
+                    agv.gave_way = (owner[held[0]], frozenset((mouth,)), frozenset(agv.plan))
+                    for a, _ in moves:
+                        a.aside = len(a.plan)
 
     # ------------------------------------------------------------ 2. making way
 
@@ -108,7 +121,7 @@ class Traffic:
         shortest way out. One that cannot move now is given the shortest route out and
         waits for it, so a ring of AGVs closed by an idle one is a cycle, broken by rule 3.
         (Idle AGVs that wait for nothing have been unblocked in :meth:`Fleet.advance`.)"""
-        agvs, parking = self.agvs, self.parking
+        agvs = self.agvs
         for agv in list(agvs):
             if agv.blocked_by is None:
                 continue
@@ -121,12 +134,12 @@ class Traffic:
             avoid = frozenset(agv.blocked_at)
             if charging:  # it gives its charge up to let agv by; its controller brings it back
                 other.task = None  # (as idle for the moves below; ended if one is found)
-            if parking.send(other, agvs, now, avoid) or parking.step_aside(other, agvs, avoid):
+            if self._aside(other, avoid, now):
                 self._end_charge(other, charging, now)
                 self.rec.event(now, "make_way", other.id, None, other.path[0][1])
                 self.motion.authorise(other, now)
                 continue
-            moves = self._way_out(other, agv.blocked_at)[1]
+            moves = self._way_out(other, agv)[1]
             if not moves:  # no way out now: it waits for one, so cycles show
                 route = self.escapes.route_out(other, avoid)
                 moves = [(other, route)] if route else None
@@ -135,6 +148,27 @@ class Traffic:
                 self._move(moves, "make_way", now)
             elif charging:
                 other.task = "charge"  # nowhere to go: it charges on
+
+    def _aside(self, agv: Agv, avoid: frozenset[str], now: float) -> bool:
+        """Plan ``agv`` (idle) to a park station, or a next station, outside ``avoid``."""
+        agvs, parking = self.agvs, self.parking
+        return parking.send(agv, agvs, now, avoid) or parking.step_aside(agv, agvs, avoid)
+
+    def _onward(self, waiter: Agv) -> frozenset[str]:
+        """The stations (and the zones) ``waiter`` plans to drive through next after what
+        it waits for: an AGV moved out of its way onto them would be in its way again at
+        once (on a street mesh two AGVs swapping over a two-way segment were each moved
+        onto the other's next station, 50 times in a row)."""
+        plan, enters = waiter.plan, self.enters
+        need = waiter.blocked_at
+        k = next((i + 1 for i in range(len(plan) - 1, -1, -1) if plan[i] in need), 0)
+        ahead = plan[k : k + ONWARD]
+        prev = plan[k - 1] if k else waiter.path[-1][1]
+        out = set(ahead)
+        for s in ahead:
+            out.update(enters.get((prev, s), ()))
+            prev = s
+        return frozenset(out)
 
     def _end_charge(self, agv: Agv, charging: bool, now: float) -> None:
         if charging:  # (its task is already cleared: the charge's end is recorded)
@@ -182,23 +216,29 @@ class Traffic:
         )
 
     def _break(self, cycle: list[int], kind: str, now: float) -> None:
-        """Move the member whose way out off what its predecessor needs moves the fewest
-        AGVs (then the fewest stations, then the lowest index); a way off only the part
-        of it the member holds counts only where no member has a way off the whole."""
+        """Move the member with the least right of way (:func:`right_of_way`) that has a
+        way out off what its predecessor needs, by the best way (:meth:`_way_out`'s rank),
+        moving the fewest AGVs (then the fewest stations, then the lowest index); a way
+        back along its predecessor's way counts only where no member has another."""
         agvs, best = self.agvs, None
         for k, i in enumerate(cycle):
             waiter, mover = agvs[i], agvs[cycle[(k + 1) % len(cycle)]]
             held = mover.held.intersection(waiter.blocked_at) - self.res.shared
             if mover.task in ("pick", "drop") or not held:
                 continue
-            rank, moves = self._way_out(mover, waiter.blocked_at)
+            rank, moves = self._way_out(mover, waiter)
             if moves:
-                cost = (rank, len(moves), sum(len(s) for _, s in moves), mover.index)
+                cost = (rank == 3, right_of_way(mover), rank, len(moves),
+                        sum(len(s) for _, s in moves), mover.index)  # fmt: skip
                 if best is None or cost < best[0]:
                     best = (cost, moves, waiter, mover)
         if best is not None:
             _, moves, waiter, mover = best
-            need = frozenset(waiter.blocked_at)  # (before the moves: one may push the waiter)
+            # what it waits for and the stations it plans next (before the moves: one may
+            # push the waiter): the mover lets it have them first, not only what it waits
+            # for now (a three-AGV cycle at a street mesh's junction of three one-track
+            # chains came back every 52 s, each mover sent back into the next one's way)
+            need = frozenset(waiter.blocked_at) | self._onward(waiter)
             self._move(moves, kind, now)
             # it lets the waiter go first; only what is left of its move aside, not yet
             # granted, goes before the waiter: a plan its controller gives it on the way,
@@ -217,16 +257,38 @@ class Traffic:
                 self.res.dequeue(m)
                 return
 
-    def _way_out(self, mover: Agv, need: tuple[str, ...]) -> tuple[int, list | None]:
-        """``(0, moves)`` that take ``mover`` to a station outside what a waiter needs,
-        else ``(1, moves)`` to one outside what it holds of that (ahead along the waiter's
-        way, where a one-way track leaves no other), else ``(1, None)``:
-        :meth:`Escapes.escape`."""
-        escape = self.escapes.escape
-        moves = escape(mover, frozenset(need))
+    def _way_out(self, mover: Agv, waiter: Agv) -> tuple[int, list | None]:
+        """``(0, moves)`` that take ``mover`` to a station outside what ``waiter`` needs and
+        the stations it plans next (:meth:`_onward`), else ``(1, moves)`` outside what it
+        needs, else ``(2, moves)`` outside what it holds of that (ahead along the waiter's
+        way, where a one-way track leaves no other) and not back along the waiter's way,
+        else ``(3, moves)`` back along it, else ``(3, None)``: :meth:`Escapes.escape`."""
+        escape, need = self.escapes.escape, frozenset(waiter.blocked_at)
+        moves = escape(mover, need | self._onward(waiter))
         if moves:
             return 0, moves
-        return 1, escape(mover, frozenset(mover.held.intersection(need)))
+        moves = escape(mover, need)
+        if moves:
+            return 1, moves
+        part = frozenset(mover.held.intersection(need))
+        moves = escape(mover, part | self._behind(waiter, part))
+        if moves:
+            return 2, moves
+        return 3, escape(mover, part)
+
+    @staticmethod
+    def _behind(waiter: Agv, part: frozenset[str]) -> frozenset[str]:
+        """The stations of ``waiter``'s way up to ``part`` (what the mover holds of its
+        need), its own among them: a mover moved off only ``part`` should go on ahead
+        of it, not back towards it, where it would be in its way at once (a region's
+        loaded AGV and an AGV in the one-track chain to its mouth swapped places and back
+        every 11 s for 300 s)."""
+        behind = {waiter.at} if waiter.at is not None else set()
+        for s in waiter.plan:
+            if s in part:
+                break
+            behind.add(s)
+        return frozenset(behind)
 
     def _move(self, moves: list[tuple[Agv, list[str]]], kind: str, now: float) -> None:
         """Send each AGV along its stations (its plan dropped, its controller plans again

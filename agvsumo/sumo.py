@@ -79,6 +79,7 @@ class Sumo:
         self._poll = not (gui or traci)
         self._started = False
         self._routes: dict[tuple[str, ...], str] = {}  # edges -> id of a route added
+        self._route_of: dict[str, tuple[str, ...]] = {}  # vehicle -> the edges last set
         self._steps = 0  # steps taken
         self._read: dict[str, VehicleState] = {}  # what vehicles() read ...
         self._read_step = -1  # ... after this many steps
@@ -183,11 +184,14 @@ class Sumo:
         # ahead of the current edge is the same. Routes are kept by their edges and
         # shared (AGVs drive the same few edges again and again): a route is added once.
         key = tuple(edges)
-        route = self._routes.get(key)
-        if route is None:
-            route = self._routes[key] = f"agvsumo:{len(self._routes)}"
-            self.api.route.add(route, edges)
-        veh.setRouteID(vid, route)  # (leaves the stop state as it is)
+        if self._route_of.get(vid) != key:  # (the same route: only the stop moves, as
+            # for an AGV queued in a lane that is granted the lane's end station)
+            route = self._routes.get(key)
+            if route is None:
+                route = self._routes[key] = f"agvsumo:{len(self._routes)}"
+                self.api.route.add(route, edges)
+            veh.setRouteID(vid, route)  # (leaves the stop state as it is)
+            self._route_of[vid] = key
         if stopped is None:
             stopped = veh.getStopState(vid) & 1 == 1
         if stopped:

@@ -106,7 +106,8 @@ class Motion:
         first = plan[0]
         steps, dirs = [first], [(start, first)]
         zones = self.enters.get(dirs[0], ())
-        zones = self._through_chain(agv, plan, steps, dirs, zones)
+        if zones and self.chain_stations:  # (the call only where a chain may be entered)
+            zones = self._through_chain(agv, plan, steps, dirs, zones)
         k = len(steps)
         if len(plan) > k and agv.aside != 1:
             ahead = self.enters.get((steps[-1], plan[k]))

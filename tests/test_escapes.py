@@ -80,3 +80,22 @@ def test_every_way_out_can_be_driven(fleet):
         through = {unit_of[s] for s in route[:-1]} - {unit_of[a.at], unit_of[route[-1]]}
         for b, other in moves:
             assert b is a or unit_of[other[-1]] not in through, (a.id, route, b.id, other)
+
+
+def test_an_agv_pushed_out_of_the_way_lets_the_mover_pass_first():
+    """The pocket's way out: agv0 leaves the spur for q0, pushing agv2 on from q0 to q1.
+    agv2 then lets agv0 have the stations of its move first: asking for q0 again while
+    agv0 still asks for it, it waits for agv0 (its controller sent such an AGV straight
+    back and the cycle came back every 9 s on a street mesh)."""
+    from agvsumo.fleet.traffic import _pushed_defer
+
+    run = FakeRun(POCKET, ["s", "p", "q0"], park_after=1e9)
+    (region,) = run.fleet.topology.regions
+    agvs, res = run.fleet.agvs, run.fleet.res
+    moves = run.fleet.traffic.escapes.escape(agvs[0], frozenset({"m", "s", region.id}))
+    _pushed_defer(moves)
+    assert agvs[2].gave_way[0] == 0 and {"m", "q0"} <= agvs[2].gave_way[1]
+    agvs[0].request = (("m", "q0"), 0.0)  # agv0 asks for its way on
+    assert res.blocker(agvs[2], ("q0",), 1.0, {}) == 0
+    agvs[0].request = None  # agv0 has passed: agv2 waits for it no more
+    assert res.blocker(agvs[2], ("q0",), 2.0, {}) is None and agvs[2].gave_way is None

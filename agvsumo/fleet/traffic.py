@@ -111,6 +111,7 @@ class Traffic:
                     # not yet left, and the region's loaded AGV never got out (random4, the
                     # field method: 20 yields in 300 s, even with two AGVs)
                     agv.gave_way = (owner[held[0]], frozenset((mouth,)), frozenset(agv.plan))
+                    _pushed_defer(moves)
                     for a, _ in moves:
                         a.aside = len(a.plan)
 
@@ -244,6 +245,7 @@ class Traffic:
             # granted, goes before the waiter: a plan its controller gives it on the way,
             # back along the stations it was moved over, must wait like any other
             mover.gave_way = (waiter.index, need, frozenset(mover.plan))
+            _pushed_defer(moves)
             for agv, _ in moves:  # the rest of each move is taken as it is (Agv.aside)
                 agv.aside = len(agv.plan)
             return
@@ -334,3 +336,14 @@ def _passes(waiter: Agv, station: str) -> bool:
     if waiter.queued and waiter.path[-1][1] == station:
         return bool(plan)
     return bool(plan) and plan[-1] != station and station in plan
+
+
+def _pushed_defer(moves: list[tuple[Agv, list[str]]]) -> None:
+    """Each AGV pushed on by a move lets the mover have the stations of its move first:
+    a controller that sent a pushed AGV straight back took them again before the mover,
+    which its body still blocked, could pass (three AGVs round a region's mouth on a
+    street mesh: the same cycle every 9 s, 33 times)."""
+    mover, stations = moves[0]
+    way = frozenset((mover.at, *stations)) if mover.at else frozenset(stations)
+    for agv, _ in moves[1:]:
+        agv.gave_way = (mover.index, way, frozenset(agv.plan))

@@ -131,6 +131,7 @@ def table_of(path: Path) -> pd.DataFrame:
     return frame.sort_values("key").reset_index(drop=True)
 
 
+@pytest.mark.slow
 def test_killed_and_resumed_gives_the_same_table(tmp_path):
     """2 controllers x 3 fleet sizes x 3 seeds: killed half-way, resumed, compared."""
     body = """

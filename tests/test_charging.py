@@ -148,6 +148,7 @@ def test_a_field_agv_weighs_free_chargers_against_work_and_below_critical_only_c
     assert mit(10.0, [heard]) is None
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("controller", ["cnet", "greedy", "central", "dyncnet", "field"])
 def test_eight_hours_on_the_warehouse_and_nobody_runs_flat(controller):
     result = run(RunConfig(ROOT / "scenarios" / "warehouse.sumocfg", controller=controller,
@@ -160,6 +161,7 @@ def test_eight_hours_on_the_warehouse_and_nobody_runs_flat(controller):
     assert (charges.value < 60.0).all()  # each went to charge below the good level
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("controller", ["cnet", "greedy", "central", "dyncnet", "field"])
 def test_eight_hours_on_the_plant_and_nobody_runs_flat(controller):
     # field: queues for a charger wait as long as a charge lasts, no stall (it was one)

@@ -38,6 +38,7 @@ def complete_rows(path) -> int:
     return len(read_results(path)) if path.exists() else 0
 
 
+@pytest.mark.slow
 def test_a_killed_worker_leaves_the_rows_of_the_local_pool(tmp_path):
     spec = read_spec(write_spec(tmp_path, 'controllers = ["cnet", "field"]\nseeds = 4\n'
                                           'duration = 300\n'))  # fmt: skip

@@ -101,6 +101,7 @@ def test_a_tuning_resumes_reproduces_and_is_checked_on_held_back_seeds(shop, cap
                  "--duration", "300", "-q"]) == 0  # fmt: skip
 
 
+@pytest.mark.slow
 def test_a_multi_objective_tuning_plots_its_front(shop, capsys):
     out = shop.parent / "c.toml"
     args = ["tune", str(shop), "--controller", "central", "--objective",
@@ -131,6 +132,7 @@ def test_a_study_of_other_options_is_not_mixed_in(shop, capsys):
     assert "holds a study of shop.field with other options" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_a_tuning_on_a_dask_cluster_scores_as_one_at_home(shop):
     distributed = pytest.importorskip("distributed")
     home = shop.parent / "home.toml"

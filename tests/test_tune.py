@@ -72,6 +72,7 @@ def _trials(db: Path, name: str):
     return optuna.load_study(study_name=name, storage=f"sqlite:///{db}").trials
 
 
+@pytest.mark.slow
 def test_a_tuning_resumes_reproduces_and_is_checked_on_held_back_seeds(shop, capsys):
     out = shop.parent / "t.toml"
     assert main(["tune", str(shop), "--trials", "2", "--out", str(out), *SMALL]) == 0
@@ -147,6 +148,7 @@ def test_a_tuning_on_a_dask_cluster_scores_as_one_at_home(shop):
     assert [t.values for t in _trials(shop.parent / "away.db", "shop.field")] == at_home
 
 
+@pytest.mark.slow
 def test_a_tuning_killed_in_its_first_trial_starts_again_from_the_defaults(shop, monkeypatch):
     from agvsumo.tuning import study as tuning_study
 
@@ -170,6 +172,7 @@ def test_a_tuning_killed_in_its_first_trial_starts_again_from_the_defaults(shop,
     assert done[0].params == {k: float(field[k].default) for k in done[0].params}
 
 
+@pytest.mark.slow
 def test_a_tuning_killed_before_its_first_trial_runs_the_defaults_once(shop, monkeypatch):
     real_ask = optuna.study.Study.ask
     calls = []

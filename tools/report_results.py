@@ -39,6 +39,9 @@ from agvsumo.results import read_results
 ROOT = Path(__file__).resolve().parent.parent
 SPECS = ROOT / "specs"
 DOCS = ROOT / "docs"
+#: what the last re-run of the studies under new fleet rules changed (tools/rerun_changes.py
+#: writes it), put in as it is after the head
+CHANGES = DOCS / "results" / "changes.md"
 
 
 #: (spec stem, title, the study, the figures' name); each study but the peers' also runs
@@ -131,7 +134,9 @@ def main(argv: list[str] | None = None) -> int:
     parts.append(tuning_section(args.workers))  # counted in its own text
     wall = time.perf_counter() - t0
     head = HEAD.format(runs=runs, hours=sim / 3600, minutes=wall / 60, machine=platform.machine())
-    (DOCS / "results.md").write_text(head + tally_text(tally) + "\n\n".join(parts) + "\n")
+    changes = CHANGES.read_text() + "\n" if CHANGES.exists() else ""
+    (DOCS / "results.md").write_text(head + changes + tally_text(tally) + "\n\n".join(parts)
+                                     + "\n")  # fmt: skip
     print(f"wrote {DOCS / 'results.md'} ({runs} runs, {wall:.0f} s)")
     return 0
 
@@ -148,7 +153,8 @@ verdicts on them as weak.
 
 Each of the report's studies runs twice: with our defaults, and under the report profile
 (`profile = "report"`, `specs/*-report-profile.toml`: the report's conditions where they
-differ from our defaults, i.e. idle AGVs stay where they finished instead of parking; see
+differ from our defaults, i.e. idle AGVs stay where they finished instead of parking and
+an AGV locks the station it drives to, so none queues behind another on a segment; see
 [running.md](running.md#profiles)). Each study opens with its findings side by side. The
 6.3 studies run at twice the default demand, where the report's comparison with CNET holds
 here (see 6.2.3 and `docs/field-vs-cnet.md`).

@@ -1,11 +1,14 @@
 """What re-running the shipped studies with new fleet rules changed, as a Markdown table.
 
-``python tools/rerun_changes.py OLD_DIR [--results results]``: for every results file in
+``python tools/rerun_changes.py OLD_DIR [--results results] [--out FILE] [--why TEXT]``:
+for every results file in
 ``--results`` that has a namesake in ``OLD_DIR`` (the files as committed before the
 re-run), the runs both have (by key) are set side by side: how many, how many ended ok
 before and now, and per measure the mean before, the mean now and the change in percent
 (mean wait of picked and of all transports, throughput, distance per transport, deadlocks
-broken, live-locks). Every figure is computed from the two files' rows.
+broken, live-locks). Every figure is computed from the two files' rows. With ``--out``
+the table goes, under a heading and ``--why``, into FILE (``docs/results/changes.md``, which
+``tools/report_results.py`` puts into ``docs/results.md``).
 """
 
 from __future__ import annotations
@@ -64,8 +67,14 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("old", type=Path, help="the results files as they were")
     parser.add_argument("--results", type=Path, default=Path("results"))
+    parser.add_argument("--out", type=Path, help="write the section into this file")
+    parser.add_argument("--why", default="", help="what changed in the rules (a paragraph)")
     args = parser.parse_args(argv)
-    print(table(args.old, args.results))
+    text = table(args.old, args.results)
+    print(text)
+    if args.out is not None:
+        args.out.write_text(f"## What the last re-run changed\n\n{args.why}\n\n{text}\n")
+        print(f"wrote {args.out}")
     return 0
 
 

@@ -304,6 +304,7 @@ def test_no_scheduler_is_one_line(tmp_path):
     assert proc.stderr.strip().count("\n") == 0, proc.stderr
 
 
+@pytest.mark.slow  # a batch of 16 runs first; plots are drawn in the fast tier too
 def test_plot_command_draws_the_figures(tmp_path):
     spec = read_spec(
         write_spec(

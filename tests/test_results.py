@@ -3,6 +3,7 @@
 import math
 from pathlib import Path
 
+import pandas as pd
 import pytest
 
 from agvsumo.batch import one_run, read_spec
@@ -68,3 +69,30 @@ def test_a_committed_tuning_row_reproduces(spec, rate, seed):
 def test_a_committed_linear_priority_row_reproduces():
     reproduces("priority-linear.toml", lambda r: r.seed == 1
                and dict(r.settings)["paramPrior"] == "3.0")  # fmt: skip
+
+
+def test_the_run_command_gives_a_committed_row(tmp_path):
+    """What a user types (`run ... --out`) gives the committed study row, not only the batch
+    engine: the field method's seed 3 of report 6.2.3 with our defaults (issue 30 found its
+    wait 0.3 s off the row and the tables quoting it)."""
+    from agvsumo.cli import main
+
+    spec = read_spec(ROOT / "specs" / "report-6.2.3.toml")
+    (run,) = [r for r in spec.runs if r.controller == "field" and r.seed == 3]
+    committed = read_results(spec.results).set_index("key").loc[run.key]
+    args = [
+        "run",
+        str(ROOT / "scenarios" / "warehouse.sumocfg"),
+        "--controller",
+        "field",
+        "--seed",
+        "3",
+        "--duration",
+        str(int(run.duration)),
+        "--out",
+        str(tmp_path / "o"),
+    ]
+    assert main(args) == 0
+    got = pd.read_csv(tmp_path / "o" / "measures.csv").iloc[0]
+    for m in ("wait_s", "wait_all_s", "distance_ratio", "transports_done", "distance_m"):
+        assert got[m] == committed[m], m

@@ -469,3 +469,32 @@ def test_of_two_agvs_that_must_let_each_other_by_the_one_with_less_right_of_way_
     early.load = late.load = "t3"
     early.work_since, late.work_since = 10.0, 50.0
     assert right_of_way(early) > right_of_way(late)
+
+
+# a one-way loop p -> q, q <-> m <-> e (a one-track chain with the inner station m),
+# e -> f -> p, and a dead-end region e <-> t1 <-> t2 whose mouth is e, the chain's far end
+CHAIN_TO_MOUTH = parse_layout(
+    '<layout name="chain-to-mouth"><station id="p" x="0" y="0" type="park"/>'
+    '<station id="q" x="16" y="0"/><station id="m" x="32" y="0"/>'
+    '<station id="e" x="48" y="0"/><station id="f" x="24" y="16" type="pick"/>'
+    '<station id="t1" x="64" y="0"/><station id="t2" x="80" y="0" type="drop"/>'
+    '<segment from="p" to="q"/><segment from="q" to="m" bidirectional="true"/>'
+    '<segment from="m" to="e" bidirectional="true"/><segment from="e" to="f"/>'
+    '<segment from="f" to="p"/><segment from="e" to="t1" bidirectional="true"/>'
+    '<segment from="t1" to="t2" bidirectional="true"/></layout>'
+)
+
+
+def test_a_chain_left_by_a_regions_mouth_is_taken_with_the_region():
+    """agv0 on p plans q, m, e, t1: the step onto q is taken with the chain in front of it
+    (never wait in front of a zone) and the chain with e, the station it is left by; e
+    is the region's mouth and the plan goes on into the region, so the region and t1 come
+    too: the AGV waits on p until the region is free, not on e in the way of the region's
+    AGV going out."""
+    run = FakeRun(CHAIN_TO_MOUTH, ["p"], park_after=1e9)
+    motion, agv0 = run.fleet.motion, run.fleet.agvs[0]
+    (region,) = run.fleet.topology.regions
+    steps, _, need, _ = motion.needs(agv0, "p", ["q", "m", "e", "t1", "t2"])
+    assert steps == ["q", "m", "e", "t1"] and region.id in need
+    # a plan that ends on the mouth asks for no more than the chain and its far end
+    assert motion.needs(agv0, "p", ["q", "m", "e"])[0] == ["q", "m", "e"]

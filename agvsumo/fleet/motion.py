@@ -115,6 +115,7 @@ class Motion:
                 dirs.append((steps[-1], plan[k]))  # it would wait in front of a zone:
                 steps.append(plan[k])  # take that too
                 zones = self._through_chain(agv, plan, steps, dirs, (*zones, *ahead))
+                zones = self._beyond_chain(agv, plan, steps, dirs, zones, k + 1)
         need = (*steps, *sorted(set(zones))) if zones else tuple(steps)
         ways = NO_WAYS
         if zones and self.senses:
@@ -144,6 +145,24 @@ class Motion:
             steps.append(d[1])
             zones = (*zones, *self.enters.get(d, ()))
         return zones
+
+    def _beyond_chain(self, agv: Agv, plan: list[str], steps: list[str], dirs: list,
+                      zones: tuple[str, ...], k: int) -> tuple[str, ...]:  # fmt: skip
+        """Where the steps were carried through a chain to the station it is left by (more
+        than ``k`` steps) and the plan goes on from there into a zone, that zone's entry is
+        taken too: the station a chain is left by can be a region's mouth, and an AGV
+        granted the chain without the region waited on the mouth, in the way of the
+        region's AGV going out (a street mesh: AGVs yielded off such a mouth onto a one-way
+        street, round the block and back, 187 times an hour)."""
+        n = len(steps)
+        if n <= k or len(plan) <= n:
+            return zones
+        beyond = self.enters.get((steps[-1], plan[n]))
+        if not beyond or all(z in zones or z in agv.zones for z in beyond):
+            return zones
+        dirs.append((steps[-1], plan[n]))
+        steps.append(plan[n])
+        return (*zones, *beyond)
 
     def authorise(self, agv: Agv, now: float) -> None:
         """Authorise the stations of the plan that the reservations grant, up to

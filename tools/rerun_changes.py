@@ -37,7 +37,7 @@ def compare(old: pd.DataFrame, new: pd.DataFrame) -> dict:
             row[label] = "n/a"
             continue
         a, b = both[f"{m}_old"].mean(), both[f"{m}_new"].mean()
-        if a != a:
+        if pd.isna(a):
             row[label] = "n/a"
         elif a:
             row[label] = f"{a:.1f} -> {b:.1f} ({100.0 * (b - a) / a:+.0f}%)"

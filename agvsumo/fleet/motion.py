@@ -109,13 +109,15 @@ class Motion:
         if zones and self.chain_stations:  # (the call only where a chain may be entered)
             zones = self._through_chain(agv, plan, steps, dirs, zones)
         k = len(steps)
-        if len(plan) > k and agv.aside != 1:
-            ahead = self.enters.get((steps[-1], plan[k]))
-            if ahead and not all(z in zones or z in agv.zones for z in ahead):
-                dirs.append((steps[-1], plan[k]))  # it would wait in front of a zone:
-                steps.append(plan[k])  # take that too
-                zones = self._through_chain(agv, plan, steps, dirs, (*zones, *ahead))
-                zones = self._beyond_chain(agv, plan, steps, dirs, zones, k + 1)
+        if agv.aside != 1 and (ahead := self._in_front(agv, plan, steps, dirs, zones)):
+            zones = self._through_chain(agv, plan, steps, dirs, ahead)
+            if len(steps) > k + 1:
+                # carried through a chain to the station it is left by, which can be a
+                # region's mouth: granted the chain without the region, an AGV waited on
+                # the mouth, in the way of the region's AGV going out (a street mesh:
+                # AGVs yielded off such a mouth onto a one-way street, round the block
+                # and back, 187 times an hour)
+                zones = self._in_front(agv, plan, steps, dirs, zones) or zones
         need = (*steps, *sorted(set(zones))) if zones else tuple(steps)
         ways = NO_WAYS
         if zones and self.senses:
@@ -146,23 +148,22 @@ class Motion:
             zones = (*zones, *self.enters.get(d, ()))
         return zones
 
-    def _beyond_chain(self, agv: Agv, plan: list[str], steps: list[str], dirs: list,
-                      zones: tuple[str, ...], k: int) -> tuple[str, ...]:  # fmt: skip
-        """Where the steps were carried through a chain to the station it is left by (more
-        than ``k`` steps) and the plan goes on from there into a zone, that zone's entry is
-        taken too: the station a chain is left by can be a region's mouth, and an AGV
-        granted the chain without the region waited on the mouth, in the way of the
-        region's AGV going out (a street mesh: AGVs yielded off such a mouth onto a one-way
-        street, round the block and back, 187 times an hour)."""
+    def _in_front(self, agv: Agv, plan: list[str], steps: list[str], dirs: list,
+                  zones: tuple[str, ...]) -> tuple[str, ...] | None:  # fmt: skip
+        """Where ``plan`` goes on from the last of ``steps`` into a zone that neither
+        ``zones`` nor ``agv`` holds, the station there is added to the steps (it would
+        wait in front of the zone: it takes that too) and the zones with that zone are
+        returned; None where there is no such zone."""
         n = len(steps)
-        if n <= k or len(plan) <= n:
-            return zones
-        beyond = self.enters.get((steps[-1], plan[n]))
-        if not beyond or all(z in zones or z in agv.zones for z in beyond):
-            return zones
-        dirs.append((steps[-1], plan[n]))
+        if len(plan) <= n:
+            return None
+        d = (steps[-1], plan[n])
+        ahead = self.enters.get(d)
+        if not ahead or all(z in zones or z in agv.zones for z in ahead):
+            return None
+        dirs.append(d)
         steps.append(plan[n])
-        return (*zones, *beyond)
+        return (*zones, *ahead)
 
     def authorise(self, agv: Agv, now: float) -> None:
         """Authorise the stations of the plan that the reservations grant, up to

@@ -24,6 +24,7 @@ from matplotlib.collections import LineCollection
 from matplotlib.lines import Line2D
 
 from agvsumo.errors import AgvsumoError
+from agvsumo.files import make_dir
 from agvsumo.heatmap import check_stations, layout_lines, run_files
 from agvsumo.layout import Layout
 from agvsumo.track import ACTIVITIES
@@ -94,7 +95,7 @@ def animate_run(run_dir: Path, out: Path, layout_file: Path | None = None, start
     fig, draw = _figure(layout, positions, transports)
     writer = (animation.PillowWriter(fps=fps) if suffix == ".gif"
               else animation.FFMpegWriter(fps=fps))  # fmt: skip
-    out.parent.mkdir(parents=True, exist_ok=True)
+    make_dir(out.parent)
     tmp = out.with_name(f".{out.stem}.tmp{out.suffix}")
     with writer.saving(fig, str(tmp), dpi=90):
         for t in times:

@@ -20,6 +20,7 @@ from tqdm import tqdm
 
 from agvsumo.batch_spec import TAXI_PEERS, Run, Spec, read_spec
 from agvsumo.errors import AgvsumoError
+from agvsumo.files import make_dir
 from agvsumo.layout import Layout
 from agvsumo.results import (
     ID_COLUMNS,
@@ -81,7 +82,7 @@ def replay_demand(r: Run, layout: Layout, rate: float) -> Path:
     name = f"{Path(r.scenario).stem}-rate{rate!r}-{r.duration:g}s-seed{r.seed}.csv"
     path = Path(r.demand_dir) / name
     if not path.is_file():
-        path.parent.mkdir(parents=True, exist_ok=True)
+        make_dir(path.parent)
         rows = generate_demand(layout, rate, r.duration, np.random.default_rng(r.seed))
         write_demand_rows(rows, path)
     return path

@@ -7,6 +7,9 @@ A spec is a TOML file::
     seeds = 5                  # or a list: [0, 1, 2]
     duration = 7200            # simulated seconds per run
     results = "results.csv"    # relative to the spec file (--out overrides)
+    replay = true              # optional: every controller faces the same demand (below)
+    profile = "report"         # optional: settings of a profile (agvsumo.profiles) under
+                               # [grid] and [set]; a column of its own in the results
 
     [grid]                     # every combination of these is run
     agvs = [7, 14, 28]         # fleet size
@@ -16,9 +19,8 @@ A spec is a TOML file::
     [set]                      # fixed settings for every run
     park_after = 10
 
-    replay = true              # optional: every controller faces the same demand (below)
-    profile = "report"         # optional: settings of a profile (agvsumo.profiles) under
-                               # [grid] and [set]; a column of its own in the results
+(TOML puts every key after a ``[table]`` line into that table: the top-level keys come
+first. One of them inside ``[grid]`` or ``[set]`` is an error that says so.)
 
 With ``replay = true`` each run replays a demand CSV generated open-loop
 (:func:`agvsumo.transports.generate_demand`) from the scenario, the run's
@@ -136,6 +138,11 @@ def read_spec(path: str | Path, profile: str | None = None) -> Spec:
         for c in controllers
     }
     for name, values in list(grid.items()) + [(k, [v]) for k, v in fixed.items()]:
+        if name in _SPEC_KEYS - {"grid", "set"}:
+            table = "grid" if name in grid else "set"
+            raise ScenarioError(f"{name!r} is inside [{table}]: TOML puts every key after a "
+                                f"[table] line into it; write {name} = ... above [grid] and "
+                                "[set]", where)  # fmt: skip
         if not any(name in known for known in known_by.values()):
             every = sorted(set().union(*known_by.values()))
             raise ScenarioError(f"unknown parameter {name!r} (known: {', '.join(every)})", where)

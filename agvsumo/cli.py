@@ -7,12 +7,21 @@ status 2 (bad options) or 1 (bad input files, failed conversion); never a traceb
 from __future__ import annotations
 
 import argparse
-import math
+import contextlib
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 
 from agvsumo import commands
+from agvsumo.argtypes import duration as _duration
+from agvsumo.argtypes import positive_float as _positive_float
+from agvsumo.argtypes import positive_int as _positive_int
+from agvsumo.argtypes import rate as _rate
+from agvsumo.argtypes import seed as _seed
+from agvsumo.argtypes import setting as _setting
+from agvsumo.argtypes import share as _share
+from agvsumo.argtypes import type_of as _type_of
 from agvsumo.errors import AgvsumoError
 
 
@@ -21,54 +30,6 @@ class _Parser(argparse.ArgumentParser):
 
     def error(self, message: str):  # type: ignore[override]
         self.exit(2, f"{self.prog}: error: {message}\n")
-
-
-def _positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"{text!r} must be at least 1")
-    return value
-
-
-def _positive_float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-    if not value > 0 or value == float("inf"):
-        raise argparse.ArgumentTypeError(f"{text!r} must be a positive number")
-    return value
-
-
-def _share(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-    if not 0.0 <= value <= 1.0:
-        raise argparse.ArgumentTypeError(f"{text!r} must be a share from 0 to 1")
-    return value
-
-
-def _setting(text: str) -> tuple[str, str]:
-    name, sep, value = text.partition("=")
-    if not sep or not name.strip() or not value.strip():
-        raise argparse.ArgumentTypeError(f"{text!r} is not name=value")
-    return name.strip(), value.strip()
-
-
-def _type_of(text: str) -> tuple[str, str]:
-    from agvsumo.layout import STATION_TYPES
-
-    name, kind = _setting(text)
-    if kind not in (*STATION_TYPES, "none"):
-        raise argparse.ArgumentTypeError(
-            f"{text!r}: TYPE must be one of {' '.join(STATION_TYPES)} none"
-        )
-    return name, kind
 
 
 def _import_options(p: argparse.ArgumentParser) -> None:
@@ -86,26 +47,6 @@ def _import_options(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--vehicle-type", metavar="ID", help="vehicle type of a LIF file (default: the first)"
     )
-
-
-def _duration(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds") from None
-    if not (value > 0 and value < float("inf")):
-        raise argparse.ArgumentTypeError(f"{text!r} must be a positive number of seconds")
-    return value
-
-
-def _rate(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-    if not math.isfinite(value) or value < 0:
-        raise argparse.ArgumentTypeError(f"{text!r} must be a number >= 0")
-    return value
 
 
 _LAYOUT_FILE = "layout file: agvsumo XML, openTCS plant model or LIF (told apart by content)"
@@ -157,7 +98,7 @@ def _run_command(sub) -> None:
     p.add_argument(
         "--duration", type=_duration, default=3600.0, help="simulated seconds (default 3600)"
     )
-    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("--seed", type=_seed, default=0, help="random seed (default 0)")
     p.add_argument(
         "--set",
         type=_setting,
@@ -250,10 +191,10 @@ def _tune_command(sub) -> None:
     p.add_argument("--cluster", default=None, metavar="tcp://HOST:8786",
                    help="run on a Dask distributed scheduler")  # fmt: skip
     p.add_argument("--study", type=Path, default=None, help="the study's SQLite file (default "
-                   "NAME.CONTROLLER.tune.db beside --out): a killed tuning resumes")  # fmt: skip
+                   "beside --out, X.toml: X.tune.db): a killed tuning resumes")  # fmt: skip
     p.add_argument("--out", type=Path, default=None, help="the settings TOML to write "
                    "(default NAME.CONTROLLER.tuned.toml)")  # fmt: skip
-    p.add_argument("--seed", type=int, default=0, help="the sampler's seed (default 0)")
+    p.add_argument("--seed", type=_seed, default=0, help="the sampler's seed (default 0)")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     _profile_option(p, "default")
     p.set_defaults(func=commands.cmd_tune)
@@ -312,7 +253,7 @@ def _demand_commands(sub) -> None:
     p.add_argument(
         "--duration", type=_duration, default=3600.0, help="simulated seconds (default 3600)"
     )
-    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("--seed", type=_seed, default=0, help="random seed (default 0)")
     p.set_defaults(func=commands.cmd_demand)
     p = sub.add_parser("peer-taxi", help="SUMO's own taxi dispatcher on the same demand")
     p.add_argument("scenario", type=Path, help="a .sumocfg with its .agvsumo.toml beside it")
@@ -329,7 +270,7 @@ def _demand_commands(sub) -> None:
     p.add_argument(
         "--duration", type=_duration, default=3600.0, help="simulated seconds (default 3600)"
     )
-    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("--seed", type=_seed, default=0, help="random seed (default 0)")
     p.add_argument("--out", type=Path, default=None, help="folder for summary.json")
     p.set_defaults(func=commands.cmd_peer_taxi)
 
@@ -367,7 +308,7 @@ def _generate_command(sub) -> None:
     m.add_argument("--trees", type=_positive_int, help="dead-end trees of 3-7 stations, "
                    "at least 2 (default: 3-6 drawn)")  # fmt: skip
     for k in (r, m):
-        k.add_argument("--seed", type=int, default=0, help="its seed (default 0)")
+        k.add_argument("--seed", type=_seed, default=0, help="its seed (default 0)")
     for k, spacing in ((g, 8.0), (w, 8.0)):
         k.add_argument("--spacing", type=_positive_float, default=spacing,
                        help=f"metres between stations (default {spacing:g})")  # fmt: skip
@@ -390,8 +331,42 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class _Stdout:
+    """stdout that outlives its reader: once the pipe is closed (``| head``), the rest of
+    what a command prints is dropped and the command goes on, so its files are written
+    and its exit status is its own (a deadlocked run's 3 was lost with the pipe)."""
+
+    def __init__(self, stream):
+        self.stream, self.closed_pipe = stream, False
+
+    def write(self, text: str) -> int:
+        if not self.closed_pipe:
+            try:
+                return self.stream.write(text)
+            except BrokenPipeError:
+                self._gone()
+        return len(text)
+
+    def flush(self) -> None:
+        if not self.closed_pipe:
+            try:
+                self.stream.flush()
+            except BrokenPipeError:
+                self._gone()
+
+    def _gone(self) -> None:
+        self.closed_pipe = True
+        with contextlib.suppress(OSError):  # (Python flushes fd 1 again at exit)
+            os.dup2(os.open(os.devnull, os.O_WRONLY), self.stream.fileno())
+
+    def __getattr__(self, name):
+        return getattr(self.stream, name)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    stdout = sys.stdout
+    sys.stdout = _Stdout(stdout)
     try:
         return args.func(args)
     except AgvsumoError as exc:
@@ -400,6 +375,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("agvsumo: interrupted", file=sys.stderr)
         return 130
-    except BrokenPipeError:  # the reader went away (``| head``): nothing left to say
-        sys.stderr.close()
-        return 0
+    except OSError as exc:  # a file a command writes or reads: one line that names it
+        where = " -> ".join(str(f) for f in (exc.filename, exc.filename2) if f) or "a file"
+        print(f"agvsumo: error: {where}: {exc.strerror or exc}", file=sys.stderr)
+        return 1
+    finally:
+        sys.stdout = stdout

@@ -12,6 +12,7 @@ import sys
 from pathlib import Path
 
 from agvsumo.errors import AgvsumoError
+from agvsumo.files import make_dir
 
 
 def _load(args: argparse.Namespace):
@@ -34,7 +35,7 @@ def _write_import(result, path: Path) -> Path:
     from agvsumo.importers import write_import
 
     _not_its_source(result, path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    make_dir(path.parent)
     return write_import(result, path)
 
 
@@ -84,7 +85,7 @@ def cmd_generate(args: argparse.Namespace) -> int:
             layout = generate.random_layout(choose, f"random{args.seed}")
     except ValueError as exc:
         raise AgvsumoError(f"generate {args.kind}: {exc}") from None
-    args.out.parent.mkdir(parents=True, exist_ok=True)
+    make_dir(args.out.parent)
     write_layout(layout, args.out)
     print(f"wrote {args.out} ({len(layout.stations)} stations, {len(layout.segments)} segments)")
     return 0
@@ -152,11 +153,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.positions_every < 0:
         raise AgvsumoError(f"--positions-every {args.positions_every:g}: must be 0 or more")
     result = run(config)
+    written = write_outputs(result, args.out) if args.out is not None else None
     for warning in result.warnings:
         print(f"agvsumo: warning: {warning}", file=sys.stderr)
     print_summary(result)
-    if args.out is not None:
-        written = write_outputs(result, args.out)
+    if written is not None:
         print(f"wrote {len(written)} files to {args.out}")
     return EXIT_STATUS.get(result.status, 3)
 
@@ -283,7 +284,7 @@ def cmd_peer_taxi(args: argparse.Namespace) -> int:
     for line in format_measures(m):
         print(line)
     if args.out is not None:
-        args.out.mkdir(parents=True, exist_ok=True)
+        make_dir(args.out)
         summary = {"status": result.status, "algorithm": config.algorithm, "measures": m}
         path = write_atomically(
             args.out / "summary.json", lambda p: p.write_text(json.dumps(summary, indent=2))

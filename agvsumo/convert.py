@@ -29,7 +29,7 @@ import sumolib
 from lxml import etree
 
 from agvsumo.errors import ConversionError
-from agvsumo.files import write_atomically
+from agvsumo.files import make_dir, write_atomically
 from agvsumo.layout import Layout, edge_id, read_layout
 from agvsumo.scenario import write_scenario
 from agvsumo.topology import Topology
@@ -150,7 +150,7 @@ def build_net(layout: Layout, net_path: str | Path) -> Path:
         data = _HEADER.sub(header, out.read_bytes(), count=1)
         out.write_bytes(data)
         check_network(layout, out)
-        net_path.parent.mkdir(parents=True, exist_ok=True)
+        make_dir(net_path.parent)
         write_atomically(net_path, lambda tmp: tmp.write_bytes(data))
     return net_path
 
@@ -219,7 +219,7 @@ def convert_import(result, layout_path: Path, out_dir: str | Path,
 
     layout = result.layout
     if result.imported:
-        layout_path.parent.mkdir(parents=True, exist_ok=True)
+        make_dir(layout_path.parent)
         layout = read_layout(write_import(result, layout_path))
     agvs = agvs if agvs is not None else result.agvs
     net, cfg = convert_layout(layout, out_dir, net_dir, agvs, result.settings)

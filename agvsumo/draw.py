@@ -21,6 +21,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.collections import LineCollection
 
+from agvsumo.files import make_dir
 from agvsumo.layout import Layout
 from agvsumo.topology import Topology
 
@@ -81,7 +82,7 @@ def draw_layout(layout: Layout, path: str | Path, labels: bool = True) -> Path:
     )
     ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8)
     fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
+    make_dir(path.parent)
     fig.savefig(path)
     plt.close(fig)
     return path

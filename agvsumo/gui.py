@@ -30,6 +30,7 @@ from matplotlib.colors import to_rgb
 from matplotlib.lines import Line2D
 
 from agvsumo.animate import COLOURS
+from agvsumo.files import make_dir
 from agvsumo.layout import Layout
 from agvsumo.track import ACTIVITIES, activity
 
@@ -179,7 +180,7 @@ class Overlay:
 
 def write_view_settings(layout: Layout, folder: Path, delay_ms: float) -> Path:
     """A sumo-gui view settings file with the legend as a decal right of the layout."""
-    folder.mkdir(parents=True, exist_ok=True)
+    make_dir(folder)
     legend = folder / "agvsumo-legend.png"
     handles = [Line2D([], [], marker="o", ls="", color=c, label=f"AGV {a}")
                for a, c in COLOURS.items()]  # fmt: skip

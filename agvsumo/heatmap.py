@@ -24,6 +24,7 @@ from matplotlib.collections import LineCollection
 from matplotlib.colors import ListedColormap, Normalize
 
 from agvsumo.errors import AgvsumoError
+from agvsumo.files import make_dir
 from agvsumo.layout import Layout, read_layout
 
 EMPTY = "#dddddd"  # a station or segment nothing happened on
@@ -89,7 +90,7 @@ def draw_heatmap(layout: Layout, stations: pd.DataFrame, segments: pd.DataFrame,
         ax.set_yticks([])
     fig.suptitle(title or layout.name)
     fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
+    make_dir(path.parent)
     fig.savefig(path)
     plt.close(fig)
     return path

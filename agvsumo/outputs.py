@@ -7,7 +7,7 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from agvsumo.files import write_atomically
+from agvsumo.files import make_dir, write_atomically
 from agvsumo.transports import write_demand
 
 if TYPE_CHECKING:
@@ -20,7 +20,7 @@ def write_outputs(result: RunResult, out: Path) -> list[Path]:
     Each file is written to a temporary name and renamed, so an interrupted write never
     leaves a half file behind.
     """
-    out.mkdir(parents=True, exist_ok=True)
+    make_dir(out)
     written = []
     for name, frame in result.tables().items():
         written.append(

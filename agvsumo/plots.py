@@ -17,6 +17,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
+from agvsumo.files import make_dir
 from agvsumo.summary import ci95, config_columns
 
 LABELS = {
@@ -46,7 +47,7 @@ def _ok(frame: pd.DataFrame) -> pd.DataFrame:
 
 
 def _save(fig, path: Path) -> Path:
-    path.parent.mkdir(parents=True, exist_ok=True)
+    make_dir(path.parent)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -23,6 +23,7 @@ from pathlib import Path
 import pandas as pd
 
 from agvsumo.errors import ScenarioError
+from agvsumo.files import make_dir
 
 #: The columns every results row has, in order, before the parameters and the measures.
 ID_COLUMNS = ["key", "scenario", "controller", "profile", "seed", "duration", "agvs"]
@@ -105,7 +106,7 @@ class Appender:
     """Appends one row at a time and flushes it to disk, so a kill loses no finished run."""
 
     def __init__(self, path: Path, cols: list[str]):
-        path.parent.mkdir(parents=True, exist_ok=True)
+        make_dir(path.parent)
         fresh = not path.exists() or path.stat().st_size == 0
         if not fresh:
             with path.open(newline="") as fh:

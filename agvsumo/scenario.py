@@ -36,7 +36,7 @@ from types import MappingProxyType
 from lxml import etree
 
 from agvsumo.errors import ScenarioError
-from agvsumo.files import write_atomically
+from agvsumo.files import make_dir, write_atomically
 from agvsumo.layout import Layout, edge_id, read_layout
 from agvsumo.topology import Topology
 
@@ -206,7 +206,7 @@ def write_scenario(
     """Write ``NAME.rou.xml``, ``NAME.stops.add.xml``, ``NAME.sumocfg`` and
     ``NAME.agvsumo.toml`` into ``out_dir``."""
     starts = start_stations(layout, agvs, topology=topology)
-    out_dir.mkdir(parents=True, exist_ok=True)
+    make_dir(out_dir)
     rel = lambda p: Path(os.path.relpath(Path(p).resolve(), out_dir.resolve())).as_posix()  # noqa: E731
     name = layout.name
     _write(out_dir / f"{name}.rou.xml", routes_xml(layout, starts))

@@ -56,7 +56,9 @@ RUN_PARAMS: dict[str, Param] = {
     "creation_rate": Param(
         DEFAULT_CREATION_RATE, "new transports per simulated second per empty pick location", 0.0
     ),
-    "deletion": Param(0.9, "probability per step that a dropped packet is removed", 0.0),
+    "deletion": Param(
+        0.9, "probability per step that a dropped packet is removed", 0.0, maximum=1.0
+    ),
     "dwell": Param(10.0, "seconds to pick up or drop a packet", 0.0),
     "reserve_ahead": Param(2, "stations the fleet authorises ahead of a moving AGV", 1),
     "park_after": Param(10.0, "idle seconds before an AGV drives to a park station", 0.0),
@@ -74,7 +76,7 @@ RUN_PARAMS: dict[str, Param] = {
         "to drive the layout's diameter and dwell, at least stall_timeout)",
         0.0,
     ),
-    "msg_loss": Param(0.0, "probability that a message is lost", 0.0),
+    "msg_loss": Param(0.0, "probability that a message is lost", 0.0, maximum=1.0),
     "msg_delay": Param(0, "steps by which every message is delayed", 0),
     "msg_bandwidth": Param(
         0.0, "channel capacity in bytes per second, per radio cell (0: unlimited)", 0.0

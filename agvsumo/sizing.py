@@ -32,6 +32,7 @@ import pandas as pd
 
 from agvsumo.batch_spec import Run, Spec
 from agvsumo.errors import AgvsumoError
+from agvsumo.files import make_dir
 from agvsumo.summary import ci95
 
 WITHIN = 0.02  # the throughput rule: within 2% of the best mean throughput
@@ -245,7 +246,7 @@ def plot_sizes(table: pd.DataFrame, path: Path, title: str, chosen: int | None) 
     bottom.set_xlabel("AGVs (red: a run did not end ok; dashed: recommended)")
     bottom.legend()
     top.set_title(title)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    make_dir(path.parent)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

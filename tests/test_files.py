@@ -2,6 +2,7 @@
 
 import pytest
 
+from agvsumo.errors import AgvsumoError
 from agvsumo.files import write_atomically
 
 
@@ -20,6 +21,6 @@ def test_a_failed_write_keeps_the_old_file_and_leaves_nothing(tmp_path):
         p.write_text("ne")
         raise OSError("disk full")
 
-    with pytest.raises(OSError, match="disk full"):
+    with pytest.raises(AgvsumoError, match=f"cannot write {path}: disk full"):
         write_atomically(path, half)
     assert path.read_text() == "old" and sorted(tmp_path.iterdir()) == [path]

@@ -79,7 +79,7 @@ def test_a_tuning_resumes_reproduces_and_is_checked_on_held_back_seeds(shop, cap
     assert main(["tune", str(shop), "--trials", "3", "--out", str(out), *SMALL]) == 0
     said = capsys.readouterr().out
     assert "2 trials done, 1 to run" in said  # resumed, not started again
-    db = shop.parent / "shop.field.tune.db"
+    db = shop.parent / "t.tune.db"  # named after --out
     trials = _trials(db, "shop.field")
     assert len(trials) == 3
     field = registry()["field"].PARAMS
@@ -144,7 +144,7 @@ def test_a_tuning_on_a_dask_cluster_scores_as_one_at_home(shop):
         assert main(["tune", str(shop), "--trials", "2", "--out", str(away), "--study",
                      str(shop.parent / "away.db"), "--cluster", cluster.scheduler_address,
                      *SMALL]) == 0  # fmt: skip
-    at_home = [t.values for t in _trials(shop.parent / "shop.field.tune.db", "shop.field")]
+    at_home = [t.values for t in _trials(shop.parent / "home.tune.db", "shop.field")]
     assert [t.values for t in _trials(shop.parent / "away.db", "shop.field")] == at_home
 
 
@@ -165,7 +165,7 @@ def test_a_tuning_killed_in_its_first_trial_starts_again_from_the_defaults(shop,
     out = str(shop.parent / "k.toml")
     assert main(["tune", str(shop), "--trials", "2", "--out", out, *SMALL]) == 130
     assert main(["tune", str(shop), "--trials", "2", "--out", out, *SMALL]) == 0
-    trials = _trials(shop.parent / "shop.field.tune.db", "shop.field")
+    trials = _trials(shop.parent / "k.tune.db", "shop.field")
     done = [t for t in trials if t.state == optuna.trial.TrialState.COMPLETE]
     field = registry()["field"].PARAMS
     assert len(done) == 2
@@ -187,8 +187,21 @@ def test_a_tuning_killed_before_its_first_trial_runs_the_defaults_once(shop, mon
     out = str(shop.parent / "w.toml")
     assert main(["tune", str(shop), "--trials", "2", "--out", out, *SMALL]) == 130
     assert main(["tune", str(shop), "--trials", "2", "--out", out, *SMALL]) == 0
-    done = [t for t in _trials(shop.parent / "shop.field.tune.db", "shop.field")
+    done = [t for t in _trials(shop.parent / "w.tune.db", "shop.field")
             if t.state == optuna.trial.TrialState.COMPLETE]  # fmt: skip
     field = registry()["field"].PARAMS
     defaults = {k: float(field[k].default) for k in done[0].params}
     assert [t.params == defaults for t in done] == [True, False]  # queued once, not twice
+
+
+def test_two_tunings_written_to_two_files_keep_two_studies(tmp_path):
+    """docs/tuning.md's two commands, one after the other: the second was refused (one
+    study file per scenario and controller, holding the first's other options)."""
+    from agvsumo.tuning.study import TuneConfig
+
+    wait = TuneConfig(tmp_path / "w.sumocfg", out=tmp_path / "d" / "warehouse.field.wait.toml")
+    fair = TuneConfig(tmp_path / "w.sumocfg", objective="wait+fairness",
+                      out=tmp_path / "d" / "warehouse.field.fair.toml")  # fmt: skip
+    assert wait.study_path == tmp_path / "d" / "warehouse.field.wait.tune.db"
+    assert fair.study_path != wait.study_path
+    assert TuneConfig(tmp_path / "w.sumocfg").study_path == Path("w.field.tune.db")

@@ -35,6 +35,7 @@ class Param:
     tune: tuple[float, float] | None = None
     #: tuned only when this run setting is on (``battery`` for the charging weights)
     only_with: str | None = None
+    maximum: float | None = None  # (a probability: 1)
 
     def parse(self, name: str, text: str | Any) -> Any:
         """Convert ``text`` to the type of the default; ValueError names the problem."""
@@ -56,6 +57,8 @@ class Param:
                 raise ValueError(f"{name}={text!r}: expected a finite number")
         if self.minimum is not None and value < self.minimum:
             raise ValueError(f"{name}={text!r}: must be at least {self.minimum:g}")
+        if self.maximum is not None and value > self.maximum:
+            raise ValueError(f"{name}={text!r}: must be at most {self.maximum:g}")
         return value
 
 

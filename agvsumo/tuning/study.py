@@ -35,9 +35,10 @@ from tqdm import tqdm
 from agvsumo.batch import Run, dask_client, one_run
 from agvsumo.controllers import registry
 from agvsumo.errors import AgvsumoError
+from agvsumo.files import make_dir
 from agvsumo.profiles import DEFAULT_PROFILE
 from agvsumo.scenario import load_scenario
-from agvsumo.sim import resolve_run_params
+from agvsumo.sim import resolve_params
 from agvsumo.sumo_scenario import runnable
 from agvsumo.tuning.space import defaults, search_space, suggest
 
@@ -59,7 +60,7 @@ class TuneConfig:
     duration: float = 3600.0
     workers: int | None = None
     cluster: str | None = None
-    study: Path | None = None  # default: NAME.CONTROLLER.tune.db beside --out
+    study: Path | None = None  # default: beside --out, named after it (study_path)
     out: Path | None = None  # default: NAME.CONTROLLER.tuned.toml in the working folder
     check_seeds: int = 5
     agvs: int | None = None
@@ -79,7 +80,11 @@ class TuneConfig:
 
     @property
     def study_path(self) -> Path:
-        return self.study or self.out_path.with_name(f"{self.name}.tune.db")
+        """``--study``, else named after ``--out`` beside it (``X.toml``: ``X.tune.db``):
+        two tunings of one scenario and controller written to two files keep two studies
+        (named after the scenario and controller alone, the second was refused)."""
+        stem = self.out_path.name.removesuffix(".toml").removesuffix(".tuned")
+        return self.study or self.out_path.with_name(f"{stem}.tune.db")
 
 
 @dataclass
@@ -114,8 +119,10 @@ def prepare(cfg: TuneConfig) -> tuple[Path, dict, dict]:
     check(cfg)
     scenario = runnable(cfg.scenario, say=cfg.say)
     params = registry()[cfg.controller].PARAMS
-    run_p = resolve_run_params(load_scenario(scenario).run_settings(), cfg.settings,
-                               cfg.profile)  # fmt: skip
+    # the controller's settings too: a name neither knows is refused here, before any
+    # trial (each trial failed with it, and the tuning said only that none ran ok)
+    run_p, _ = resolve_params(cfg.controller, load_scenario(scenario).run_settings(),
+                              cfg.settings, cfg.profile)  # fmt: skip
     space = search_space(cfg.controller, params, run_p)
     return scenario, space, defaults(params, space)
 
@@ -164,7 +171,7 @@ def _open_study(cfg: TuneConfig, space: dict) -> None:
                       "objective": cfg.objective, "duration": cfg.duration,
                       "seeds": cfg.seeds, "agvs": cfg.agvs, "settings": list(cfg.settings),
                       "profile": cfg.profile, "space": space}, sort_keys=True)  # fmt: skip
-    cfg.study_path.parent.mkdir(parents=True, exist_ok=True)
+    make_dir(cfg.study_path.parent)
     storage = _storage(cfg)
     for old in optuna.get_all_study_summaries(storage):
         if old.study_name == cfg.name and old.user_attrs.get("key") != key:

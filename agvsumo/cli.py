@@ -74,7 +74,8 @@ def _layout_commands(sub) -> None:
                    help="folder for NAME.net.xml (default: the --out folder)")  # fmt: skip
     p.add_argument("--agvs", type=_positive_int, default=None, help="default fleet size "
                    "written to the scenario (default: an openTCS model's vehicles, else "
-                   "14)")  # fmt: skip
+                   "14, or one per two stations on a smaller layout, within its "
+                   "capacity)")  # fmt: skip
     _import_options(p)
     p.set_defaults(func=commands.cmd_convert)
     p = sub.add_parser("import", help="import an openTCS plant model or a LIF file")
@@ -124,9 +125,10 @@ def _run_command(sub) -> None:
     p.add_argument(
         "--positions-every",
         type=float,
-        default=1.0,
+        default=None,
         metavar="S",
-        help="with --out: seconds between samples of positions.csv, for animate (0: none)",
+        help="with --out: seconds between samples of positions.csv, for animate (default "
+        "1; 0: none)",
     )
     p.add_argument("--gui", action="store_true", help="watch the run in sumo-gui")
     p.add_argument("--gui-delay", type=float, default=0.0, metavar="MS",

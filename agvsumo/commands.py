@@ -8,6 +8,7 @@ as one line.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -131,6 +132,9 @@ def cmd_run(args: argparse.Namespace) -> int:
     from agvsumo.sim import RunConfig, run, write_outputs
     from agvsumo.sumo_scenario import runnable
 
+    every = args.positions_every
+    if every is not None and every < 0:
+        raise AgvsumoError(f"--positions-every {every:g}: must be 0 or more")
     config = RunConfig(
         scenario=runnable(args.scenario),
         controller=args.controller,
@@ -143,15 +147,15 @@ def cmd_run(args: argparse.Namespace) -> int:
         gui=args.gui,
         progress=not args.quiet,
         trace=args.trace,
-        positions_every=args.positions_every if args.out is not None else 0.0,
+        positions_every=(1.0 if every is None else every) if args.out is not None else 0.0,
         gui_delay=args.gui_delay,
         gui_paused=args.gui_paused,
         gui_screenshots=tuple(_screenshot(v) for v in args.gui_screenshot),
     )
     if args.gui_delay < 0:
         raise AgvsumoError(f"--gui-delay {args.gui_delay:g}: must be 0 or more")
-    if args.positions_every < 0:
-        raise AgvsumoError(f"--positions-every {args.positions_every:g}: must be 0 or more")
+    _check_gui(args)
+    _check_trace(args)
     result = run(config)
     written = write_outputs(result, args.out) if args.out is not None else None
     for warning in result.warnings:
@@ -160,6 +164,39 @@ def cmd_run(args: argparse.Namespace) -> int:
     if written is not None:
         print(f"wrote {len(written)} files to {args.out}")
     return EXIT_STATUS.get(result.status, 3)
+
+
+def _check_gui(args: argparse.Namespace) -> None:
+    """sumo-gui needs a display: without one it is said at once, with what to do, not
+    after a minute of retries and 180 lines of FOX warnings. Options that only act with
+    --gui or --out are named when given without them."""
+    for given, name in ((args.gui_delay, "--gui-delay"), (args.gui_paused, "--gui-paused"),
+                        (args.gui_screenshot, "--gui-screenshot")):  # fmt: skip
+        if given and not args.gui:
+            print(f"agvsumo: warning: {name} does nothing without --gui", file=sys.stderr)
+    if args.positions_every is not None and args.out is None:
+        print("agvsumo: warning: --positions-every does nothing without --out", file=sys.stderr)
+    if (
+        args.gui
+        and sys.platform.startswith("linux")
+        and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+    ):
+        raise AgvsumoError("--gui: no display (DISPLAY is not set); run it under Xvfb "
+                           "(xvfb-run -a python -m agvsumo run ... --gui), or make pictures "
+                           "without one: animate (a GIF of the run), heatmap, run --out "
+                           "then plot")  # fmt: skip
+
+
+def _check_trace(args: argparse.Namespace) -> None:
+    from agvsumo.controllers import registry
+
+    classes = registry()
+    if args.trace is None or args.controller not in classes:
+        return  # (an unknown controller: the run says so)
+    if not getattr(classes[args.controller], "TRACES", False):
+        tracing = ", ".join(n for n, c in classes.items() if getattr(c, "TRACES", False))
+        print(f"agvsumo: warning: --trace: the {args.controller} controller prints no trace "
+              f"(these do: {tracing})", file=sys.stderr)  # fmt: skip
 
 
 def _screenshot(value: str) -> tuple[float, str]:
@@ -183,15 +220,30 @@ def cmd_batch(args: argparse.Namespace) -> int:
     mine = frame[frame.key.isin({r.key for r in spec.runs})]
     failed = int((mine.status == "failed").sum())
     print(f"{len(mine)} of {len(spec.runs)} runs in {out} ({failed} failed)")
+    if failed:  # (a run that ended in a deadlock or a livelock is a result, not a failure)
+        print(
+            f"agvsumo: error: {failed} of {len(spec.runs)} runs failed: their rows in {out} "
+            "say why (status failed, error); batch again to retry them",
+            file=sys.stderr,
+        )
+        return 1
     return 0
 
 
 def cmd_summarize(args: argparse.Namespace) -> int:
+    from pandas.api.types import is_numeric_dtype
+
     from agvsumo.results import read_results
-    from agvsumo.summary import DEFAULT_MEASURES, against_baseline, summarize
+    from agvsumo.summary import DEFAULT_MEASURES, against_baseline, config_columns, summarize
 
     frame = read_results(args.results)
     measures = args.measures or [m for m in DEFAULT_MEASURES if m in frame]
+    unknown = [m for m in measures if m not in frame]
+    if unknown:
+        configs = set(config_columns(frame))
+        known = sorted(c for c in frame if is_numeric_dtype(frame[c]) and c not in configs)
+        raise AgvsumoError(f"--measures {' '.join(unknown)}: not in {args.results} (its "
+                           f"measures: {', '.join(known)})")  # fmt: skip
     table = summarize(frame, measures)
     if args.baseline:
         table = against_baseline(table, dict(args.baseline), measures)
@@ -248,9 +300,10 @@ def cmd_demand(args: argparse.Namespace) -> int:
     import numpy as np
 
     from agvsumo.scenario import load_scenario
+    from agvsumo.sumo_scenario import runnable
     from agvsumo.transports import generate_demand, write_demand_rows
 
-    scenario = load_scenario(args.scenario)
+    scenario = load_scenario(runnable(args.scenario))  # (one drawn in netedit: converted)
     rows = generate_demand(
         scenario.layout, args.rate, args.duration, np.random.default_rng(args.seed)
     )
@@ -264,10 +317,11 @@ def cmd_peer_taxi(args: argparse.Namespace) -> int:
 
     from agvsumo.files import write_atomically
     from agvsumo.report import format_measures
+    from agvsumo.sumo_scenario import runnable
     from agvsumo.taxi import TaxiConfig, run_taxi
 
     config = TaxiConfig(
-        scenario=args.scenario,
+        scenario=runnable(args.scenario),
         demand=args.demand,
         agvs=args.agvs,
         duration=args.duration,

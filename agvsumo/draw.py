@@ -36,8 +36,11 @@ STYLES = {
 
 
 def draw_layout(layout: Layout, path: str | Path, labels: bool = True) -> Path:
-    """Draw ``layout`` into the PNG ``path``; returns the path."""
+    """Draw ``layout`` into the PNG ``path`` (``.png`` added where it has no suffix, as
+    matplotlib does: the path returned is the one written)."""
     path = Path(path)
+    if not path.suffix:
+        path = path.with_name(f"{path.name}.png")
     xs = np.array([s.x for s in layout])
     ys = np.array([s.y for s in layout])
     span = max(np.ptp(xs), np.ptp(ys), 1.0)
@@ -80,16 +83,24 @@ def draw_layout(layout: Layout, path: str | Path, labels: bool = True) -> Path:
         f"{layout.name}: {len(layout.stations)} stations, {len(layout.segments)} "
         f"segments ({n_bidi} bidirectional)"
     )
+    for bidi, (colour, lw, label) in SEGMENT_STYLES.items():
+        if any(seg.bidirectional == bidi for seg in layout.segments):
+            ax.plot([], [], color=colour, lw=lw, label=label)  # (a legend entry only)
     ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8)
-    fig.tight_layout()
     make_dir(path.parent)
-    fig.savefig(path)
+    # the legend sits outside the axes: tight_layout alone cut it and the y label off
+    fig.savefig(path, bbox_inches="tight", pad_inches=0.1)
     plt.close(fig)
     return path
 
 
+#: bidirectional -> (colour, line width, legend label)
+SEGMENT_STYLES = {False: ("#757575", 1.0, "one-way segment"),
+                  True: ("#ef6c00", 2.2, "one-track segment (both ways)")}  # fmt: skip
+
+
 def _draw_segments(ax, layout: Layout) -> None:
-    for bidi, colour, lw in ((False, "#757575", 1.0), (True, "#ef6c00", 2.2)):
+    for bidi, (colour, lw, _) in SEGMENT_STYLES.items():
         segs = [s for s in layout.segments if s.bidirectional == bidi]
         for curved in (False, True):
             part = [

@@ -62,34 +62,64 @@ def measure_vs_parameter(
     x: pd.Series | None = None,
     xlabel: str | None = None,
 ) -> Path:
-    """A measure against a parameter, mean with a 95% band per controller."""
+    """A measure against a parameter, mean with a 95% band per controller. A parameter
+    that is not a number (a boolean such as ``lanes``, a name) gets a categorical axis,
+    its values side by side with error bars instead of a line between them; the other
+    parameters that vary in the results are named in the title (the means are over them)."""
     data = _ok(frame).copy()
     data["_x"] = x.loc[data.index] if x is not None else data[parameter]
+    numeric = _numeric(data["_x"])
+    values = sorted(data["_x"].dropna().unique(), key=str)
     fig, ax = plt.subplots(figsize=(6, 4))
     for controller, group in data.groupby("controller"):
         stats = group.groupby("_x")[measure].agg(["mean", ci95]).sort_index()
-        xs = stats.index.to_numpy(dtype=float)
-        ax.plot(xs, stats["mean"], marker="o", label=controller)
-        ax.fill_between(xs, stats["mean"] - stats["ci95"], stats["mean"] + stats["ci95"],
-                        alpha=0.2)  # fmt: skip
+        if numeric:
+            xs = stats.index.to_numpy(dtype=float)
+            ax.plot(xs, stats["mean"], marker="o", label=controller)
+            ax.fill_between(xs, stats["mean"] - stats["ci95"], stats["mean"] + stats["ci95"],
+                            alpha=0.2)  # fmt: skip
+        else:
+            xs = [values.index(v) for v in stats.index]
+            ax.errorbar(xs, stats["mean"], yerr=stats["ci95"], marker="o", linestyle="none",
+                        capsize=3, label=controller)  # fmt: skip
+    if not numeric:
+        ax.set_xticks(range(len(values)), [str(v) for v in values])
     ax.set_xlabel(xlabel or parameter)
     ax.set_ylabel(LABELS.get(measure, measure))
+    others = [c for c in config_columns(frame) if c not in ("scenario", "controller", parameter)
+              and frame[c].nunique() > 1]  # fmt: skip
+    if others:
+        ax.set_title(f"mean over {', '.join(others)}", fontsize=9)
     ax.legend()
     ax.grid(alpha=0.3)
     return _save(fig, path)
 
 
+def _numeric(values: pd.Series) -> bool:
+    """Whether a parameter's values are numbers to draw on a continuous axis (booleans,
+    and numbers written as text of a boolean, are not)."""
+    if values.dtype == bool or set(map(str, values.dropna().unique())) <= {"True", "False"}:
+        return False
+    return bool(pd.to_numeric(values, errors="coerce").notna().all())
+
+
 def field_vs_cnet(frame: pd.DataFrame, path: Path, measures: list[str] | None = None) -> Path:
-    """CNET against the field method on every measure, in percent (figure 6.3)."""
+    """CNET against the field method on every measure, in percent (figure 6.3), with the
+    95% interval of the difference of the means (Welch), in percent of the field's."""
     measures = measures or [m for m in LABELS if m in frame]
-    means = _ok(frame).groupby("controller")[measures].mean()
-    diff = [100 * (means.loc["cnet", m] - means.loc["field", m]) / means.loc["field", m]
-            for m in measures]  # fmt: skip
+    ok = _ok(frame)
+    cnet, field = ok[ok.controller == "cnet"], ok[ok.controller == "field"]
+    diff, half = [], []
+    for m in measures:
+        base = field[m].mean()
+        diff.append(100 * (cnet[m].mean() - base) / base if base else np.nan)
+        spread = np.hypot(ci95(cnet[m]), ci95(field[m]))  # (each half-width: t * s / sqrt n)
+        half.append(100 * spread / abs(base) if base else np.nan)
     fig, ax = plt.subplots(figsize=(7, 4))
-    ax.barh([LABELS[m] for m in measures], diff,
+    ax.barh([LABELS[m] for m in measures], diff, xerr=half, capsize=3,
             color=["#c62828" if d > 0 else "#1565c0" for d in diff])  # fmt: skip
     ax.axvline(0, color="black", lw=0.8)
-    ax.set_xlabel("CNET against the field method (%)")
+    ax.set_xlabel("CNET against the field method (%, 95% interval)")
     ax.invert_yaxis()
     ax.grid(axis="x", alpha=0.3)
     return _save(fig, path)
@@ -99,23 +129,31 @@ def json_table(frame: pd.DataFrame, column: str) -> pd.DataFrame:
     """A per-run JSON table column in long form: controller, key, x, y (clean runs)."""
     rows = []
     for _, row in _ok(frame).iterrows():
+        if not isinstance(row[column], str):
+            continue  # a run without the table (the taxi peer's: it keeps no such record)
         for k, v in json.loads(row[column]).items():
             rows.append({"controller": row["controller"], "key": row["key"], "x": k, "y": v})
-    return pd.DataFrame(rows)
+    return pd.DataFrame(rows, columns=["controller", "key", "x", "y"])
 
 
 def wait_by_pick(frame: pd.DataFrame, path: Path) -> Path:
-    """Mean wait per pick location, per controller (figure 6.4)."""
+    """Mean wait per pick location, per controller (figure 6.4): the locations are
+    categories, so bars side by side, not a line between them."""
     table = json_table(frame, "wait_by_pick")
     table["n"] = table.x.str.extract(r"(\d+)$", expand=False).astype(float)
+    names = table.drop_duplicates("x").sort_values(["n", "x"]).x.tolist()
     fig, ax = plt.subplots(figsize=(10, 4))
-    for controller, group in table.groupby("controller"):
-        means = group.groupby("n").y.mean()
-        ax.plot(means.index, means.to_numpy(), marker=".", label=controller)
+    groups = list(table.groupby("controller"))
+    width = 0.8 / max(len(groups), 1)
+    for k, (controller, group) in enumerate(groups):
+        stats = group.groupby("x").y.agg(["mean", ci95]).reindex(names)
+        xs = np.arange(len(names)) + (k - (len(groups) - 1) / 2) * width
+        ax.bar(xs, stats["mean"], width, yerr=stats["ci95"], capsize=2, label=controller)
+    ax.set_xticks(range(len(names)), names, rotation=90 if len(names) > 20 else 0)
     ax.set_xlabel("pick location (p1..p6: the remote ones)")
     ax.set_ylabel("average wait (s)")
     ax.legend()
-    ax.grid(alpha=0.3)
+    ax.grid(axis="y", alpha=0.3)
     return _save(fig, path)
 
 

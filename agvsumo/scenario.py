@@ -218,6 +218,14 @@ def write_scenario(
     return cfg
 
 
+class FileSettings(dict):
+    """Settings read from a file; ``source`` names it in the errors about them."""
+
+    def __init__(self, items: dict, source: str):
+        super().__init__(items)
+        self.source = source
+
+
 @dataclass(frozen=True)
 class Scenario:
     """A loaded scenario: its files, its layout and its agvsumo settings."""
@@ -229,15 +237,17 @@ class Scenario:
     start: tuple[str, ...]
     settings: dict
 
-    def run_settings(self) -> dict:
+    def run_settings(self) -> FileSettings:
         """The scenario's settings: its ``[settings]``, and a ``[battery]`` table as
-        ``battery = true`` with each of its keys as a ``battery_`` setting."""
+        ``battery = true`` with each of its keys as a ``battery_`` setting; the settings
+        file named, for the errors about them."""
         out = dict(self.settings.get("settings", {}))
         table = self.settings.get("battery")
         if isinstance(table, dict):
             out["battery"] = True
             out.update((f"battery_{k}", v) for k, v in table.items())
-        return out
+        return FileSettings(out, str(self.sumocfg.with_name(
+            self.sumocfg.name.removesuffix(".sumocfg") + SETTINGS_SUFFIX)))  # fmt: skip
 
     def starts(self, n: int, topology: Topology | None = None) -> list[str]:
         """Start stations for ``n`` AGVs: the listed ones first, then the default rule."""

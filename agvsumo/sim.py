@@ -163,26 +163,32 @@ def resolve_run_params(
     """The run parameters alone, for a run without one of our controllers (the taxi peer):
     the controllers' settings among them are left out, not refused."""
     sources = _sources(profile, scenario_settings, overrides, RUN_PARAMS)
-    return _parse_settings(RUN_PARAMS, [(k, v) for k, v in sources if k in RUN_PARAMS])
+    return _parse_settings(RUN_PARAMS, [s for s in sources if s[0] in RUN_PARAMS])
 
 
 def _sources(profile: str, scenario_settings: dict, overrides, known: dict) -> list:
-    """The settings in the order they apply. A profile may name settings of a controller
-    other than this run's (they are skipped); the scenario's and ``--set`` are checked."""
-    chosen = [(k, v) for k, v in profile_settings(profile) if k in known]
-    return [*chosen, *scenario_settings.items(), *overrides]
+    """The settings in the order they apply, each as (name, value, where it was given:
+    the scenario's settings file, or "" for the profile and ``--set``). A profile may
+    name settings of a controller other than this run's (they are skipped); the
+    scenario's and ``--set`` are checked."""
+    chosen = [(k, v, "") for k, v in profile_settings(profile) if k in known]
+    where = getattr(scenario_settings, "source", "")
+    return [*chosen, *((k, v, where) for k, v in scenario_settings.items()),
+            *((k, v, "") for k, v in overrides)]  # fmt: skip
 
 
-def _parse_settings(known: dict[str, Param], sources: list[tuple[str, object]]) -> dict:
-    """Defaults of ``known``, then each (name, value) of ``sources`` in order."""
+def _parse_settings(known: dict[str, Param], sources: list[tuple[str, object, str]]) -> dict:
+    """Defaults of ``known``, then each (name, value, where) of ``sources`` in order."""
     values = {name: p.default for name, p in known.items()}
-    for name, raw in sources:
+    for name, raw, where in sources:
+        at = f"{where}: " if where else ""
         if name not in known:
-            raise AgvsumoError(f"unknown setting {name!r} (known: {', '.join(sorted(known))})")
+            raise AgvsumoError(f"{at}unknown setting {name!r} (known: "
+                               f"{', '.join(sorted(known))})")  # fmt: skip
         try:
             values[name] = known[name].parse(name, raw)
         except ValueError as exc:
-            raise AgvsumoError(f"bad setting {exc}") from None
+            raise AgvsumoError(f"{at}bad setting {exc}") from None
     return values
 
 

@@ -24,13 +24,21 @@ W = "scenarios/warehouse.sumocfg"
     (["demand", W, "-o", "FILE/d.csv"], "cannot write FILE/d.csv: FILE is a file"),
     (["generate", "mesh", "-o", "FILE/m.xml"], "FILE is a file, not a folder"),
     (["convert", "networks/warehouse.xml", "-o", "FILE/w"], "FILE is a file, not a folder"),
+    (["run", "BAD/warehouse.sumocfg", "--duration", "5"],
+     "BAD/warehouse.agvsumo.toml: unknown setting 'battery_nosuch'"),
 ])  # fmt: skip
 def test_a_wrong_value_is_one_line_naming_it(args, needle, tmp_path):
     file = tmp_path / "FILE"
     file.write_text("a user's file, not a folder\n")
-    args = [a.replace("FILE", str(file)) for a in args]
+    bad = tmp_path / "BAD"  # the warehouse with a [battery] table that has a wrong key
+    bad.mkdir()
+    for f in (ROOT / "scenarios").glob("warehouse.*"):
+        text = f.read_text().replace('"../networks/', f'"{ROOT}/networks/')
+        (bad / f.name).write_text(text + ("\n[battery]\nnosuch = 3\n" if f.suffix == ".toml"
+                                          else ""))  # fmt: skip
+    args = [a.replace("FILE", str(file)).replace("BAD", str(bad)) for a in args]
     err = one_line_error(cli(*args))
-    assert needle.replace("FILE", str(file)) in err
+    assert needle.replace("FILE", str(file)).replace("BAD", str(bad)) in err
     assert file.read_text() == "a user's file, not a folder\n"  # nothing written over it
     assert not list(tmp_path.glob("*.tune.db"))  # tune refused it before opening a study
 
@@ -63,3 +71,80 @@ def test_a_closed_stdout_loses_no_file_and_no_exit_status(tmp_path):
                  "--set", "dwell=100")  # fmt: skip
     assert code == direct.returncode == 4
     assert (out / "summary.json").is_file() and (out / "events.csv").is_file()
+
+
+@pytest.mark.slow  # (seven runs, 30 s)
+def test_plot_draws_results_with_taxi_rows_and_a_boolean_parameter(tmp_path):
+    """The taxi peer's rows have no per-run tables (plot crashed on them), and ``lanes``
+    is a boolean: drawn on a categorical axis."""
+    spec = tmp_path / "p.toml"
+    spec.write_text(f'scenarios = ["{ROOT / W}"]\ncontrollers = ["cnet", "field", "taxi"]\n'
+                    'duration = 60\nreplay = true\n')  # fmt: skip
+    assert cli("batch", spec, "--workers", "2").returncode == 0
+    proc = cli("plot", tmp_path / "p.results.csv", "-o", tmp_path / "plots")
+    assert proc.returncode == 0, proc.stderr
+    assert {p.name for p in (tmp_path / "plots").iterdir()} >= {"wait-by-pick.png",
+                                                               "field-vs-cnet.png"}
+    lanes = tmp_path / "l.toml"
+    lanes.write_text(f'scenarios = ["{ROOT / W}"]\ncontrollers = ["cnet"]\nduration = 60\n'
+                     'seeds = 2\n[grid]\nlanes = [true, false]\n')  # fmt: skip
+    assert cli("batch", lanes, "--workers", "2").returncode == 0
+    proc = cli("plot", tmp_path / "l.results.csv", "-o", tmp_path / "lp")
+    assert proc.returncode == 0, proc.stderr
+    assert (tmp_path / "lp" / "wait_s-vs-lanes.png").is_file()
+
+
+def test_gui_without_a_display_says_so_at_once_and_how_to_get_one():
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    proc = subprocess.run([sys.executable, "-m", "agvsumo", "run", W, "--gui", "--duration",
+                           "5"], cwd=ROOT, capture_output=True, text=True, env=env,
+                          timeout=60)  # fmt: skip
+    err = one_line_error(proc, 1)
+    assert "no display" in err and "xvfb-run" in err and "animate" in err
+
+
+def test_options_that_need_gui_or_out_say_so():
+    proc = cli("run", W, "--duration", "5", "-q", "--gui-paused", "--positions-every", "2")
+    assert proc.returncode == 0
+    assert "--gui-paused does nothing without --gui" in proc.stderr
+    assert "--positions-every does nothing without --out" in proc.stderr
+    assert "warning" not in cli("run", W, "--duration", "5", "-q").stderr
+
+
+def test_demand_and_the_taxi_peer_take_a_netedit_drawn_scenario(tmp_path):
+    """peers.md's demand -> peer-taxi workflow on docs/netedit.md's shop, drawn in netedit
+    (no agvsumo settings beside it): converted as run does, not refused."""
+    import shutil
+
+    for name in ("shop.net.xml", "shop.stops.add.xml", "shop.sumocfg"):
+        shutil.copy(ROOT / "docs" / "netedit" / name, tmp_path / name)
+    cfg, demand = tmp_path / "shop.sumocfg", tmp_path / "d.csv"
+    proc = cli("demand", cfg, "--rate", "0.005", "--duration", "600", "-o", demand)
+    assert proc.returncode == 0, proc.stderr
+    assert len(demand.read_text().splitlines()) > 5
+    proc = cli("peer-taxi", cfg, "--demand", demand, "--duration", "600")
+    assert proc.returncode == 0, proc.stderr
+    assert "SUMO taxi" in proc.stdout
+
+
+def test_batch_says_how_many_runs_failed_and_exits_non_zero(tmp_path):
+    """A spec whose run cannot start (a fleet larger than the layout's capacity) fails:
+    the batch says so and its exit status is not 0."""
+    spec = tmp_path / "s.toml"
+    spec.write_text(f'scenarios = ["{ROOT / W}"]\ncontrollers = ["cnet"]\nduration = 30\n'
+                    '[grid]\nagvs = [2, 10000]\n')  # fmt: skip
+    proc = cli("batch", spec, "--workers", "1", "-q")
+    assert proc.returncode == 1
+    assert "2 of 2 runs" in proc.stdout and "(1 failed)" in proc.stdout
+    assert "1 of 2 runs failed" in proc.stderr
+
+
+def test_the_small_things_a_first_hour_finds(tmp_path):
+    out = tmp_path / "noext"
+    proc = cli("show", "networks/plant.xml", "-o", out)
+    assert proc.returncode == 0 and f"wrote {out}.png" in proc.stdout
+    assert (tmp_path / "noext.png").is_file()
+    err = one_line_error(cli("summarize", "results/report-6.2.3.csv", "--measures", "nosuch"))
+    assert "--measures nosuch" in err and "wait_s" in err and "throughput_per_hour" in err
+    proc = cli("run", W, "--trace", "agv0", "--duration", "5", "-q")
+    assert "the cnet controller prints no trace" in proc.stderr and "field" in proc.stderr

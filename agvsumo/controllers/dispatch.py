@@ -79,6 +79,7 @@ def transport_order(t: TransportView) -> tuple:
 
 class Dispatcher:
     NAME: ClassVar[str] = ""
+    TRACES: ClassVar[bool] = True  # --trace prints what each AGV works for
     PARAMS: ClassVar[dict[str, Param]] = SERVER_PARAMS
     BINDING: ClassVar[bool] = True
     SERVER: ClassVar[bool] = True  # a central server: requests, state reports, orders

@@ -113,6 +113,7 @@ class FieldController:
     """Transport agents and AGV agents of the gradient-field method (report chapter 4)."""
 
     NAME = "field"
+    TRACES = True  # --trace prints its calculated fields and choices
     PARAMS: ClassVar[dict[str, Param]] = PARAMS
 
     def __init__(self, layout: Layout, distances: Distances, channel: Channel, params: dict,

@@ -177,10 +177,30 @@ def dask_client(address: str):
         from distributed import Client
     except ImportError:
         raise AgvsumoError("--cluster needs Dask: pip install 'agvsumo[cluster]'") from None
+    _reachable(address)
     try:
         return Client(address, timeout=10)
     except (OSError, TimeoutError) as exc:
         raise AgvsumoError(f"no Dask scheduler at {address}: {exc}") from None
+
+
+def _reachable(address: str) -> None:
+    """A tcp:// address that refuses connections is said at once (Client retries for its
+    whole timeout, 10 s, before it gives up)."""
+    import socket
+    from urllib.parse import urlsplit
+
+    parts = urlsplit(address if "://" in address else f"tcp://{address}")
+    try:
+        host, port = parts.hostname, parts.port
+    except ValueError:
+        return  # (Client says what is wrong with it)
+    if parts.scheme != "tcp" or not host or not port:
+        return
+    try:
+        socket.create_connection((host, port), timeout=5).close()
+    except OSError as exc:
+        raise AgvsumoError(f"no Dask scheduler at {address}: {exc.strerror or exc}") from None
 
 
 def _run_dask(todo: list[Run], address: str, appender: Appender, bar) -> None:

@@ -159,11 +159,13 @@ def resolve_run_params(
     scenario_settings: dict,
     overrides: tuple[tuple[str, str], ...],
     profile: str = DEFAULT_PROFILE,
+    strict: bool = False,
 ) -> dict:
     """The run parameters alone, for a run without one of our controllers (the taxi peer):
-    the controllers' settings among them are left out, not refused."""
+    the controllers' settings among them are left out, not refused; ``strict``: every
+    setting must be a run parameter (a master control's run, which has no controller)."""
     sources = _sources(profile, scenario_settings, overrides, RUN_PARAMS)
-    return _parse_settings(RUN_PARAMS, [s for s in sources if s[0] in RUN_PARAMS])
+    return _parse_settings(RUN_PARAMS, [s for s in sources if strict or s[0] in RUN_PARAMS])
 
 
 def _sources(profile: str, scenario_settings: dict, overrides, known: dict) -> list:

@@ -1,5 +1,16 @@
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tools"))  # the openTCS plant model writer (plant_model.py)
+sys.path.insert(0, str(ROOT / "tools"))  # plant_model.py, opentcs_check.py
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_cmdline_main(config):
+    """The tests spread over every core (xdist's ``-n auto``) unless ``-n`` is given, or
+    xdist is off (``-p no:xdist``, which ``-n`` in pyproject's addopts would make an error)."""
+    if (config.pluginmanager.hasplugin("xdist") and not hasattr(config, "workerinput")
+            and getattr(config.option, "numprocesses", 0) is None):  # fmt: skip
+        config.option.numprocesses = "auto"

@@ -3,6 +3,7 @@ it is installed (``.ci/run`` installs it), else amqtt from PyPI (the test extra)
 small master control of the tests' own that records and validates every message."""
 
 import json
+import math
 import shutil
 import socket
 import subprocess
@@ -81,21 +82,36 @@ def validators() -> dict:
 
 
 class Master:
-    """Subscribes to every AGV's topics, keeps what arrives, validates it at once."""
+    """Subscribes to every AGV's topics, keeps what arrives, validates it at once.
 
-    def __init__(self, port: int, prefix: str = "uagv/v2/agvsumo"):
+    Over TLS with ``ca`` (the CA file to trust) and with a login (``username``,
+    ``password``) where the broker wants them; ``client_id`` tells two masters apart."""
+
+    def __init__(self, port: int, prefix: str = "uagv/v2/agvsumo", *, ca: Path | None = None,
+                 username: str | None = None, password: str | None = None,
+                 client_id: str = "test-master"):  # fmt: skip
         import paho.mqtt.client as mqtt
 
         self.prefix, self.lock = prefix, threading.Lock()
         self.messages: list[tuple[str, str, dict, bool]] = []  # (serial, topic, msg, retained)
+        self.arrived: list[float] = []  # time.monotonic() of each of messages
+        self.subscribed_at: float | None = None  # time.monotonic() of the (last) SUBACK
         self.invalid: list[str] = []
         self.check = validators()
-        self.client = mqtt.Client(mqtt.CallbackAPIVersion.VERSION2, client_id="test-master")
+        self.client = mqtt.Client(mqtt.CallbackAPIVersion.VERSION2, client_id=client_id)
+        if ca is not None:
+            self.client.tls_set(ca_certs=str(ca))
+        if username is not None:
+            self.client.username_pw_set(username, password)
         self.client.reconnect_delay_set(0.2, 1.0)
         self.client.on_connect = lambda c, *a: c.subscribe(f"{prefix}/#", 1)
+        self.client.on_subscribe = self._subscribed
         self.client.on_message = self._got
         self.client.connect("127.0.0.1", port)
         self.client.loop_start()
+
+    def _subscribed(self, *args) -> None:
+        self.subscribed_at = time.monotonic()
 
     def _got(self, client, userdata, m) -> None:
         serial, topic = m.topic.split("/")[-2:]
@@ -106,11 +122,21 @@ class Master:
         problems = [e.message for e in check.iter_errors(msg)]
         with self.lock:
             self.messages.append((serial, topic, msg, bool(m.retain)))
+            self.arrived.append(time.monotonic())
             self.invalid += [f"{topic}: {p}" for p in problems]
 
-    def of(self, serial: str, topic: str) -> list[dict]:
+    def of(self, serial: str, topic: str, since: float = -math.inf) -> list[dict]:
+        """What came on ``serial``'s ``topic`` (at ``since``, a time.monotonic(), or later)."""
         with self.lock:
-            return [m for s, t, m, _ in self.messages if s == serial and t == topic]
+            return [m for (s, t, m, _), at in zip(self.messages, self.arrived, strict=True)
+                    if s == serial and t == topic and at >= since]  # fmt: skip
+
+    def first_after(self, serial: str, topic: str, since: float) -> float | None:
+        """How long after ``since`` the first message on ``serial``'s ``topic`` came."""
+        with self.lock:
+            times = [at for (s, t, _, _), at in zip(self.messages, self.arrived, strict=True)
+                     if s == serial and t == topic and at >= since]  # fmt: skip
+        return times[0] - since if times else None
 
     def send(self, serial: str, topic: str, msg: dict) -> None:
         self.client.publish(f"{self.prefix}/{serial}/{topic}", json.dumps(msg), 0)

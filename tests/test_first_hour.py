@@ -83,8 +83,10 @@ def test_plot_draws_results_with_taxi_rows_and_a_boolean_parameter(tmp_path):
     assert cli("batch", spec, "--workers", "2").returncode == 0
     proc = cli("plot", tmp_path / "p.results.csv", "-o", tmp_path / "plots")
     assert proc.returncode == 0, proc.stderr
-    assert {p.name for p in (tmp_path / "plots").iterdir()} >= {"wait-by-pick.png",
-                                                               "field-vs-cnet.png"}
+    assert {p.name for p in (tmp_path / "plots").iterdir()} >= {
+        "wait-by-pick.png",
+        "field-vs-cnet.png",
+    }
     lanes = tmp_path / "l.toml"
     lanes.write_text(f'scenarios = ["{ROOT / W}"]\ncontrollers = ["cnet"]\nduration = 60\n'
                      'seeds = 2\n[grid]\nlanes = [true, false]\n')  # fmt: skip

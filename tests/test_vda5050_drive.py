@@ -97,8 +97,9 @@ def test_cancel_order_stops_at_the_next_station_and_fails_what_is_left(cfg):
     last = play(cfg, 1, script, 120).of(0)[-1]
     assert actions_of(last)["c2"] == "FAILED"
     assert [e["errorType"] for e in last["errors"]] == ["noOrderToCancel"]
-    assert last["errors"][0]["errorReferences"] == [{"referenceKey": "actionId",
-                                                     "referenceValue": "c2"}]  # fmt: skip
+    refs = {r["referenceKey"]: r["referenceValue"] for r in last["errors"][0]["errorReferences"]}
+    assert refs == {"topic": "instantActions", "headerId": "0", "actionId": "c2",
+                    "actionType": "cancelOrder"}  # (VDA 5050 7.1)  # fmt: skip
 
 
 def test_an_invalid_order_is_rejected_and_the_agv_stays_put(cfg):

@@ -13,6 +13,7 @@ import sys
 import pandas as pd
 import pytest
 
+from agvsumo.track import COLUMNS
 from tests.helpers import ROOT, SPUR_AND_CORRIDOR, cli, make_scenario
 from tests.mqtt_broker import Broker, Master
 from tests.test_vda5050_drive import DROP, TO_Y_AND_BACK, actions_of, instant
@@ -111,6 +112,10 @@ def test_an_order_over_the_broker_runs_to_its_end(cfg, broker, tmp_path):
     assert summary["measures"]["orders_finished"] == 1 and summary["measures"]["collisions"] == 0
     events = pd.read_csv(tmp_path / "out" / "events.csv")
     assert list(events[events.kind.isin(["pickup", "dropped"])].station) == ["y", "d"]
+    positions = pd.read_csv(tmp_path / "out" / "positions.csv")  # as run --out writes it
+    assert list(positions.columns) == COLUMNS and set(positions.agv) == {"agv0"}
+    assert (positions.time.diff().dropna() == 1.0).all() and len(positions) > 20
+    assert {"dwelling", "loaded"} <= set(positions.activity)
 
 
 def test_the_bridge_reconnects_after_a_broker_restart_and_goes_on(cfg, broker):
@@ -134,10 +139,18 @@ def test_the_bridge_reconnects_after_a_broker_restart_and_goes_on(cfg, broker):
 
 
 def test_a_killed_bridge_leaves_its_last_will(cfg, broker):
+    """... and, before, a master control that subscribes after the bridge's first states
+    gets a state of each AGV within 2 s, not at the periodic 30 s (openTCS's driver sends
+    no stateRequest): an AGV not yet addressed sends one a second."""
     master = Master(broker.port)
     proc = bridge(cfg, broker, agvs=2)
     online(master, "agv0")
     online(master, "agv1")
+    late = Master(broker.port, client_id="late-master")
+    at = late.wait(lambda: late.subscribed_at, 10)
+    late.wait(lambda: late.of("agv0", "state") and late.of("agv1", "state"), 2.0)
+    assert late.first_after("agv1", "state", at) < 2.0 and late.invalid == []
+    late.close()
     proc.kill()
     proc.communicate(timeout=30)
     for serial in ("agv0", "agv1"):

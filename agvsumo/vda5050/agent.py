@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import math
 
+from agvsumo.vda5050.inbound import references
 from agvsumo.vda5050.messages import INSTANT_ACTIONS, Snapshot, Vehicle, action_names
 from agvsumo.vda5050.orders import Action, Order, Rejected, receive
 from agvsumo.vda5050.progress import FAILED, FINISHED, RUNNING, WAITING, Progress
@@ -39,6 +40,9 @@ from agvsumo.view import AgvView, Append, Charge, Drop, PickUp, Stay, StopCharge
 #: them in the state for a rejection, so they go once an order or update is accepted
 REJECTIONS = ("validationError", "orderError", "noRouteError", "orderUpdateError")
 BLOCKED_AFTER = 5.0  # s standing in another AGV's way before the warning
+SEEN_IDS = 10_000  # instant actionIds remembered, to know a resent one
+KEPT_ERRORS = 8  # errors of one kind in the state
+DESCRIPTION = 300  # characters of an error's description (it may quote what was sent)
 
 
 class VdaAgv:
@@ -53,6 +57,7 @@ class VdaAgv:
         self.paused = False
         self.errors: list[tuple] = []  # the state's errors
         self.instant: dict[str, list] = {}  # instant actionId -> [type, status, result]
+        self.seen: dict[str, None] = {}  # instant actionIds received (the latest SEEN_IDS)
         self.last_node, self.last_seq = start, 0
         self.planned = 0  # sequenceId of the last node handed to the fleet
         self.queue: list[Action] = []  # actions to run at the node it stands on
@@ -77,10 +82,11 @@ class VdaAgv:
             order = receive(msg, self.layout, held, busy, v.station or self.last_node,
                             self.last_seq, self.names, self.unknown)  # fmt: skip
         except Rejected as rej:
-            self.errors.append(rej.error)
-            self._log(now, "rejected", msg.get("orderId", ""), msg.get("orderUpdateId", ""),
-                      rej.error[2])  # fmt: skip
-            self.dirty = True
+            kind, _, description, own = rej.error
+            refs = references("order", msg, "orderId", "orderUpdateId")
+            self.refuse(kind, description, refs + tuple(r for r in own if r not in refs))
+            self._log(now, "rejected", _plain(msg.get("orderId")),
+                      _plain(msg.get("orderUpdateId")), self.errors[-1][2])  # fmt: skip
             return
         if order is None:
             return
@@ -114,17 +120,27 @@ class VdaAgv:
             self.queue += [a for a in p.actions_at(first) if p.status(a.id) == WAITING
                            and a not in self.queue and a != self.current]  # fmt: skip
 
-    def instant_action(self, action: dict, v: AgvView) -> None:
+    def instant_action(self, action: dict, v: AgvView, refs: tuple = ()) -> None:
+        """One instant action (``refs``: its message's references, VDA 5050 7.1). An
+        ``actionId`` already received is not run again: its state is reported as it is
+        (openTCS's driver resends an instant action, same id, whenever a state arrives
+        that does not show it yet; a resent cancelOrder was run again and FAILED while
+        the first still ran, and openTCS took the FAILED one for done)."""
         aid, kind = action["actionId"], action["actionType"]
-        self.dirty = True
+        self.dirty = True  # (a repeat too: the state that shows it goes out at once)
+        if aid in self.seen:
+            return
+        self.seen[aid] = None
+        if len(self.seen) > SEEN_IDS:
+            del self.seen[next(iter(self.seen))]
+        refs = (*refs, ("actionId", aid), ("actionType", kind))
         if kind not in INSTANT_ACTIONS:
             self.instant[aid] = [kind, FAILED, "not supported"]
-            refs = (("actionId", aid), ("actionType", kind))
-            self.errors.append(("actionError", "WARNING", f"{kind!r} is not supported", refs))
+            self.refuse("actionError", f"{kind!r} is not supported", refs)
             return
         status = FINISHED
         if kind == "cancelOrder":
-            status = self._cancel(aid, v)
+            status = self._cancel(aid, v, refs)
         elif kind == "startPause":
             self.paused, self.stop = True, True
         elif kind == "stopPause":
@@ -136,16 +152,27 @@ class VdaAgv:
             status = WAITING
         self.instant[aid] = [kind, status, ""]
 
-    def _cancel(self, aid: str, v: AgvView) -> str:
+    def _cancel(self, aid: str, v: AgvView, refs: tuple) -> str:
         p = self.progress
         if p is None or self.cancelled or not p.busy:
-            self.errors.append(("noOrderToCancel", "WARNING", "there is no order to cancel",
-                                (("actionId", aid),)))  # fmt: skip
+            self.refuse("noOrderToCancel", "there is no order to cancel", refs)
             return FAILED
         running = self.current.id if self.current is not None else None
         p.cancel(v.committed if v.station is None else None, running)
         self.cancelled, self.stop, self.queue = True, True, []
         return RUNNING
+
+    def refuse(self, kind: str, description: str, refs: tuple = ()) -> None:
+        """An error of level WARNING in the state: what was refused and why. At most
+        :data:`KEPT_ERRORS` of a kind are kept (the latest), so that a client sending
+        bad messages again and again cannot grow the state without bound."""
+        if len(description) > DESCRIPTION:
+            description = description[: DESCRIPTION - 3] + "..."
+        same = [e for e in self.errors if e[0] == kind]
+        if len(same) >= KEPT_ERRORS:
+            self.errors.remove(same[0])
+        self.errors.append((kind, "WARNING", description, refs))
+        self.dirty = True
 
     # ------------------------------------------------------------ each step
 
@@ -281,8 +308,12 @@ class VdaAgv:
         a, self.current = self.current, None
         self._set(a, status, result)
         if status == FAILED:
-            self.errors.append(("actionError", "WARNING", f"{a.type}: {result}",
-                                (("actionId", a.id), ("actionType", a.type))))  # fmt: skip
+            refs: tuple = (("actionId", a.id), ("actionType", a.type), ("nodeId", self.last_node))
+            if a.id not in self.instant and self.progress is not None:
+                o = self.progress.order
+                refs = (("topic", "order"), ("orderId", o.id),
+                        ("orderUpdateId", str(o.update_id)), *refs)  # fmt: skip
+            self.refuse("actionError", f"{a.type}: {result}", refs)
 
     def _settle_instant(self) -> None:
         """cancelOrder and startPause are over once the AGV stands with nothing running."""
@@ -351,3 +382,8 @@ class VdaAgv:
             v.speed, v.load is not None, v.soc if v.soc is not None else 100.0,
             v.state == "charging", tuple(self.errors),
         )  # fmt: skip
+
+
+def _plain(value) -> str:
+    """A field of a message for orders.csv: as sent if a plain value, else ""."""
+    return str(value) if isinstance(value, (str, int, float, bool)) else ""

@@ -9,14 +9,21 @@ has moved:
 
 * ``state`` of every AGV whose reported state changed (order, nodes, edges, actions,
   driving, paused, load, errors; not the position alone, specification 6.10.2), and of
-  every AGV at least every ``state_every`` s of wall time, and after a reconnect;
+  every AGV at least every ``state_every`` s of wall time, and after a reconnect; every
+  second until its topics first receive a message, for a master control that sends no
+  stateRequest and would otherwise wait for the periodic state (openTCS's driver);
 * ``visualization`` every ``visualization`` s of wall time (0: none);
 * ``factsheet`` on a factsheetRequest (and retained at every connect).
 
 The run ends after ``duration`` simulated seconds or on SIGINT / SIGTERM; every AGV then
-says OFFLINE. ``out`` gets what ``run --out`` writes and ``orders.csv`` (each order
-received, updated, rejected, finished or failed), whose counts and mean time per order
-join the measures.
+says OFFLINE. ``out`` gets what ``run --out`` writes (with ``positions.csv`` every
+``positions_every`` simulated s) and ``orders.csv`` (each order received, updated,
+rejected, finished or failed), whose counts and mean time per order join the measures.
+
+Before SUMO starts, one client connects the way agv0's will (:func:`.broker.probe`): an
+unreachable broker, a certificate not trusted, a refused login or subscription is a
+one-line error then. A login or subscription refused later (an AGV's own client) ends the
+run with that line.
 """
 
 from __future__ import annotations
@@ -24,10 +31,10 @@ from __future__ import annotations
 import math
 import queue
 import signal
-import socket
+import sys
 import threading
 import time as wallclock
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
 
@@ -36,13 +43,27 @@ import pandas as pd
 from agvsumo.errors import AgvsumoError
 from agvsumo.files import write_atomically
 from agvsumo.scenario import AGV_VTYPE, load_scenario
-from agvsumo.sim import Driven, RunConfig, RunResult, fleet_of, run, write_outputs
+from agvsumo.sim import (
+    Driven,
+    RunConfig,
+    RunResult,
+    fleet_of,
+    resolve_run_params,
+    run,
+    write_outputs,
+)
 from agvsumo.vda5050.agent import VdaAgv
+from agvsumo.vda5050.broker import Security, endpoint, probe
 from agvsumo.vda5050.driving import PickDemand, VdaController
 from agvsumo.vda5050.messages import Vehicle, action_names, factsheet, state, visualization
-from agvsumo.vda5050.mqtt import Link, broker_address, close_all
+from agvsumo.vda5050.mqtt import Link, client_id, close_all, subscriptions
 
 FOREVER = 10 * 365 * 86400.0  # s: a run until it is stopped
+FIRST_STATE_EVERY = 1.0  # s of wall time between states until an AGV's topics hear anything
+INSECURE = (
+    "vda5050: warning: --insecure: the broker's certificate and host name are not "
+    "checked; anyone between here and the broker can read and change the messages"
+)
 
 
 @dataclass(frozen=True)
@@ -63,6 +84,8 @@ class BridgeConfig:
     actions: tuple[tuple[str, str], ...] = ()  # --action NAME=ACTION: other actionTypes
     unknown_actions: str = "reject"  # an order with other actions: rejected, or taken and
     # those actions FAILED ("fail")
+    security: Security = field(default_factory=Security)  # TLS, login: mqtts://, --ca, ...
+    positions_every: float = 1.0  # simulated s between samples of out's positions.csv
 
 
 class Bridge:
@@ -83,13 +106,17 @@ class Bridge:
             wait = self.t0 + now / factor - wallclock.monotonic()
             if wait > 0:
                 wallclock.sleep(wait)
+        for link in self.links:
+            if link.failure is not None:
+                raise AgvsumoError(link.failure)
         self.publish(view)
         return self.stop.is_set()
 
     def publish(self, view) -> None:
         """A state where it is due (the agent changed, the fleet's flags for it changed, a
-        reconnect, 30 s), visualization at its rate, factsheets asked for. The snapshot
-        is built only then: building it for 200 AGVs every step cost more than all else."""
+        reconnect, 30 s; 1 s until it first hears anything), visualization at its rate,
+        factsheets asked for. The snapshot is built only then: building it for 200 AGVs
+        every step cost more than all else."""
         wall, stamp = wallclock.monotonic(), datetime.now(UTC)
         cfg = self.config
         for i, (agent, link) in enumerate(zip(self.agents, self.links, strict=True)):
@@ -99,7 +126,8 @@ class Bridge:
             self.was_connected[i] = link.connected
             last_wall, last_flags = self.sent_state[i]
             vis = cfg.visualization > 0 and wall - self.sent_vis[i] >= cfg.visualization
-            due = agent.dirty or fresh or flags != last_flags or wall - last_wall >= cfg.state_every
+            every = cfg.state_every if link.heard else min(cfg.state_every, FIRST_STATE_EVERY)
+            due = agent.dirty or fresh or flags != last_flags or wall - last_wall >= every
             snap = agent.snapshot(v) if due or vis else None
             if due:
                 link.publish("state", state(agent.vehicle, snap, stamp))
@@ -123,12 +151,15 @@ def fleet_flags(v) -> tuple:
 def serve(config: BridgeConfig, ready=None) -> RunResult:
     """Connect every AGV, run until the duration or a signal, say OFFLINE, write ``out``;
     ``ready(number of AGVs)`` is called once they are connected."""
-    host, port = broker_address(config.broker)
+    ep = endpoint(config.broker, config.security)
     if not (config.speed_factor >= 0 and math.isfinite(config.speed_factor)):
         raise AgvsumoError(f"--speed-factor {config.speed_factor!r} must be a number >= 0")
     names = action_names(config.actions)
     _check_fleet(config)
-    _probe(host, port)  # before SUMO starts: a one-line error
+    if ep.insecure:
+        print(INSECURE, file=sys.stderr, flush=True)
+    first = Vehicle("agv0", config.manufacturer, config.interface, config.version)
+    probe(ep, client_id(first), subscriptions(first))  # before SUMO starts: a one-line error
     inbox: queue.Queue = queue.Queue()
     made: dict = {}
 
@@ -137,11 +168,11 @@ def serve(config: BridgeConfig, ready=None) -> RunResult:
                     for i in range(len(starts))]  # fmt: skip
         agents = [VdaAgv(veh, layout, s, names, config.unknown_actions)
                   for veh, s in zip(vehicles, starts, strict=True)]  # fmt: skip
-        links = [Link(i, veh, inbox, factsheet(veh, AGV_VTYPE, config.state_every, layout))
+        links = [Link(i, veh, inbox, factsheet(veh, AGV_VTYPE, config.state_every, layout), ep)
                  for i, veh in enumerate(vehicles)]  # fmt: skip
         made["bridge"] = Bridge(config, agents, links, stop)
         for link in links:
-            link.start(host, port)
+            link.start()
         if ready is not None:
             ready(len(links))
         return VdaController(agents, inbox, made["demand"])
@@ -149,8 +180,9 @@ def serve(config: BridgeConfig, ready=None) -> RunResult:
     made["demand"] = PickDemand()
     driven = Driven(controller, made["demand"], lambda now, fleet, view: made["bridge"].step(
         now, fleet, view))  # fmt: skip
-    run_config = RunConfig(config.scenario, "vda5050", config.agvs,
-                           config.duration or FOREVER, config.seed, config.settings)  # fmt: skip
+    positions = config.positions_every if config.out is not None else 0.0
+    run_config = RunConfig(config.scenario, "vda5050", config.agvs, config.duration or FOREVER,
+                           config.seed, config.settings, positions_every=positions)  # fmt: skip
     stop = threading.Event()  # (a signal before the bridge exists stops it at its first step)
     before = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT, signal.SIGTERM)}
     try:
@@ -173,14 +205,11 @@ def serve(config: BridgeConfig, ready=None) -> RunResult:
 def _check_fleet(config: BridgeConfig) -> None:
     """The scenario's files and the fleet it can take, before the broker is tried (the
     run checks them again: this only orders the errors as a user fixes them)."""
-    fleet_of(load_scenario(config.scenario), config.agvs)
-
-
-def _probe(host: str, port: int) -> None:
-    try:
-        socket.create_connection((host, port), timeout=5).close()
-    except OSError as exc:
-        raise AgvsumoError(f"--broker mqtt://{host}:{port}: cannot connect ({exc})") from None
+    scenario = load_scenario(config.scenario)
+    fleet_of(scenario, config.agvs)
+    # a master control's run has no controller, so every --set is a run setting: a name
+    # that is none was taken without a word (a controller's would mean nothing here)
+    resolve_run_params(scenario.run_settings(), config.settings, strict=True)
 
 
 def orders_frame(agents: list[VdaAgv]) -> pd.DataFrame:

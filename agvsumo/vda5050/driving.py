@@ -14,6 +14,7 @@ from typing import ClassVar
 from agvsumo.battery import chargers_in_use
 from agvsumo.transports import OPEN_DROP, Demand
 from agvsumo.vda5050.agent import VdaAgv
+from agvsumo.vda5050.inbound import decode, log, normalise, out_of_range, references
 from agvsumo.vda5050.messages import schema
 
 PRIORITY = 5  # VDA 5050 orders carry none: the transports' priority (for the tables only)
@@ -40,7 +41,7 @@ class VdaController:
 
     def __init__(self, agents: list[VdaAgv], inbox: queue.Queue, demand: PickDemand):
         self.agents = agents
-        self.inbox = inbox  # (AGV index, topic, message dict or a JSON error text)
+        self.inbox = inbox  # (AGV index, topic, payload bytes, or a message dict)
         self.demand = demand
         self.params: dict = {}
         self.chargers: frozenset | None = None  # the charge stations in use, at the first step
@@ -64,21 +65,40 @@ class VdaController:
                 agent.want_pick = None
         return out
 
-    def _deliver(self, agent: VdaAgv, v, topic: str, msg, now: float) -> None:
-        if isinstance(msg, str):  # not JSON, or not an object
-            agent.errors.append(("validationError", "WARNING", f"{topic}: {msg}", ()))
-            agent.dirty = True
-        elif topic == "order":
-            agent.take_order(msg, v, now)
-        elif topic == "instantActions":
-            problem = next(_INSTANT.iter_errors(msg), None)
-            if problem is not None:
-                agent.errors.append(("validationError", "WARNING",
-                                     f"instantActions: {problem.message}", ()))  # fmt: skip
-                agent.dirty = True
-                return
-            for action in msg["actions"]:
-                agent.instant_action(action, v)
+    def _deliver(self, agent: VdaAgv, v, topic: str, payload, now: float) -> None:
+        """One message to ``agent``: decoded and checked (:mod:`.inbound`), what is wrong
+        with it reported in the AGV's state. Nothing a client sends may end the run, so
+        an error of the bridge's own while handling it is reported the same way (and
+        logged with its traceback) instead of raised: the fuzz tests look for it."""
+        msg = decode(payload)
+        if isinstance(msg, str):  # refused before it could be read
+            agent.refuse("validationError", f"{topic}: {msg}", (("topic", topic),))
+            return
+        try:
+            msg = normalise(topic, msg)
+            if topic == "order":
+                agent.take_order(msg, v, now)
+            elif topic == "instantActions":
+                self._instant(agent, v, msg)
+        except Exception as exc:  # (see the docstring)
+            log.exception("vda5050: %s on %s", type(exc).__name__, topic)
+            agent.refuse("internalError", f"{topic}: not handled ({type(exc).__name__}: "
+                         f"{exc})", references(topic, msg, "orderId"))  # fmt: skip
+
+    @staticmethod
+    def _instant(agent: VdaAgv, v, msg: dict) -> None:
+        problem = next(_INSTANT.iter_errors(msg), None)
+        if problem is not None:
+            where = "/".join(str(p) for p in problem.path)
+            agent.refuse("validationError", f"instantActions: {where}{': ' if where else ''}"
+                         f"{problem.message}", references("instantActions", msg))  # fmt: skip
+            return
+        if bad := out_of_range(msg):
+            agent.refuse("validationError", f"instantActions: {bad}",
+                         references("instantActions", msg))  # fmt: skip
+            return
+        for action in msg["actions"]:
+            agent.instant_action(action, v, references("instantActions", msg))
 
 
 def _instant_validator():

@@ -5,7 +5,7 @@ Nodes are stations (``nodeId`` = station id), edges are directed segments betwee
 consecutive nodes. The acceptance follows the specification's figure 8 (6.6.2) and its
 rejections (6.6.4):
 
-* not valid against the order schema: ``validationError``;
+* not valid against the order schema, an id beyond uint32, no node: ``validationError``;
 * a node that is no station, a node position off its station by more than its
   ``allowedDeviationXY`` (else :data:`POSITION_TOLERANCE`), an action it cannot run
   (anything but :data:`~agvsumo.vda5050.messages.ACTIONS` and the names given to them,
@@ -28,6 +28,7 @@ from functools import cached_property
 import jsonschema
 
 from agvsumo.layout import Layout
+from agvsumo.vda5050.inbound import out_of_range, references
 from agvsumo.vda5050.messages import ACTIONS, action_key, action_names, schema
 
 POSITION_TOLERANCE = 0.5  # m, where a node gives no allowedDeviationXY
@@ -106,10 +107,14 @@ def parse(msg: dict, names: dict[str, str] = _NAMES) -> Order:
     version = str(msg.get("version", "")) if isinstance(msg, dict) else ""
     check = _VALIDATORS["2.0" if version.startswith("2.0") else "2.1"]
     problems = sorted(check.iter_errors(msg), key=lambda e: list(e.path))
+    refs = references("order", msg, "orderId", "orderUpdateId") if isinstance(msg, dict) else ()
     if problems:
         where = "/".join(str(p) for p in problems[0].path) or "order"
-        raise Rejected("validationError", f"{where}: {problems[0].message}",
-                       (("orderId", str(msg.get("orderId", ""))),))  # fmt: skip
+        raise Rejected("validationError", f"{where}: {problems[0].message}", refs)
+    if bad := out_of_range(msg):
+        raise Rejected("validationError", bad, refs)
+    if not msg["nodes"]:  # (the schema allows it; an order goes from its first node)
+        raise Rejected("validationError", "nodes: an order has at least one node", refs)
     nodes = tuple(Step(n["nodeId"], n["sequenceId"], n["released"], _actions(n, names))
                   for n in sorted(msg["nodes"], key=lambda n: n["sequenceId"]))  # fmt: skip
     edges = tuple(Step(e["edgeId"], e["sequenceId"], e["released"], _actions(e, names),

@@ -29,6 +29,7 @@ from agvsumo.results import (
     Appender,
     detail_columns,
     finished_keys,
+    read_results,
 )
 from agvsumo.scenario import load_scenario
 from agvsumo.sim import RunConfig, resolve_run_params, run
@@ -114,9 +115,21 @@ def columns(spec: Spec) -> list[str]:
     return ID_COLUMNS + spec.parameters + MEASURE_COLUMNS + TAIL_COLUMNS
 
 
+def to_do(spec: Spec, results: Path, retry_failed: bool = False) -> list[Run]:
+    """The runs of ``spec`` not yet in ``results``; with ``retry_failed`` also those whose
+    row says ``failed`` (the new row takes its place: a file keeps a key's last row)."""
+    done = finished_keys(results)
+    if retry_failed and done:
+        frame = read_results(results)
+        done -= set(frame.key[frame.status == "failed"])
+    return [r for r in spec.runs if r.key not in done]
+
+
 def run_batch(spec: Spec, out: Path | None = None, workers: int | None = None,
-              progress: bool = True, cluster: str | None = None) -> Path:  # fmt: skip
-    """Run every run of ``spec`` not yet in the results file; returns the file.
+              progress: bool = True, cluster: str | None = None,
+              retry_failed: bool = False) -> Path:  # fmt: skip
+    """Run every run of ``spec`` not yet in the results file (:func:`to_do`); returns
+    the file.
 
     Locally, ``workers`` processes at a time (default: the number of cores); with
     ``cluster`` (a Dask scheduler address such as ``tcp://host:8786``) on that cluster's
@@ -124,8 +137,7 @@ def run_batch(spec: Spec, out: Path | None = None, workers: int | None = None,
     """
     results = out or spec.results
     cols = columns(spec)
-    done = finished_keys(results)
-    todo = [r for r in spec.runs if r.key not in done]
+    todo = to_do(spec, results, retry_failed)
     appender = Appender(results, cols)
     workers = workers or os.cpu_count() or 1
     bar = tqdm(total=len(spec.runs), initial=len(spec.runs) - len(todo), unit="run",

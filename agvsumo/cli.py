@@ -144,6 +144,8 @@ def _run_command(sub) -> None:
         help="print each decision of one AGV (the field method's calculated fields)",
     )
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON (what "
+                   "--out's summary.json holds) instead of the table")  # fmt: skip
     _profile_option(p, "default")
     p.set_defaults(func=commands.cmd_run)
 
@@ -165,6 +167,10 @@ def _batch_command(sub) -> None:
         metavar="tcp://HOST:8786",
         help="run on a Dask distributed scheduler instead of local processes",
     )
+    p.add_argument("--dry-run", action="store_true", help="print the runs it would do, and "
+                   "do none")  # fmt: skip
+    p.add_argument("--retry-failed", action="store_true", help="run again the runs whose "
+                   "row says failed (their new rows take the old ones' place)")  # fmt: skip
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=commands.cmd_batch)
 
@@ -321,6 +327,7 @@ def _generate_command(sub) -> None:
 
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="agvsumo", description=__doc__.splitlines()[0])
+    parser.add_argument("--version", action="version", version=commands.version())
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     for add in (_layout_commands, _generate_command, _run_command, _batch_command,
                 _tune_command, _result_commands, _demand_commands):  # fmt: skip

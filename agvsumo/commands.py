@@ -126,6 +126,7 @@ EXIT_STATUS = {"ok": 0, "deadlock": 3, "livelock": 4}
 
 
 def cmd_run(args: argparse.Namespace) -> int:
+    from agvsumo.outputs import summary_json
     from agvsumo.profiles import DEFAULT_PROFILE
     from agvsumo.report import print_summary
     from agvsumo.scenario import read_settings_file
@@ -160,9 +161,12 @@ def cmd_run(args: argparse.Namespace) -> int:
     written = write_outputs(result, args.out) if args.out is not None else None
     for warning in result.warnings:
         print(f"agvsumo: warning: {warning}", file=sys.stderr)
-    print_summary(result)
+    if args.json:
+        print(summary_json(result))
+    else:
+        print_summary(result)
     if written is not None:
-        print(f"wrote {len(written)} files to {args.out}")
+        print(f"wrote {len(written)} files to {args.out}", file=sys.stderr if args.json else None)
     return EXIT_STATUS.get(result.status, 3)
 
 
@@ -215,7 +219,10 @@ def cmd_batch(args: argparse.Namespace) -> int:
     from agvsumo.results import read_results
 
     spec = read_spec(args.spec, args.profile)
-    out = run_batch(spec, args.out, args.workers, progress=not args.quiet, cluster=args.cluster)
+    if args.dry_run:
+        return _dry_run(spec, args)
+    out = run_batch(spec, args.out, args.workers, progress=not args.quiet, cluster=args.cluster,
+                    retry_failed=args.retry_failed)  # fmt: skip
     frame = read_results(out)
     mine = frame[frame.key.isin({r.key for r in spec.runs})]
     failed = int((mine.status == "failed").sum())
@@ -228,6 +235,30 @@ def cmd_batch(args: argparse.Namespace) -> int:
         )
         return 1
     return 0
+
+
+def _dry_run(spec, args: argparse.Namespace) -> int:
+    """The runs ``batch`` would do, one line each, and how many of the spec's."""
+    from agvsumo.batch import to_do
+
+    results = args.out or spec.results
+    todo = to_do(spec, results, args.retry_failed)
+    for r in todo:
+        settings = " ".join(f"{k}={v}" for k, v in r.settings)
+        fleet = f" agvs={r.agvs}" if r.agvs is not None else ""
+        print(f"{r.key}  {r.scenario} {r.controller} seed={r.seed} {r.duration:g} s{fleet}"
+              f"{' ' + settings if settings else ''}")  # fmt: skip
+    print(f"{len(todo)} of {len(spec.runs)} runs to do into {results} (a dry run: none done)")
+    return 0
+
+
+def version() -> str:
+    """agvsumo's version, and SUMO's and Python's it runs with."""
+    from importlib import metadata
+
+    sumo = metadata.version("eclipse-sumo")
+    return (f"agvsumo {metadata.version('agvsumo')} (SUMO {sumo}, Python "
+            f"{sys.version.split()[0]})")  # fmt: skip
 
 
 def cmd_summarize(args: argparse.Namespace) -> int:

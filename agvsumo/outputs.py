@@ -28,6 +28,15 @@ def write_outputs(result: RunResult, out: Path) -> list[Path]:
         )
     write_demand(result.transports, out / "transports.csv")
     written.append(out / "transports.csv")
+    text = summary_json(result)
+    written.append(write_atomically(out / "summary.json", lambda p: p.write_text(text)))
+    return written
+
+
+def summary_json(result: RunResult) -> str:
+    """The run's configuration, status, warnings, parameters, measures and wall time as
+    JSON (``summary.json``; ``run --json`` prints it). A measure that is not a number (no
+    transport picked: NaN) is ``null``, as JSON has no NaN."""
     summary = {
         "config": {
             k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(result.config).items()
@@ -35,12 +44,7 @@ def write_outputs(result: RunResult, out: Path) -> list[Path]:
         "status": result.status,
         "warnings": result.warnings,
         "params": result.params,
-        "measures": result.measures,
+        "measures": {k: (None if v != v else v) for k, v in result.measures.items()},
         "wall_s": result.wall_s,
     }
-    written.append(
-        write_atomically(
-            out / "summary.json", lambda p: p.write_text(json.dumps(summary, indent=2, default=str))
-        )
-    )
-    return written
+    return json.dumps(summary, indent=2, default=str)

@@ -129,18 +129,6 @@ def test_demand_and_the_taxi_peer_take_a_netedit_drawn_scenario(tmp_path):
     assert "SUMO taxi" in proc.stdout
 
 
-def test_batch_says_how_many_runs_failed_and_exits_non_zero(tmp_path):
-    """A spec whose run cannot start (a fleet larger than the layout's capacity) fails:
-    the batch says so and its exit status is not 0."""
-    spec = tmp_path / "s.toml"
-    spec.write_text(f'scenarios = ["{ROOT / W}"]\ncontrollers = ["cnet"]\nduration = 30\n'
-                    '[grid]\nagvs = [2, 10000]\n')  # fmt: skip
-    proc = cli("batch", spec, "--workers", "1", "-q")
-    assert proc.returncode == 1
-    assert "2 of 2 runs" in proc.stdout and "(1 failed)" in proc.stdout
-    assert "1 of 2 runs failed" in proc.stderr
-
-
 def test_the_small_things_a_first_hour_finds(tmp_path):
     out = tmp_path / "noext"
     proc = cli("show", "networks/plant.xml", "-o", out)
@@ -150,3 +138,33 @@ def test_the_small_things_a_first_hour_finds(tmp_path):
     assert "--measures nosuch" in err and "wait_s" in err and "throughput_per_hour" in err
     proc = cli("run", W, "--trace", "agv0", "--duration", "5", "-q")
     assert "the cnet controller prints no trace" in proc.stderr and "field" in proc.stderr
+
+
+def test_the_conventions_of_a_simulation_tool(tmp_path):
+    """--version; run --json (strict JSON: no NaN); batch --dry-run and --retry-failed; a
+    batch with a failed run says how many and exits 1 (it said nothing and exited 0)."""
+    import json
+
+    proc = cli("--version")
+    assert proc.returncode == 0 and proc.stdout.startswith("agvsumo 0.")
+    assert "SUMO 1." in proc.stdout
+    proc = cli("run", W, "--duration", "30", "-q", "--json")
+    summary = json.loads(proc.stdout, parse_constant=lambda c: pytest.fail(f"{c} in JSON"))
+    assert summary["status"] == "ok" and summary["config"]["duration"] == 30
+    assert summary["measures"]["wait_s"] is None  # no transport picked in 30 s
+    spec = tmp_path / "s.toml"
+    spec.write_text(f'scenarios = ["{ROOT / W}"]\ncontrollers = ["cnet"]\nduration = 30\n'
+                    '[grid]\nagvs = [2, 10000]\n')  # fmt: skip
+    dry = cli("batch", spec, "--dry-run")
+    assert dry.returncode == 0 and "2 of 2 runs to do" in dry.stdout
+    assert not (tmp_path / "s.results.csv").exists()
+    proc = cli("batch", spec, "-q", "--workers", "1")  # agvs=10000 fails: said, exit 1
+    assert proc.returncode == 1
+    assert "2 of 2 runs" in proc.stdout and "(1 failed)" in proc.stdout
+    assert "1 of 2 runs failed" in proc.stderr
+    assert "0 of 2 runs to do" in cli("batch", spec, "--dry-run").stdout
+    again = cli("batch", spec, "--dry-run", "--retry-failed")
+    assert "1 of 2 runs to do" in again.stdout and "agvs=10000" in again.stdout
+    rows = len((tmp_path / "s.results.csv").read_text().splitlines())
+    assert cli("batch", spec, "-q", "--retry-failed").returncode == 1  # (it fails again)
+    assert len((tmp_path / "s.results.csv").read_text().splitlines()) == rows + 1

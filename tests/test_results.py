@@ -1,13 +1,13 @@
 """The committed study results come from this code: re-running a row gives it bit for bit."""
 
-import math
 from pathlib import Path
 
 import pandas as pd
 import pytest
 
 from agvsumo.batch import one_run, read_spec
-from agvsumo.results import DETAIL_COLUMNS, MEASURE_COLUMNS, read_results
+from agvsumo.reproduce import differences
+from agvsumo.results import read_results
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -24,12 +24,7 @@ def reproduces(spec_name: str, pick) -> None:
     assert {"wait_all_s", "transports_open_at_end", "receptions_per_100_steps"} <= set(
         committed.index
     )
-    for m in [m for m in MEASURE_COLUMNS if m in committed.index]:
-        a, b = row.get(m, math.nan), committed[m]
-        assert (math.isnan(a) and math.isnan(b)) or a == b, m
-    for c in DETAIL_COLUMNS:
-        if c in row:
-            assert row[c] == committed[c], c
+    assert differences(row, committed) == []
 
 
 @pytest.mark.parametrize(
@@ -96,3 +91,15 @@ def test_the_run_command_gives_a_committed_row(tmp_path):
     got = pd.read_csv(tmp_path / "o" / "measures.csv").iloc[0]
     for m in ("wait_s", "wait_all_s", "distance_ratio", "transports_done", "distance_m"):
         assert got[m] == committed[m], m
+
+
+def test_a_changed_row_is_told_by_what_differs():
+    """The comparison the row checker uses (tools/check_results.py) names each difference:
+    one committed row, edited, against its own unedited values."""
+    spec = read_spec(ROOT / "specs" / "report-6.2.3.toml")
+    committed = read_results(spec.results).set_index("key").iloc[0]
+    same = committed.to_dict()
+    assert differences(same, committed) == []
+    changed = {**same, "wait_s": same["wait_s"] + 1e-9, "status": "deadlock"}
+    diff = differences(changed, committed)
+    assert len(diff) == 2 and diff[0].startswith("status:") and diff[1].startswith("wait_s:")

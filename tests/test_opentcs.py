@@ -10,8 +10,10 @@ it with the soak tier (``python -m pytest -m slow``); alone: ``python -m pytest 
 -p no:xdist``. Skipped, saying why, where java, mvn or mosquitto is missing, there is no
 openTCS folder, or the build fails for lack of network."""
 
-import opentcs_check as check  # tools/ (tests/conftest.py puts it on the path)
 import pytest
+from opentcs import Unavailable  # tools/opentcs/ (tests/conftest.py puts tools/ on the path)
+from opentcs.build import build, prerequisites
+from opentcs.check import Options, run_check
 
 pytestmark = [pytest.mark.opentcs, pytest.mark.slow]
 
@@ -19,11 +21,11 @@ pytestmark = [pytest.mark.opentcs, pytest.mark.slow]
 @pytest.fixture(scope="module")
 def kernel():
     try:
-        return check.build(check.prerequisites())
-    except check.Unavailable as exc:
+        return build(prerequisites())
+    except Unavailable as exc:
         pytest.skip(f"openTCS: {exc}")
 
 
 def test_opentcs_withdraws_pauses_and_finishes_its_orders_on_the_bridge(kernel, tmp_path):
-    result = check.run_check(check.Options(), tmp_path, kernel)
+    result = run_check(Options(), tmp_path, kernel)
     assert result.ok, "\n".join(["failed:", *result.failures, "", "report:", result.text])

@@ -37,6 +37,11 @@ def duration(text: str) -> float:
                    "be a positive number of seconds", "a number of seconds")  # fmt: skip
 
 
+def warmup(text: str) -> float:
+    return _number(text, float, lambda v: 0 <= v < math.inf,
+                   "be 0 or more seconds", "a number of seconds")  # fmt: skip
+
+
 def rate(text: str) -> float:
     return _number(text, float, lambda v: 0 <= v < math.inf, "be a number >= 0")
 

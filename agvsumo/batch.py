@@ -97,7 +97,7 @@ def _taxi_run(r: Run, demand: Path, params: dict):
         )
     return run_taxi(TaxiConfig(r.path, demand, r.agvs, r.duration,
                                TAXI_PEERS[r.controller], r.seed, params["dwell"],
-                               params["stall_timeout"]))  # fmt: skip
+                               params["stall_timeout"], params["warmup"]))  # fmt: skip
 
 
 def _row_of(r: Run) -> dict:

@@ -49,7 +49,7 @@ from agvsumo.controllers import registry
 from agvsumo.errors import ScenarioError
 from agvsumo.profiles import DEFAULT_PROFILE, PROFILES
 from agvsumo.scenario import setting_text
-from agvsumo.sim import RUN_PARAMS
+from agvsumo.settings import RUN_PARAMS
 from agvsumo.sumo_scenario import runnable
 
 _SPEC_KEYS = {"scenarios", "controllers", "seeds", "duration", "results", "grid", "set", "replay",

@@ -59,7 +59,7 @@ _HELP = {
 
 
 def battery_params() -> dict:
-    """The run settings of the batteries (:data:`agvsumo.sim.RUN_PARAMS`): ``battery``
+    """The run settings of the batteries (:data:`agvsumo.settings.RUN_PARAMS`): ``battery``
     (off by default: the report's runs have no energy model) and one ``battery_`` setting
     per :class:`BatterySettings` field, defaulting to it."""
     from agvsumo.controllers import Param  # the settings' own type, defined there

@@ -22,6 +22,7 @@ from agvsumo.argtypes import seed as _seed
 from agvsumo.argtypes import setting as _setting
 from agvsumo.argtypes import share as _share
 from agvsumo.argtypes import type_of as _type_of
+from agvsumo.argtypes import warmup as _warmup
 from agvsumo.errors import AgvsumoError
 
 
@@ -110,6 +111,8 @@ def _run_command(sub) -> None:
     )
     p.add_argument("--settings", type=Path, default=None, metavar="FILE.toml",
                    help="the [settings] of a TOML file (tune's); --set overrides")  # fmt: skip
+    p.add_argument("--warmup", type=_warmup, default=None, metavar="S", help="leave the first "
+                   "S seconds out of the measures (a warm-up; docs/running.md)")  # fmt: skip
     p.add_argument(
         "--demand",
         type=Path,
@@ -279,6 +282,8 @@ def _demand_commands(sub) -> None:
         "--duration", type=_duration, default=3600.0, help="simulated seconds (default 3600)"
     )
     p.add_argument("--seed", type=_seed, default=0, help="random seed (default 0)")
+    p.add_argument("--warmup", type=_warmup, default=0.0, metavar="S", help="leave the first "
+                   "S seconds out of the measures (a warm-up; docs/running.md)")  # fmt: skip
     p.add_argument("--out", type=Path, default=None, help="folder for summary.json")
     p.set_defaults(func=commands.cmd_peer_taxi)
 

@@ -142,7 +142,9 @@ def cmd_run(args: argparse.Namespace) -> int:
         agvs=args.agvs,
         duration=args.duration,
         seed=args.seed,
-        settings=(read_settings_file(args.settings) if args.settings else ()) + tuple(args.set),
+        settings=(read_settings_file(args.settings) if args.settings else ())
+        + tuple(args.set)
+        + ((("warmup", str(args.warmup)),) if args.warmup is not None else ()),
         profile=args.profile or DEFAULT_PROFILE,
         demand=args.demand,
         gui=args.gui,
@@ -350,6 +352,7 @@ def cmd_peer_taxi(args: argparse.Namespace) -> int:
     from agvsumo.report import format_measures
     from agvsumo.sumo_scenario import runnable
     from agvsumo.taxi import TaxiConfig, run_taxi
+    from agvsumo.warmup import check_warmup
 
     config = TaxiConfig(
         scenario=runnable(args.scenario),
@@ -358,7 +361,9 @@ def cmd_peer_taxi(args: argparse.Namespace) -> int:
         duration=args.duration,
         algorithm=args.algorithm,
         seed=args.seed,
+        warmup=args.warmup,
     )
+    check_warmup(args.warmup, args.duration)
     result = run_taxi(config)
     m = result.measures
     print(

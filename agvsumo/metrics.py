@@ -67,6 +67,7 @@ import numpy as np
 import pandas as pd
 
 from agvsumo.distances import Distances
+from agvsumo.warmup import Window
 
 #: a deadlock met this many times in a row with no work done by its AGVs is a live-lock
 LIVELOCK_REPEATS = 10
@@ -117,17 +118,25 @@ class RunInfo:
 
 
 def measures(
-    events: pd.DataFrame, samples: pd.DataFrame, info: RunInfo, distances: Distances
+    events: pd.DataFrame,
+    samples: pd.DataFrame,
+    info: RunInfo,
+    distances: Distances,
+    window: Window | None = None,
 ) -> dict[str, float]:
-    """The report's measures (6.2.3) of one run; see the module docstring."""
-    ev = events
-    created = ev[ev.kind == "created"]
-    pickups = _pickups(ev)
+    """The report's measures (6.2.3) of one run, over ``window`` (default: the whole run;
+    :mod:`agvsumo.warmup`); see the module docstring."""
+    w = window or Window()
+    ev = w.events(events)
+    created = w.created(events)
+    pickups = _pickups(events, w.start)
     dropped = ev[ev.kind == "dropped"]
     waits = pickups.wait_s.to_numpy()
-    agv_time = info.duration * info.agvs
-    odo = ev[ev.kind == "odometer"].value.sum()
+    span = max(0.0, info.duration - w.start)  # (a run that ended in its warm-up: 0)
+    agv_time = span * info.agvs
+    odo = ev[ev.kind == "odometer"].value.sum() - sum(w.odometers.values())
     n_done = len(dropped)
+    idle = info.state_seconds.get("idle", 0.0) - w.state_seconds.get("idle", 0.0)
     out = {
         "transports_created": float(len(created)),
         "transports_picked": float(len(pickups)),
@@ -135,27 +144,28 @@ def measures(
         "transports_open_at_end": float(len(created) - len(pickups)),
         "wait_s": _mean(waits),
         "wait_all_s": _mean(_waits_all(created, pickups, info.duration)),
-        "waiting": _step_average(samples, "waiting"),
+        "waiting": _step_average(w.samples(samples), "waiting"),
         "distance_ratio": _mean(_distance_ratios(ev, distances)),
         "considered": _mean(_considered(ev)),
-        "idle_pct": _pct(info.state_seconds.get("idle", 0.0), agv_time),
-        "busy_pct": _pct(info.busy_seconds, agv_time),
+        "idle_pct": _pct(idle, agv_time),
+        "busy_pct": _pct(info.busy_seconds - w.busy_seconds, agv_time),
         "distance_m": float(odo),
         "distance_per_transport_m": float(odo) / n_done if n_done else math.nan,
-        "throughput_per_100s": _pct(n_done, info.duration),
-        "throughput_per_hour": 3600.0 * n_done / info.duration if info.duration else math.nan,
+        "throughput_per_100s": _pct(n_done, span),
+        "throughput_per_hour": 3600.0 * n_done / span if span else math.nan,
         "deadlocks": float((ev.kind == "deadlock").sum()),
         "detours": float((ev.kind == "detour").sum()),
         "livelocks": float(livelocks(ev)),
     }
-    steps = info.duration / info.step_length if info.step_length else math.nan
+    steps = span / info.step_length if info.step_length else math.nan
     out["wait_steps"] = out["wait_s"] / info.step_length
     out["wait_all_steps"] = out["wait_all_s"] / info.step_length
     out["throughput_per_100_steps"] = _pct(n_done, steps)
     for name in ("transmissions", "receptions"):
         total = float(samples[name].iloc[-1]) if len(samples) else 0.0
+        total -= w.before(samples, name)
         out[name] = total
-        out[f"{name}_per_100s"] = _pct(total, info.duration)
+        out[f"{name}_per_100s"] = _pct(total, span)
         out[f"{name}_per_100_steps"] = _pct(total, steps)
     return out
 
@@ -252,21 +262,25 @@ def _considered(ev: pd.DataFrame) -> list[int]:
     return out
 
 
-def _pickups(events: pd.DataFrame) -> pd.DataFrame:
-    """The pick-up events with each transport's wait, pick location and initial priority."""
+def _pickups(events: pd.DataFrame, since: float = 0.0) -> pd.DataFrame:
+    """The pick-up events with each transport's wait, pick location and initial priority,
+    of the transports created at ``since`` or later (a warm-up's are left out)."""
     created = events[events.kind == "created"].set_index("transport")
     pick = events[events.kind == "pickup"].copy()
     origin = created.loc[pick.transport]
     pick["wait_s"] = pick.time.to_numpy() - origin.time.to_numpy()
     pick["pick"] = origin.station.to_numpy()
     pick["priority"] = origin.value.to_numpy()
+    if since > 0:
+        pick = pick[origin.time.to_numpy() >= since]
     return pick
 
 
-def wait_by_pick(events: pd.DataFrame) -> pd.DataFrame:
-    """Mean wait (s) and count of picked transports per pick location (figure 6.4)."""
+def wait_by_pick(events: pd.DataFrame, since: float = 0.0) -> pd.DataFrame:
+    """Mean wait (s) and count of picked transports per pick location (figure 6.4), of
+    the transports created at ``since`` or later."""
     return (
-        _pickups(events)
+        _pickups(events, since)
         .groupby("pick")
         .wait_s.agg(["mean", "count"])
         .rename(columns={"mean": "wait_s", "count": "transports"})
@@ -274,9 +288,10 @@ def wait_by_pick(events: pd.DataFrame) -> pd.DataFrame:
     )
 
 
-def wait_by_priority(events: pd.DataFrame) -> pd.DataFrame:
-    """Mean wait per initial priority, and normalised by the largest mean (figure 6.10)."""
-    pick = _pickups(events)
+def wait_by_priority(events: pd.DataFrame, since: float = 0.0) -> pd.DataFrame:
+    """Mean wait per initial priority, and normalised by the largest mean (figure 6.10),
+    of the transports created at ``since`` or later."""
+    pick = _pickups(events, since)
     pick["priority"] = pick.priority.astype(int)
     table = pick.groupby("priority").wait_s.mean().rename("wait_s").reset_index()
     top = table.wait_s.max()

@@ -1,7 +1,7 @@
 """Profiles: a named set of settings, to run under someone's conditions in one word.
 
 A run's settings resolve in this order, later ones winning: the defaults
-(:data:`agvsumo.sim.RUN_PARAMS` and the controller's ``PARAMS``), the profile, the
+(:data:`agvsumo.settings.RUN_PARAMS` and the controller's ``PARAMS``), the profile, the
 ``[settings]`` of the scenario's ``.agvsumo.toml``, then ``--set`` (a batch spec's
 ``[grid]`` and ``[set]``). ``default`` changes nothing.
 

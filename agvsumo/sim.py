@@ -5,9 +5,7 @@ transports created -> the controller sees a read-only view and decides -> the fl
 the decisions into safe SUMO commands -> messages sent in the step are delivered -> the
 step is recorded.
 
-Settings come, later ones winning, from the defaults below (:data:`RUN_PARAMS` and the
-controller's ``PARAMS``), the profile (:mod:`agvsumo.profiles`, ``--profile``), the
-``[settings]`` table of the scenario's ``.agvsumo.toml``, and ``--set name=value``.
+Settings come from :mod:`agvsumo.settings` (its names are imported from here too).
 """
 
 from __future__ import annotations
@@ -24,7 +22,6 @@ import pandas as pd
 from tqdm import tqdm
 
 from agvsumo.battery import (
-    battery_params,
     battery_settings,
     chargers_in_use,
     supply_warning,
@@ -32,61 +29,27 @@ from agvsumo.battery import (
 )
 from agvsumo.comms import Airtime, Channel, channel_measures
 from agvsumo.comms.where import Locator, StepReceivers
-from agvsumo.controllers import Param, registry
+from agvsumo.controllers import registry
 from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
 from agvsumo.fleet import Fleet, FleetSettings
 from agvsumo.fleet.energy import ENERGY_MEASURES
 from agvsumo.metrics import Recorder, RunInfo, measures, wait_by_pick, wait_by_priority
 from agvsumo.outputs import write_outputs  # noqa: F401  (imported from here too)
-from agvsumo.profiles import DEFAULT_PROFILE, profile_settings
+from agvsumo.profiles import DEFAULT_PROFILE
 from agvsumo.scenario import AGV_VTYPE, load_scenario, routes_xml
+from agvsumo.settings import (  # noqa: F401  (imported from here too)
+    DEFAULT_CREATION_RATE,
+    RUN_PARAMS,
+    resolve_params,
+    resolve_run_params,
+)
 from agvsumo.sumo import Sumo, SumoError
 from agvsumo.topology import Topology
 from agvsumo.track import Track
 from agvsumo.transports import RandomDemand, ReplayDemand, TransportBook
 from agvsumo.view import View
-
-#: Creation rate per simulated second of one empty pick location; see docs/transports.md
-#: for how it was chosen (CNET, 14 AGVs, warehouse: fleet busy 60-80% of the time) and how
-#: it maps to the report's creationPercentage of 0.00007 per step.
-DEFAULT_CREATION_RATE = 0.00035
-
-RUN_PARAMS: dict[str, Param] = {
-    "creation_rate": Param(
-        DEFAULT_CREATION_RATE, "new transports per simulated second per empty pick location", 0.0
-    ),
-    "deletion": Param(
-        0.9, "probability per step that a dropped packet is removed", 0.0, maximum=1.0
-    ),
-    "dwell": Param(10.0, "seconds to pick up or drop a packet", 0.0),
-    "reserve_ahead": Param(2, "stations the fleet authorises ahead of a moving AGV", 1),
-    "park_after": Param(10.0, "idle seconds before an AGV drives to a park station", 0.0),
-    "stall_timeout": Param(
-        300.0, "seconds with AGVs wanting to move and none moving: a deadlock", 1.0
-    ),
-    "lanes": Param(
-        True,
-        "AGVs may queue one behind the other on one-way segments (false: one AGV per "
-        "segment, the station it drives to locked)",
-    ),
-    "progress_timeout": Param(
-        0.0,
-        "seconds with work waiting and no pick-up or drop: a live-lock (0: twice the time "
-        "to drive the layout's diameter and dwell, at least stall_timeout)",
-        0.0,
-    ),
-    "msg_loss": Param(0.0, "probability that a message is lost", 0.0, maximum=1.0),
-    "msg_delay": Param(0, "steps by which every message is delayed", 0),
-    "msg_bandwidth": Param(
-        0.0, "channel capacity in bytes per second, per radio cell (0: unlimited)", 0.0
-    ),
-    "msg_cell": Param(
-        0.0, "side in m of the square radio cells (0: one medium for the whole floor)", 0.0
-    ),
-    "msg_queue": Param(2.0, "seconds a message may wait for airtime before it is dropped", 0.0),
-    **battery_params(),
-}
+from agvsumo.warmup import WarmUp, Window, check_warmup
 
 
 @dataclass(frozen=True)
@@ -130,68 +93,11 @@ class RunResult:
         return {
             "events": self.events,
             "samples": self.samples,
-            "wait_by_pick": wait_by_pick(self.events),
-            "wait_by_priority": wait_by_priority(self.events),
+            "wait_by_pick": wait_by_pick(self.events, self.params.get("warmup", 0.0)),
+            "wait_by_priority": wait_by_priority(self.events, self.params.get("warmup", 0.0)),
             "measures": pd.DataFrame([self.measures]),
             **self.usage,
         }
-
-
-def resolve_params(
-    controller: str,
-    scenario_settings: dict,
-    overrides: tuple[tuple[str, str], ...],
-    profile: str = DEFAULT_PROFILE,
-) -> tuple[dict, dict]:
-    """Run and controller parameters after defaults, the profile, scenario settings and
-    ``--set``."""
-    classes = registry()
-    if controller not in classes:
-        raise AgvsumoError(f"unknown controller {controller!r} (known: {', '.join(classes)})")
-    cparams = classes[controller].PARAMS
-    known = {**RUN_PARAMS, **cparams}
-    values = _parse_settings(known, _sources(profile, scenario_settings, overrides, known))
-    run = {k: values[k] for k in RUN_PARAMS}
-    return run, {k: values[k] for k in cparams}
-
-
-def resolve_run_params(
-    scenario_settings: dict,
-    overrides: tuple[tuple[str, str], ...],
-    profile: str = DEFAULT_PROFILE,
-    strict: bool = False,
-) -> dict:
-    """The run parameters alone, for a run without one of our controllers (the taxi peer):
-    the controllers' settings among them are left out, not refused; ``strict``: every
-    setting must be a run parameter (a master control's run, which has no controller)."""
-    sources = _sources(profile, scenario_settings, overrides, RUN_PARAMS)
-    return _parse_settings(RUN_PARAMS, [s for s in sources if strict or s[0] in RUN_PARAMS])
-
-
-def _sources(profile: str, scenario_settings: dict, overrides, known: dict) -> list:
-    """The settings in the order they apply, each as (name, value, where it was given:
-    the scenario's settings file, or "" for the profile and ``--set``). A profile may
-    name settings of a controller other than this run's (they are skipped); the
-    scenario's and ``--set`` are checked."""
-    chosen = [(k, v, "") for k, v in profile_settings(profile) if k in known]
-    where = getattr(scenario_settings, "source", "")
-    return [*chosen, *((k, v, where) for k, v in scenario_settings.items()),
-            *((k, v, "") for k, v in overrides)]  # fmt: skip
-
-
-def _parse_settings(known: dict[str, Param], sources: list[tuple[str, object, str]]) -> dict:
-    """Defaults of ``known``, then each (name, value, where) of ``sources`` in order."""
-    values = {name: p.default for name, p in known.items()}
-    for name, raw, where in sources:
-        at = f"{where}: " if where else ""
-        if name not in known:
-            raise AgvsumoError(f"{at}unknown setting {name!r} (known: "
-                               f"{', '.join(sorted(known))})")  # fmt: skip
-        try:
-            values[name] = known[name].parse(name, raw)
-        except ValueError as exc:
-            raise AgvsumoError(f"{at}bad setting {exc}") from None
-    return values
 
 
 @dataclass(frozen=True)
@@ -214,6 +120,7 @@ def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
         raise AgvsumoError(f"duration {config.duration!r} must be a positive number of seconds")
     scenario = load_scenario(config.scenario)
     run_p, ctrl_p = _params(config, scenario, driven)
+    check_warmup(run_p["warmup"], config.duration)
     layout = scenario.layout
     n_agvs, topology, starts = fleet_of(scenario, config.agvs)
     distances = Distances(layout)
@@ -245,6 +152,8 @@ def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
             try:
                 stepping = wallclock.perf_counter()
                 observers, track = _observers(config, sumo, layout, fleet, controller, rec)
+                warm = WarmUp(run_p["warmup"], fleet)
+                observers.append(warm)
                 if driven is not None:
                     observers.append(lambda now, view: driven.step(now, fleet, view))
                 status = _loop(config, sumo, fleet, book, demand, controller, channel, rec, dt,
@@ -261,7 +170,8 @@ def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
         config,
         status,
         {**run_p, **getattr(controller, "params", ctrl_p)},  # as run: params=derived's values
-        _measures(events, samples, fleet, dt, distances) | channel_measures(channel, fleet.time),
+        _measures(events, samples, fleet, dt, distances, warm.window)
+        | channel_measures(channel, fleet.time),
         events,
         samples,
         list(book.all.values()),
@@ -349,11 +259,11 @@ def _start_sumo(config: RunConfig, sumocfg: Path, routes: Path, layout) -> Sumo:
 
 
 def _measures(events: pd.DataFrame, samples: pd.DataFrame, fleet: Fleet, dt: float,
-              distances: Distances) -> dict[str, float]:  # fmt: skip
-    """The report's measures of the records, and the fleet's own counts."""
+              distances: Distances, window: Window) -> dict[str, float]:  # fmt: skip
+    """The report's measures of the records over ``window``, and the fleet's own counts."""
     n_agvs = len(fleet.agvs)
     info = RunInfo(fleet.time, dt, n_agvs, dict(fleet.state_seconds), fleet.busy_seconds)
-    out = measures(events, samples, info, distances)
+    out = measures(events, samples, info, distances, window)
     out.update(
         collisions=float(fleet.collisions),
         shared_station_steps=float(fleet.shared_station_steps),

@@ -52,7 +52,7 @@ def plan(args: argparse.Namespace, say=print):
     from agvsumo.errors import AgvsumoError
     from agvsumo.profiles import DEFAULT_PROFILE, PROFILES
     from agvsumo.scenario import load_scenario
-    from agvsumo.sim import resolve_params
+    from agvsumo.settings import resolve_params
     from agvsumo.sizing import SizingPlan, default_agvs, within_capacity
     from agvsumo.sumo_scenario import runnable
     from agvsumo.topology import Topology

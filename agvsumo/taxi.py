@@ -66,6 +66,7 @@ class TaxiConfig:
     seed: int = 0
     dwell: float = 10.0
     stall_timeout: float = 300.0
+    warmup: float = 0.0  # s left out of the measures (agvsumo.warmup)
 
 
 @dataclass
@@ -133,7 +134,7 @@ def run_taxi(config: TaxiConfig) -> TaxiResult:
         finally:
             sumo.close()
         pickups, drops = _pickups(stops), _arrivals(trips)
-    measures = taxi_measures(rows, pickups, drops, watch, n)
+    measures = taxi_measures(rows, pickups, drops, watch, n, config.warmup)
     return TaxiResult(config, watch.status, measures, wallclock.perf_counter() - wall0)
 
 
@@ -146,6 +147,7 @@ class _Watch:
     collisions: int
     teleports: int
     step_length: float
+    warm: tuple[float, float] = (0.0, 0.0)  # idle seconds and distance at the warm-up's end
 
 
 def _watch(sumo: Sumo, n: int, config: TaxiConfig) -> _Watch:
@@ -156,6 +158,7 @@ def _watch(sumo: Sumo, n: int, config: TaxiConfig) -> _Watch:
     collisions = 0
     last_move = 0.0
     status = "ok"
+    warm = None if config.warmup > 0 else (0.0, 0.0)
     while sumo.time < config.duration - 1e-9:
         sumo.step()
         now = sumo.time
@@ -169,8 +172,11 @@ def _watch(sumo: Sumo, n: int, config: TaxiConfig) -> _Watch:
         elif now - last_move >= config.stall_timeout:
             status = "deadlock"  # taxis with work stood still: a gridlock
             break
+        if warm is None and now >= config.warmup - 1e-9:
+            warm = (idle, sum(sumo.odometer(v) for v in api.vehicle.getIDList()))
     distance = sum(sumo.odometer(v) for v in api.vehicle.getIDList())
-    return _Watch(status, sumo.time, idle, distance, collisions, sumo.teleports(), dt)
+    return _Watch(status, sumo.time, idle, distance, collisions, sumo.teleports(), dt,
+                  warm or (idle, distance))  # fmt: skip
 
 
 def _pickups(path: Path) -> dict[str, float]:
@@ -196,19 +202,22 @@ def _arrivals(path: Path) -> dict[str, float]:
 
 
 def taxi_measures(
-    rows: list[Demand], pickups: dict[str, float], drops: dict[str, float], w: _Watch, n: int
-) -> dict[str, float]:
-    """The measures that apply to the taxi peer (module doc); others are NaN."""
-    span = w.time
-    created = {f"t{k}": r.time for k, r in enumerate(rows)}
+    rows: list[Demand], pickups: dict[str, float], drops: dict[str, float], w: _Watch, n: int,
+    warmup: float = 0.0,
+) -> dict[str, float]:  # fmt: skip
+    """The measures that apply to the taxi peer (module doc); others are NaN. Over the run
+    after ``warmup`` (:mod:`agvsumo.warmup`): the transports created then, the drops then."""
+    span = max(0.0, w.time - warmup)
+    created = {f"t{k}": r.time for k, r in enumerate(rows) if r.time >= warmup}
     waits = [pickups[c] - t for c, t in created.items() if c in pickups]
     wait = sum(waits) / len(waits) if waits else math.nan
     # every transport created in the run waits until its pick-up, or until the end
-    so_far = [min(pickups.get(c, span), span) - t for c, t in created.items() if t < span]
+    so_far = [min(pickups.get(c, w.time), w.time) - t for c, t in created.items() if t < w.time]
     not_picked = sum(so_far)
     wait_all = not_picked / len(so_far) if so_far else math.nan
-    still_open = sum(1 for c, t in created.items() if t < span and c not in pickups)
-    done = sum(1 for c, t in drops.items() if t <= span + 1e-9)
+    still_open = sum(1 for c, t in created.items() if t < w.time and c not in pickups)
+    done = sum(1 for t in drops.values() if warmup <= t <= w.time + 1e-9)
+    idle, distance = w.idle_seconds - w.warm[0], w.distance - w.warm[1]
     nan = math.nan
     per_100 = 100.0 / span if span else nan
     return {
@@ -216,20 +225,20 @@ def taxi_measures(
         "waiting": not_picked / span if span else nan,
         "distance_ratio": nan,
         "considered": nan,
-        "idle_pct": 100.0 * w.idle_seconds / (n * span) if span else nan,
-        "distance_per_transport_m": w.distance / done if done else nan,
+        "idle_pct": 100.0 * idle / (n * span) if span else nan,
+        "distance_per_transport_m": distance / done if done else nan,
         "throughput_per_100s": done * per_100,
         "throughput_per_hour": done * 3600.0 / span if span else nan,
         "wait_all_s": wait_all,
         "transports_open_at_end": float(still_open),
-        "transports_created": float(sum(1 for t in created.values() if t < span)),
+        "transports_created": float(sum(1 for t in created.values() if t < w.time)),
         "transports_picked": float(len(waits)),
         "transports_done": float(done),
-        "distance_m": w.distance,
+        "distance_m": distance,
         "collisions": float(w.collisions),
         "teleports": float(w.teleports),
         "agvs": float(n),
-        "simulated_s": span,
+        "simulated_s": w.time,
         "deadlocks": float(w.status == "deadlock"),
         "wait_steps": wait / w.step_length,
         "wait_all_steps": wait_all / w.step_length,

@@ -8,7 +8,7 @@ import pytest
 from agvsumo.controllers import registry
 from agvsumo.errors import AgvsumoError
 from agvsumo.profiles import PROFILES, profile_settings
-from agvsumo.sim import RUN_PARAMS
+from agvsumo.settings import RUN_PARAMS
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -48,6 +48,13 @@ def test_taxi_measures_by_hand():
     assert m["wait_all_s"] == pytest.approx((30 + 5 + 10) / 3)  # t2 still waiting at 100 s
     assert m["transports_open_at_end"] == 1
     assert "transmissions" not in m and math.isnan(m["considered"])  # no messages at all
+    # a warm-up of 15 s, by which the taxis had idled 20 s and driven 100 m: t0 is left
+    # out (created at 10 s), its drop at 100 s is counted
+    w.warm = (20.0, 100.0)
+    m = taxi_measures(rows, pickups, drops, w, n=2, warmup=15.0)
+    assert m["transports_created"] == 2 and m["wait_s"] == 5.0 and m["transports_done"] == 1
+    assert m["idle_pct"] == pytest.approx(100 * 30 / (2 * 85))
+    assert m["distance_m"] == 200.0 and m["throughput_per_hour"] == pytest.approx(3600 / 85)
 
 
 def test_sumo_taxis_carry_every_container(tmp_path):

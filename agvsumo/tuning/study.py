@@ -38,7 +38,7 @@ from agvsumo.errors import AgvsumoError
 from agvsumo.files import make_dir
 from agvsumo.profiles import DEFAULT_PROFILE
 from agvsumo.scenario import load_scenario
-from agvsumo.sim import resolve_params
+from agvsumo.settings import resolve_params
 from agvsumo.sumo_scenario import runnable
 from agvsumo.tuning.space import defaults, search_space, suggest
 

@@ -146,6 +146,10 @@ def _run_command(sub) -> None:
         default=None,
         help="print each decision of one AGV (the field method's calculated fields)",
     )
+    p.add_argument("--sumo-output", metavar="fcd,tripinfo,...", help="SUMO's own outputs, "
+                   "as NAME.xml in --out (docs/running.md)")  # fmt: skip
+    p.add_argument("--sumo-arg", action="append", default=[], metavar='"OPTION VALUE"',
+                   help="another SUMO option (repeatable; --sumo-arg=--name=value)")  # fmt: skip
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     p.add_argument("--json", action="store_true", help="print the summary as JSON (what "
                    "--out's summary.json holds) instead of the table")  # fmt: skip

@@ -131,6 +131,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     from agvsumo.report import print_summary
     from agvsumo.scenario import read_settings_file
     from agvsumo.sim import RunConfig, run, write_outputs
+    from agvsumo.sumo_outputs import sumo_args
     from agvsumo.sumo_scenario import runnable
 
     every = args.positions_every
@@ -154,11 +155,14 @@ def cmd_run(args: argparse.Namespace) -> int:
         gui_delay=args.gui_delay,
         gui_paused=args.gui_paused,
         gui_screenshots=tuple(_screenshot(v) for v in args.gui_screenshot),
+        sumo_args=sumo_args(args.sumo_output, args.sumo_arg, args.out),
     )
     if args.gui_delay < 0:
         raise AgvsumoError(f"--gui-delay {args.gui_delay:g}: must be 0 or more")
     _check_gui(args)
     _check_trace(args)
+    if config.sumo_args and args.out is not None:
+        make_dir(args.out)  # (SUMO writes its outputs there as it runs)
     result = run(config)
     written = write_outputs(result, args.out) if args.out is not None else None
     for warning in result.warnings:
@@ -168,7 +172,9 @@ def cmd_run(args: argparse.Namespace) -> int:
     else:
         print_summary(result)
     if written is not None:
-        print(f"wrote {len(written)} files to {args.out}", file=sys.stderr if args.json else None)
+        sumo = f" and SUMO's {args.sumo_output}" if args.sumo_output else ""
+        print(f"wrote {len(written)} files{sumo} to {args.out}",
+              file=sys.stderr if args.json else None)  # fmt: skip
     return EXIT_STATUS.get(result.status, 3)
 
 

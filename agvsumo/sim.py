@@ -70,6 +70,7 @@ class RunConfig:
     gui_delay: float = 0.0  # ms sumo-gui waits between steps
     gui_paused: bool = False  # sumo-gui waits for its play button
     gui_screenshots: tuple[tuple[float, str], ...] = ()  # (time, PNG file) of sumo-gui's view
+    sumo_args: tuple[str, ...] = ()  # more of SUMO's options (agvsumo.sumo_outputs)
 
 
 @dataclass
@@ -249,7 +250,7 @@ def _start_sumo(config: RunConfig, sumocfg: Path, routes: Path, layout) -> Sumo:
     counts a teleport as a deadlock instead)."""
     args = ["--route-files", str(routes), "--seed", str(config.seed),
             "--end", str(config.duration + 60), "--no-warnings", "--no-step-log",
-            "--time-to-teleport", "-1"]  # fmt: skip
+            "--time-to-teleport", "-1", *config.sumo_args]  # fmt: skip
     if config.gui:
         from agvsumo.gui import write_view_settings
 

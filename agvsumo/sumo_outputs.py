@@ -1,0 +1,59 @@
+"""SUMO's own outputs of a run, on request: ``run --sumo-output fcd,tripinfo --out DIR``.
+
+Each name writes SUMO's output of that kind as ``DIR/NAME.xml``, so the tools a SUMO user
+has (``sumolib``, ``traceExporter.py``, ``plotXMLAttributes.py``, netedit's data mode) work
+on an agvsumo run. AGVs never arrive (each is kept in the simulation from start to end,
+driven station by station), so trip and route outputs also write the unfinished ones.
+``--sumo-arg "OPTION VALUE"`` (repeatable; split as a shell would, so
+``--sumo-arg="--device.battery.probability 1"`` or ``--sumo-arg=--lateral-resolution=0.8``)
+passes any other SUMO option as it is, except the ones the fleet depends on
+(:data:`RESERVED`): those are a one-line error, as is an option SUMO does not know.
+"""
+
+from __future__ import annotations
+
+import shlex
+from pathlib import Path
+
+from agvsumo.errors import AgvsumoError
+
+#: name -> SUMO's options that write it (the file's path follows the first)
+OUTPUTS: dict[str, tuple[str, ...]] = {
+    "fcd": ("--fcd-output",),
+    "tripinfo": ("--tripinfo-output", "--tripinfo-output.write-unfinished", "true"),
+    "vehroute": ("--vehroute-output", "--vehroute-output.write-unfinished", "true"),
+    "summary": ("--summary-output",),
+    "stop": ("--stop-output",),
+    "collision": ("--collision-output",),
+    "emission": ("--emission-output",),
+    "lanechange": ("--lanechange-output",),
+    "queue": ("--queue-output",),
+    "netstate": ("--netstate-dump",),
+}
+
+#: options agvsumo sets for the fleet's sake (routes, seed, end, no teleports, the GUI)
+RESERVED = ("--route-files", "-r", "--seed", "--end", "--time-to-teleport", "-c",
+            "--configuration-file", "--step-length", "--gui-settings-file", "--start",
+            "--quit-on-end")  # fmt: skip
+
+
+def sumo_args(outputs: str | None, extra: list[str], out: Path | None) -> tuple[str, ...]:
+    """SUMO's command-line arguments for ``--sumo-output`` (comma-separated names, the
+    files in ``out``) and ``--sumo-arg``, or a one-line error."""
+    args: list[str] = []
+    names = [n.strip() for n in (outputs or "").split(",") if n.strip()]
+    if names and out is None:
+        raise AgvsumoError("--sumo-output writes into the run's folder: give --out DIR too")
+    for name in names:
+        if name not in OUTPUTS:
+            raise AgvsumoError(f"--sumo-output {name!r}: unknown (known: {', '.join(OUTPUTS)})")
+        first, *rest = OUTPUTS[name]
+        args += [first, str(Path(out) / f"{name}.xml"), *rest]
+    for arg in extra:
+        words = shlex.split(arg)
+        for option in (w.split("=", 1)[0] for w in words if w.startswith("-")):
+            if option in RESERVED:
+                raise AgvsumoError(f"--sumo-arg {arg!r}: agvsumo sets {option} itself (the "
+                                   "fleet depends on it)")  # fmt: skip
+        args += words
+    return tuple(args)

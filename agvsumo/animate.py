@@ -3,7 +3,8 @@
 From the ``positions.csv`` of ``run --out`` (:mod:`agvsumo.track`) and its events: the
 layout in light grey, each AGV as a dot coloured by what it does (:data:`COLOURS`, the
 same names as the heatmap's and the GUI's legend), each transport waiting at its pick
-station as a ring coloured by its initial priority (dark: low, yellow: high). GIF through
+station as a ring coloured by its initial priority (light blue: 1 to dark purple: 10,
+its scale in the legend). GIF through
 Pillow (a matplotlib dependency); MP4 through ffmpeg, on the PATH or from the
 imageio-ffmpeg wheel (``pip install -e '.[video]'``).
 """
@@ -40,6 +41,14 @@ COLOURS = {
     "charging": "#fdd835",
 }
 MAX_FRAMES = 300  # frames when --every is not given
+#: initial priorities (1-10, report 4.3.2) the legend shows as the rings' scale
+RING_SCALE = (1, 5, 10)
+
+
+def ring_colours(priority: np.ndarray) -> np.ndarray:
+    """A waiting transport's ring by its initial priority: light blue (1) to dark purple
+    (10), a map with no yellow, the charging AGV's colour."""
+    return plt.get_cmap("BuPu")(0.35 + 0.65 * (np.asarray(priority, float) - 1) / 9)
 
 
 def frame_times(positions: pd.DataFrame, start: float | None, end: float | None,
@@ -137,14 +146,26 @@ def _figure(layout: Layout, positions: pd.DataFrame, transports: pd.DataFrame):
     st = layout.stations
     pick_xy = np.array([(st[p].x, st[p].y) for p in transports.pick], float).reshape(-1, 2)
     rings = ax.scatter([], [], s=150, facecolors="none", linewidths=2.0, zorder=2)
-    ring_colour = plt.get_cmap("viridis")((transports.priority.to_numpy() - 1) / 9)
+    ring_colour = ring_colours(transports.priority.to_numpy())
     dots = ax.scatter([], [], s=40, zorder=3, edgecolors="black", linewidths=0.4)
     by_time = {t: g for t, g in positions.groupby("time")}
     colour = np.array([COLOURS[a] for a in ACTIVITIES])
     code = {a: k for k, a in enumerate(ACTIVITIES)}
     handles = [Line2D([], [], marker="o", ls="", color=c, label=a) for a, c in COLOURS.items()]
-    handles.append(Line2D([], [], marker="o", ls="", mfc="none", color="#21918c",
-                          label="transport waiting (priority)"))  # fmt: skip
+    handles += [
+        Line2D(
+            [],
+            [],
+            marker="o",
+            ls="",
+            mfc="none",
+            mew=2.0,
+            ms=8,
+            color=c,
+            label=f"transport waiting, priority {p}",
+        )
+        for p, c in zip(RING_SCALE, ring_colours(np.array(RING_SCALE)), strict=True)
+    ]
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=7)
     title = ax.set_title("")
 

@@ -304,7 +304,8 @@ def cmd_plot(args: argparse.Namespace) -> int:
         samples = args.results / "samples.csv"
         if not samples.is_file():
             raise AgvsumoError(f"{args.results}: no samples.csv (a folder written by run --out)")
-        print(f"wrote {run_over_time(pd.read_csv(samples), args.out / 'over-time.png')}")
+        title = _run_title(args.results)
+        print(f"wrote {run_over_time(pd.read_csv(samples), args.out / 'over-time.png', title)}")
         return 0
     written = plot_all(read_results(args.results), args.out)
     for path in written:
@@ -312,6 +313,19 @@ def cmd_plot(args: argparse.Namespace) -> int:
     if not written:
         print("nothing to plot: the results vary no parameter and hold one controller")
     return 0
+
+
+def _run_title(run_dir: Path) -> str:
+    """A run folder's name and, from its summary.json, what was run."""
+    import json
+
+    try:
+        summary = json.loads((run_dir / "summary.json").read_text())
+        c, m = summary["config"], summary["measures"]
+        return (f"{run_dir.name}: {Path(c['scenario']).stem}, {c['controller']}, "
+                f"{int(m['agvs'])} AGVs, seed {c['seed']}, {c['duration']:g} s")  # fmt: skip
+    except (OSError, ValueError, KeyError, TypeError):
+        return run_dir.name
 
 
 def cmd_heatmap(args: argparse.Namespace) -> int:

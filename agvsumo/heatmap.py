@@ -28,11 +28,13 @@ from agvsumo.files import make_dir
 from agvsumo.layout import Layout, read_layout
 
 EMPTY = "#dddddd"  # a station or segment nothing happened on
-PANELS = (
-    ("occupied_pct", "AGV standing on the station (% of the run)", "Greens"),
-    ("waited_for_s", "AGVs waiting for the station (s)", "Reds"),
-    ("passes", "AGVs driving the segment (passes)", "Blues"),
-)
+PANELS = (  # (column, colour bar's label, colour map, panel's title)
+    ("occupied_pct", "AGV standing on the station (% of the run)", "Greens",
+     "where AGVs stood"),
+    ("waited_for_s", "AGVs waiting for the station (s)", "Reds",
+     "where AGVs waited for a station"),
+    ("passes", "AGVs driving the segment (passes)", "Blues", "which segments AGVs drove"),
+)  # fmt: skip
 
 
 def run_files(run_dir: Path, names: tuple[str, ...], layout_file: Path | None = None):
@@ -79,7 +81,8 @@ def draw_heatmap(layout: Layout, stations: pd.DataFrame, segments: pd.DataFrame,
     rows, cols = (3, 1) if wide else (1, 3)
     fig, axes = plt.subplots(rows, cols, figsize=(w * cols + 1.5 * cols, h * rows), dpi=100)
     by_segment = _passes_by_segment(layout, segments)
-    for ax, (column, label, cmap) in zip(axes, PANELS, strict=True):
+    for ax, (column, label, cmap, heading) in zip(axes, PANELS, strict=True):
+        ax.set_title(heading, fontsize=10)
         if column == "passes":
             _draw_segments(ax, layout, by_segment, cmap, label, fig)
         else:

@@ -249,9 +249,10 @@ def plot_all(frame: pd.DataFrame, out: Path) -> list[Path]:
     return written
 
 
-def run_over_time(samples: pd.DataFrame, path: Path) -> Path:
+def run_over_time(samples: pd.DataFrame, path: Path, title: str = "") -> Path:
     """One run's ``samples.csv`` (a ``run --out`` folder): transports waiting over time,
-    and with batteries the fleet's mean and lowest state of charge beneath."""
+    and with batteries the fleet's mean and lowest state of charge beneath; ``title``
+    names the run."""
     energy = "soc_mean_pct" in samples and samples.soc_mean_pct.notna().any()
     fig, axes = plt.subplots(2 if energy else 1, 1, figsize=(7, 5.5 if energy else 3.2),
                              sharex=True, squeeze=False)  # fmt: skip
@@ -269,4 +270,6 @@ def run_over_time(samples: pd.DataFrame, path: Path) -> Path:
         ax.legend()
         ax.grid(alpha=0.3)
     axes[-1][0].set_xlabel("time (h)")
+    if title:
+        fig.suptitle(title, fontsize=10)
     return _save(fig, path)

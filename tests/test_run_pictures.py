@@ -140,3 +140,36 @@ def test_animate_writes_an_mp4_through_ffmpeg(run_dir, tmp_path, capsys):
     assert main(["animate", str(folder), "-o", str(mp4), "--every", "100", "--fps", "5"]) == 0
     frames, _ = imageio_ffmpeg.count_frames_and_secs(str(mp4))
     assert frames == 12 and "(12 frames)" in capsys.readouterr().out
+
+
+def test_pictures_name_what_they_show(run_dir, tmp_path, monkeypatch):
+    """Issue 30: heatmap panels have titles, plot RUN names the run, the animation's rings
+    have a scale and no ring colour is near the charging AGV's yellow."""
+    import matplotlib.colors as mcolors
+    from matplotlib.figure import Figure
+
+    from agvsumo.animate import RING_SCALE, ring_colours
+
+    texts = {}
+    real = Figure.savefig
+
+    def savefig(fig, path, *a, **k):
+        titles = [ax.get_title() for ax in fig.axes] + [fig._suptitle.get_text()
+                                                        if fig._suptitle else ""]  # fmt: skip
+        labels = [t.get_text() for ax in fig.axes if ax.get_legend()
+                  for t in ax.get_legend().get_texts()]  # fmt: skip
+        texts[str(path).rsplit("/", 1)[-1]] = (titles, labels)
+        return real(fig, path, *a, **k)
+
+    monkeypatch.setattr(Figure, "savefig", savefig)
+    folder, _, _ = run_dir
+    assert main(["heatmap", str(folder), "-o", str(tmp_path / "heat.png")]) == 0
+    titles, _ = texts["heat.png"]
+    assert "where AGVs waited for a station" in titles and "which segments AGVs drove" in titles
+    assert main(["plot", str(folder), "-o", str(tmp_path / "p")]) == 0
+    (suptitle,) = [t for t in texts["over-time.png"][0] if t]
+    assert suptitle == "run: loops, cnet, 8 AGVs, seed 1, 1200 s"
+    yellow = np.array(mcolors.to_rgb(COLOURS["charging"]))
+    rings = ring_colours(np.arange(1, 11))[:, :3]
+    assert np.linalg.norm(rings - yellow, axis=1).min() > 0.5
+    assert len(RING_SCALE) >= 3

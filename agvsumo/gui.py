@@ -29,7 +29,7 @@ import matplotlib.pyplot as plt
 from matplotlib.colors import to_rgb
 from matplotlib.lines import Line2D
 
-from agvsumo.animate import COLOURS
+from agvsumo.animate import COLOURS, ring_colours
 from agvsumo.files import make_dir
 from agvsumo.layout import Layout
 from agvsumo.track import ACTIVITIES, activity
@@ -45,7 +45,7 @@ def rgba(colour: str, alpha: int = 255) -> tuple[int, int, int, int]:
 
 
 ACTIVITY_RGBA = [rgba(COLOURS[a]) for a in ACTIVITIES]
-PRIORITY_RGBA = [tuple(int(255 * c) for c in plt.get_cmap("viridis")(k / 9)) for k in range(10)]
+PRIORITY_RGBA = [tuple(int(255 * c) for c in rgb) for rgb in ring_colours(range(1, 11))]
 
 
 def circle(x: float, y: float, r: float, n: int = 24) -> list[tuple[float, float]]:
@@ -73,6 +73,24 @@ def view_box(layout: Layout) -> tuple[float, float, float, float]:
     cx, cy, _, h = legend_place(layout)
     return (min(s.x for s in layout) - 4.0, min(s.y for s in layout) - 4.0,
             cx + h * 0.45 + 4.0, cy + h / 2 + 4.0)  # fmt: skip
+
+
+#: pixels across of the sumo-gui window and of its screenshots (``--gui-screenshot``)
+SHOT_WIDTH = 1200
+
+
+def shot_size(layout: Layout) -> tuple[int, int]:
+    """The screenshots' size in pixels: :data:`SHOT_WIDTH` across, as high as the view box
+    (:func:`view_box`) needs at that width (sumo-gui's window under Xvfb was 590 x 156
+    pixels, and the layout a strip in it)."""
+    x0, y0, x1, y1 = view_box(layout)
+    return SHOT_WIDTH, int(min(max(SHOT_WIDTH * (y1 - y0) / (x1 - x0), 300), 1600))
+
+
+def window_args(layout: Layout) -> list[str]:
+    """sumo-gui's window: big enough for the screenshots, its menus and tool bars."""
+    w, h = shot_size(layout)
+    return ["--window-size", f"{w + 40},{h + 160}", "--window-pos", "0,0"]
 
 
 class Overlay:
@@ -103,7 +121,7 @@ class Overlay:
         self._new_deadlocks(events)
         shot = self.screenshots.get(now)
         if shot is not None:  # (sumo-gui writes it when it next draws the view)
-            self.api.gui.screenshot(self.VIEW, str(Path(shot).resolve()))
+            self.api.gui.screenshot(self.VIEW, str(Path(shot).resolve()), *shot_size(self.layout))
 
     def _agvs(self, fleet) -> None:
         for agv in fleet.agvs:
@@ -185,7 +203,15 @@ def write_view_settings(layout: Layout, folder: Path, delay_ms: float) -> Path:
     handles = [Line2D([], [], marker="o", ls="", color=c, label=f"AGV {a}")
                for a, c in COLOURS.items()]  # fmt: skip
     handles += [
-        Line2D([], [], marker="o", ls="", mfc="none", color="#21918c", label="transport waiting"),
+        Line2D(
+            [],
+            [],
+            marker="o",
+            ls="",
+            mfc="none",
+            color=tuple(ring_colours([10])[0]),
+            label="transport waiting",
+        ),
         Line2D([], [], color="#1e88e5", label="AGV -> its transport"),
         Line2D([], [], marker="s", ls="", color="#ffcdd2", label="station held"),
         Line2D([], [], marker="o", ls="", color="#b71c1c", label="deadlock"),

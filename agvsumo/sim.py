@@ -252,10 +252,10 @@ def _start_sumo(config: RunConfig, sumocfg: Path, routes: Path, layout) -> Sumo:
             "--end", str(config.duration + 60), "--no-warnings", "--no-step-log",
             "--time-to-teleport", "-1", *config.sumo_args]  # fmt: skip
     if config.gui:
-        from agvsumo.gui import write_view_settings
+        from agvsumo.gui import window_args, write_view_settings
 
         view = write_view_settings(layout, routes.parent, config.gui_delay)
-        args += ["--gui-settings-file", str(view)]
+        args += ["--gui-settings-file", str(view), *window_args(layout)]
     return Sumo(sumocfg, args, gui=config.gui, paused=config.gui_paused)
 
 

@@ -17,7 +17,7 @@ from PIL import Image
 
 from agvsumo.animate import COLOURS
 from agvsumo.convert import convert_layout
-from agvsumo.gui import PRIORITY_RGBA, RING, rgba, view_box
+from agvsumo.gui import PRIORITY_RGBA, RING, rgba, shot_size, view_box
 from agvsumo.layout import read_layout, write_layout
 from agvsumo.sim import RunConfig, run, write_outputs
 
@@ -125,3 +125,14 @@ def test_waiting_transports_are_rings_at_their_pick_stations(gui_run):
         assert _near(image, px, py, (RING + 1.0) * scale, ring, 90), (t, prio)
     # and the layout's right side holds the legend: nothing of the layout is drawn there
     assert image.shape[1] > 100
+
+
+def test_the_screenshot_shows_the_whole_view(gui_run):
+    """At the size asked for, not sumo-gui's small default window (590 x 156 pixels under
+    Xvfb, issue 30): the view box fills the picture's width or its height."""
+    layout, _, image, _ = gui_run
+    h, w, _ = image.shape
+    assert (w, h) == shot_size(layout)
+    x0, y0, x1, y1 = view_box(layout)
+    scale = min(w / (x1 - x0), h / (y1 - y0))
+    assert max((x1 - x0) * scale / w, (y1 - y0) * scale / h) > 0.99

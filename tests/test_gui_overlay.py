@@ -7,7 +7,7 @@ from types import SimpleNamespace
 from fake_driver import FakeRun
 from test_traffic import ring
 
-from agvsumo.gui import ACTIVITY_RGBA, PRIORITY_RGBA, Overlay
+from agvsumo.gui import ACTIVITY_RGBA, PRIORITY_RGBA, Overlay, shot_size
 from agvsumo.track import ACTIVITIES
 from agvsumo.view import Reroute
 
@@ -61,7 +61,8 @@ def test_the_overlay_draws_what_the_fleet_and_the_transports_do():
         overlay.update(run.time, run.fleet, run.fleet.view(k, 1.0), controller, events)
         run.step()
     assert api.calls[0][0] == "frame"
-    assert ("shot", ("View #0", str(Path("x.png").resolve()))) in api.calls  # at second 3
+    size = shot_size(run.fleet.layout)  # (the whole view, at SHOT_WIDTH pixels across)
+    assert ("shot", ("View #0", str(Path("x.png").resolve()), *size)) in api.calls  # at 3 s
     # AGVs in the colours of what they do: agv1 drives to r5
     moving = ACTIVITY_RGBA[ACTIVITIES.index("moving")]
     assert api.colours["agv1"] == moving

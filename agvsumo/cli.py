@@ -13,7 +13,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from agvsumo import commands
+from agvsumo import commands, result_commands
 from agvsumo.argtypes import duration as _duration
 from agvsumo.argtypes import positive_float as _positive_float
 from agvsumo.argtypes import positive_int as _positive_int
@@ -229,18 +229,18 @@ def _result_commands(sub) -> None:
     )
     p.add_argument("--measures", nargs="+", default=None, help="measures to show")
     p.add_argument("--out", type=Path, default=None, help="write the summary as CSV")
-    p.set_defaults(func=commands.cmd_summarize)
+    p.set_defaults(func=result_commands.cmd_summarize)
     p = sub.add_parser("plot", help="figures from batch results or from one run (PNG)")
     p.add_argument("results", type=Path, help="a results CSV written by batch, or a run's "
                    "--out folder (transports waiting and state of charge over time)")  # fmt: skip
     p.add_argument("-o", "--out", type=Path, required=True, help="folder for the PNG files")
-    p.set_defaults(func=commands.cmd_plot)
+    p.set_defaults(func=result_commands.cmd_plot)
     p = sub.add_parser("heatmap", help="where one run's AGVs stood, waited and drove (PNG)")
     p.add_argument("run", type=Path, help="a run's --out folder")
     p.add_argument("-o", "--out", type=Path, required=True, help="the PNG file to write")
     p.add_argument("--layout", type=Path, default=None,
                    help="the layout file (default: the one of the run's scenario)")  # fmt: skip
-    p.set_defaults(func=commands.cmd_heatmap)
+    p.set_defaults(func=result_commands.cmd_heatmap)
     p = sub.add_parser("animate", help="an animation of one run (GIF, or MP4 with ffmpeg)")
     p.add_argument("run", type=Path, help="a run's --out folder (with positions.csv)")
     p.add_argument("-o", "--out", type=Path, required=True, help="run.gif or run.mp4")
@@ -251,7 +251,7 @@ def _result_commands(sub) -> None:
     p.add_argument("--fps", type=int, default=10, help="frames per second of the animation")
     p.add_argument("--layout", type=Path, default=None,
                    help="the layout file (default: the one of the run's scenario)")  # fmt: skip
-    p.set_defaults(func=commands.cmd_animate)
+    p.set_defaults(func=result_commands.cmd_animate)
 
 
 def _demand_commands(sub) -> None:

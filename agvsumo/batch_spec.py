@@ -163,6 +163,11 @@ def read_spec(path: str | Path, profile: str | None = None) -> Spec:
             runs += [Run(scenario, controller, seed, duration, agvs, settings, str(base),
                          replay, demand_dir, profile, runs_as[scenario])
                      for seed in seeds]  # fmt: skip
+    for w in (v for n, vs in [*grid.items(), *((k, [v]) for k, v in fixed.items())]
+              if n == "warmup" for v in vs):  # fmt: skip
+        if isinstance(w, int | float) and w >= duration:
+            raise ScenarioError(f"warmup = {w}: must be shorter than duration = {duration:g}",
+                                where)  # fmt: skip
     params = sorted({n for n in list(grid) + list(fixed) if n != "agvs"})
     return Spec(path, runs, results, params)
 
@@ -208,9 +213,16 @@ def _profile(name, where: str) -> str:
 
 def _seeds(spec: dict, where: str) -> list[int]:
     seeds = spec.get("seeds", 1)
-    if isinstance(seeds, int) and not isinstance(seeds, bool) and seeds > 0:
+    if isinstance(seeds, int) and not isinstance(seeds, bool):
+        if seeds < 1:
+            raise ScenarioError(f"seeds = {seeds}: a number of seeds (at least 1) or a list "
+                                "of seeds", where)  # fmt: skip
         return list(range(seeds))
-    return _list(spec, "seeds", int, where)
+    out = _list(spec, "seeds", int, where)
+    bad = [s for s in out if not 0 <= s < 2**32]
+    if bad:
+        raise ScenarioError(f"seed {bad[0]}: must be from 0 to {2**32 - 1}", where)
+    return out
 
 
 def _duration(spec: dict, where: str) -> float:

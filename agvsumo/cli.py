@@ -50,7 +50,8 @@ def _import_options(p: argparse.ArgumentParser) -> None:
     )
 
 
-_LAYOUT_FILE = "layout file: agvsumo XML, openTCS plant model or LIF (told apart by content)"
+_LAYOUT_FILE = ("layout file: agvsumo XML, openTCS plant model, LIF, or a SUMO .net.xml or "
+                ".sumocfg (told apart by content)")  # fmt: skip
 
 
 def _profile_option(p: argparse.ArgumentParser, default: str) -> None:
@@ -61,7 +62,8 @@ def _profile_option(p: argparse.ArgumentParser, default: str) -> None:
         default=None,
         metavar="NAME",
         help=f"a named set of settings ({', '.join(PROFILES)}: the report's conditions), under "
-        f"the scenario's and --set (docs/running.md); default: {default}",
+        f"the scenario's settings and --set or a spec's [set] (docs/running.md); default: "
+        f"{default}",
     )
 
 
@@ -79,8 +81,10 @@ def _layout_commands(sub) -> None:
                    "capacity)")  # fmt: skip
     _import_options(p)
     p.set_defaults(func=commands.cmd_convert)
-    p = sub.add_parser("import", help="import an openTCS plant model or a LIF file")
-    p.add_argument("layout", type=Path, help="openTCS plant model (XML) or LIF file (JSON)")
+    p = sub.add_parser("import", help="import an openTCS plant model, a LIF file or a SUMO "
+                       "network")  # fmt: skip
+    p.add_argument("layout", type=Path, help="openTCS plant model (XML), LIF file (JSON), or "
+                   "a SUMO .net.xml or .sumocfg (docs/import.md)")  # fmt: skip
     p.add_argument("-o", "--out", type=Path, required=True, help="layout XML file to write")
     _import_options(p)
     p.set_defaults(func=commands.cmd_import)
@@ -94,7 +98,7 @@ def _layout_commands(sub) -> None:
 
 def _run_command(sub) -> None:
     p = sub.add_parser("run", help="simulate a scenario and print the report's measures")
-    p.add_argument("scenario", type=Path, help="a .sumocfg with its .agvsumo.toml beside it")
+    p.add_argument("scenario", type=Path, help="a .sumocfg (agvsumo's, or one drawn in netedit)")
     p.add_argument("--controller", default="cnet", help="controller name (default cnet)")
     p.add_argument("--agvs", type=_positive_int, default=None, help="fleet size")
     p.add_argument(
@@ -227,7 +231,8 @@ def _result_commands(sub) -> None:
         metavar="COLUMN=VALUE",
         help="compare against this configuration, in %%",
     )
-    p.add_argument("--measures", nargs="+", default=None, help="measures to show")
+    p.add_argument("--measures", action="append", default=None, metavar="M[,M...]",
+                   help="measures to show (repeatable, or comma-separated)")  # fmt: skip
     p.add_argument("--out", type=Path, default=None, help="write the summary as CSV")
     p.set_defaults(func=result_commands.cmd_summarize)
     p = sub.add_parser("plot", help="figures from batch results or from one run (PNG)")
@@ -257,7 +262,7 @@ def _result_commands(sub) -> None:
 def _demand_commands(sub) -> None:
     """Demand and peer-taxi: replayed transports."""
     p = sub.add_parser("demand", help="write a replay demand CSV (the same for every controller)")
-    p.add_argument("scenario", type=Path, help="a .sumocfg with its .agvsumo.toml beside it")
+    p.add_argument("scenario", type=Path, help="a .sumocfg (agvsumo's, or one drawn in netedit)")
     p.add_argument("-o", "--out", type=Path, required=True, help="the CSV to write")
     p.add_argument(
         "--rate",
@@ -271,7 +276,7 @@ def _demand_commands(sub) -> None:
     p.add_argument("--seed", type=_seed, default=0, help="random seed (default 0)")
     p.set_defaults(func=commands.cmd_demand)
     p = sub.add_parser("peer-taxi", help="SUMO's own taxi dispatcher on the same demand")
-    p.add_argument("scenario", type=Path, help="a .sumocfg with its .agvsumo.toml beside it")
+    p.add_argument("scenario", type=Path, help="a .sumocfg (agvsumo's, or one drawn in netedit)")
     p.add_argument(
         "--demand", type=Path, required=True, help="demand CSV (time,pick,drop,priority)"
     )

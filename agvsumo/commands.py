@@ -8,7 +8,6 @@ as one line.
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from pathlib import Path
 
@@ -161,6 +160,8 @@ def cmd_run(args: argparse.Namespace) -> int:
         raise AgvsumoError(f"--gui-delay {args.gui_delay:g}: must be 0 or more")
     _check_gui(args)
     _check_trace(args)
+    if args.out is not None and args.out.is_dir():
+        _remove_stale(args.out, config.positions_every > 0, args.sumo_output)
     if config.sumo_args and args.out is not None:
         make_dir(args.out)  # (SUMO writes its outputs there as it runs)
     result = run(config)
@@ -178,25 +179,35 @@ def cmd_run(args: argparse.Namespace) -> int:
     return EXIT_STATUS.get(result.status, 3)
 
 
+def _remove_stale(out: Path, positions: bool, sumo_output: str | None) -> None:
+    """Files of an earlier run into ``out`` that this run does not write again: left
+    there, ``animate`` drew the earlier run's positions as this run's."""
+    from agvsumo.sumo_outputs import OUTPUTS
+
+    wanted = {n.strip() for n in (sumo_output or "").split(",")}
+    stale = [out / f"{n}.xml" for n in OUTPUTS if n not in wanted]
+    stale += [] if positions else [out / "positions.csv"]
+    for path in (p for p in stale if p.is_file()):
+        path.unlink()
+        print(f"agvsumo: removed {path}, an earlier run's (this run does not write it)",
+              file=sys.stderr)  # fmt: skip
+
+
 def _check_gui(args: argparse.Namespace) -> None:
-    """sumo-gui needs a display: without one it is said at once, with what to do, not
-    after a minute of retries and 180 lines of FOX warnings. Options that only act with
-    --gui or --out are named when given without them."""
+    """sumo-gui needs a display (:mod:`agvsumo.display`): without one it is said at once,
+    with what to do. Options that only act with --gui or --out are named when given
+    without them."""
     for given, name in ((args.gui_delay, "--gui-delay"), (args.gui_paused, "--gui-paused"),
                         (args.gui_screenshot, "--gui-screenshot")):  # fmt: skip
         if given and not args.gui:
             print(f"agvsumo: warning: {name} does nothing without --gui", file=sys.stderr)
     if args.positions_every is not None and args.out is None:
         print("agvsumo: warning: --positions-every does nothing without --out", file=sys.stderr)
-    if (
-        args.gui
-        and sys.platform.startswith("linux")
-        and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
-    ):
-        raise AgvsumoError("--gui: no display (DISPLAY is not set); run it under Xvfb "
-                           "(xvfb-run -a python -m agvsumo run ... --gui), or make pictures "
-                           "without one: animate (a GIF of the run), heatmap, run --out "
-                           "then plot")  # fmt: skip
+    from agvsumo.display import WHAT_TO_DO, display_problem
+
+    problem = display_problem() if args.gui else None
+    if problem:
+        raise AgvsumoError(f"--gui: {problem}; {WHAT_TO_DO}")
 
 
 def _check_trace(args: argparse.Namespace) -> None:
@@ -238,7 +249,7 @@ def cmd_batch(args: argparse.Namespace) -> int:
     if failed:  # (a run that ended in a deadlock or a livelock is a result, not a failure)
         print(
             f"agvsumo: error: {failed} of {len(spec.runs)} runs failed: their rows in {out} "
-            "say why (status failed, error); batch again to retry them",
+            "say why (status failed, error); batch --retry-failed runs them again",
             file=sys.stderr,
         )
         return 1
@@ -281,7 +292,8 @@ def cmd_demand(args: argparse.Namespace) -> int:
         scenario.layout, args.rate, args.duration, np.random.default_rng(args.seed)
     )
     write_demand_rows(rows, args.out)
-    print(f"wrote {args.out} ({len(rows)} transports over {args.duration:g} s)")
+    print(f"wrote {args.out} ({len(rows)} transport{'' if len(rows) == 1 else 's'} over "
+          f"{args.duration:g} s)")  # fmt: skip
     return 0
 
 

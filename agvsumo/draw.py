@@ -21,7 +21,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.collections import LineCollection
 
-from agvsumo.files import make_dir
+from agvsumo.files import make_dir, png_path
 from agvsumo.layout import Layout
 from agvsumo.topology import Topology
 
@@ -39,8 +39,7 @@ def draw_layout(layout: Layout, path: str | Path, labels: bool = True) -> Path:
     """Draw ``layout`` into the PNG ``path`` (``.png`` added where it has no suffix, as
     matplotlib does: the path returned is the one written)."""
     path = Path(path)
-    if not path.suffix:
-        path = path.with_name(f"{path.name}.png")
+    path = png_path(path)
     xs = np.array([s.x for s in layout])
     ys = np.array([s.y for s in layout])
     span = max(np.ptp(xs), np.ptp(ys), 1.0)

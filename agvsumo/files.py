@@ -50,3 +50,9 @@ def _why(exc: OSError, path: Path) -> str:
         if part.exists() and not part.is_dir():
             return f"{part} is a file, not a folder"
     return exc.strerror or str(exc)
+
+
+def png_path(path: Path) -> Path:
+    """``path``, with ``.png`` added where it has no suffix (matplotlib would add it)."""
+    path = Path(path)
+    return path if path.suffix else path.with_name(f"{path.name}.png")

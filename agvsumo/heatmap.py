@@ -24,7 +24,7 @@ from matplotlib.collections import LineCollection
 from matplotlib.colors import ListedColormap, Normalize
 
 from agvsumo.errors import AgvsumoError
-from agvsumo.files import make_dir
+from agvsumo.files import make_dir, png_path
 from agvsumo.layout import Layout, read_layout
 
 EMPTY = "#dddddd"  # a station or segment nothing happened on
@@ -93,6 +93,7 @@ def draw_heatmap(layout: Layout, stations: pd.DataFrame, segments: pd.DataFrame,
         ax.set_yticks([])
     fig.suptitle(title or layout.name)
     fig.tight_layout()
+    path = png_path(path)
     make_dir(path.parent)
     fig.savefig(path)
     plt.close(fig)
@@ -129,8 +130,13 @@ def _draw_segments(ax, layout: Layout, values, cmap, label, fig) -> None:
 def _draw_stations(ax, layout: Layout, values: pd.Series, cmap, label, fig) -> None:
     ids = list(layout.stations)
     v = values.reindex(ids).fillna(0.0).to_numpy()
-    norm, cmap = Normalize(0, max(v.max(), 1e-9)), _strong(cmap)
     xs, ys = [layout.stations[i].x for i in ids], [layout.stations[i].y for i in ids]
+    if not v.any():  # nothing to colour: say so, not a scale of 0 to 1e-9
+        ax.scatter(xs, ys, c=EMPTY, s=12, zorder=3, edgecolors="none")
+        ax.text(0.5, 0.02, f"none: {label.split(' (')[0]}, 0 everywhere", fontsize=8,
+                transform=ax.transAxes, ha="center", va="bottom")  # fmt: skip
+        return
+    norm, cmap = Normalize(0, v.max()), _strong(cmap)
     colours = [EMPTY if x == 0 else cmap(norm(x)) for x in v]
     ax.scatter(xs, ys, c=colours, s=12 + 60 * norm(v), zorder=3, edgecolors="none")
     for k in np.argsort(-v)[:3]:  # name the three worst

@@ -39,7 +39,9 @@ def summary_json(result: RunResult) -> str:
     transport picked: NaN) is ``null``, as JSON has no NaN."""
     summary = {
         "config": {
-            k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(result.config).items()
+            # (absolute: heatmap and animate read the scenario from any folder)
+            k: (str(v.resolve()) if isinstance(v, Path) else v)
+            for k, v in asdict(result.config).items()
         },
         "status": result.status,
         "warnings": result.warnings,

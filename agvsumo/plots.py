@@ -71,23 +71,27 @@ def measure_vs_parameter(
     numeric = _numeric(data["_x"])
     values = sorted(data["_x"].dropna().unique(), key=str)
     fig, ax = plt.subplots(figsize=(6, 4))
-    for controller, group in data.groupby("controller"):
+    # a controller without the parameter (cnet has no paramPrior) has nothing to draw here
+    groups = [(c, g) for c, g in data.groupby("controller") if g["_x"].notna().any()]
+    for k, (controller, group) in enumerate(groups):
         stats = group.groupby("_x")[measure].agg(["mean", ci95]).sort_index()
+        # (every measure is 0 or more: an interval is not drawn below 0)
+        low = np.minimum(stats["ci95"], stats["mean"].clip(lower=0))
         if numeric:
             xs = stats.index.to_numpy(dtype=float)
             ax.plot(xs, stats["mean"], marker="o", label=controller)
-            ax.fill_between(xs, stats["mean"] - stats["ci95"], stats["mean"] + stats["ci95"],
+            ax.fill_between(xs, stats["mean"] - low, stats["mean"] + stats["ci95"],
                             alpha=0.2)  # fmt: skip
         else:
-            xs = [values.index(v) for v in stats.index]
-            ax.errorbar(xs, stats["mean"], yerr=stats["ci95"], marker="o", linestyle="none",
+            dodge = 0.12 * (k - (len(groups) - 1) / 2)  # side by side, not on top
+            xs = [values.index(v) + dodge for v in stats.index]
+            ax.errorbar(xs, stats["mean"], yerr=[low, stats["ci95"]], marker="o", linestyle="none",
                         capsize=3, label=controller)  # fmt: skip
     if not numeric:
         ax.set_xticks(range(len(values)), [str(v) for v in values])
     ax.set_xlabel(xlabel or parameter)
     ax.set_ylabel(LABELS.get(measure, measure))
-    others = [c for c in config_columns(frame) if c not in ("scenario", "controller", parameter)
-              and frame[c].nunique() > 1]  # fmt: skip
+    others = _others(frame, parameter)
     if others:
         ax.set_title(f"mean over {', '.join(others)}", fontsize=9)
     ax.legend()
@@ -95,12 +99,19 @@ def measure_vs_parameter(
     return _save(fig, path)
 
 
+def _others(frame: pd.DataFrame, parameter: str) -> list[str]:
+    """The configuration columns other than ``parameter`` that vary: a mean is over them."""
+    return [c for c in config_columns(frame) if c not in ("scenario", "controller", parameter)
+            and frame[c].nunique() > 1]  # fmt: skip
+
+
 def _numeric(values: pd.Series) -> bool:
     """Whether a parameter's values are numbers to draw on a continuous axis (booleans,
     and numbers written as text of a boolean, are not)."""
     if values.dtype == bool or set(map(str, values.dropna().unique())) <= {"True", "False"}:
         return False
-    return bool(pd.to_numeric(values, errors="coerce").notna().all())
+    given = values.dropna()  # (a controller without the parameter has no value for it)
+    return bool(len(given)) and bool(pd.to_numeric(given, errors="coerce").notna().all())
 
 
 def field_vs_cnet(frame: pd.DataFrame, path: Path, measures: list[str] | None = None) -> Path:
@@ -184,6 +195,9 @@ def wait_by_priority(frame: pd.DataFrame, path: Path, parameter: str = "paramPri
                 label=f"{parameter} = {value:g}")  # fmt: skip
     ax.set_xlabel("initial priority")
     ax.set_ylabel("normalised average wait")
+    others = _others(data[data[parameter].notna()], parameter)
+    who = ", ".join(sorted(data.loc[data[parameter].notna(), "controller"].unique()))
+    ax.set_title(f"{who}{': mean over ' + ', '.join(others) if others else ''}", fontsize=9)
     ax.legend()
     ax.grid(alpha=0.3)
     return _save(fig, path)

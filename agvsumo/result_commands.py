@@ -7,6 +7,10 @@ import argparse
 from pathlib import Path
 
 from agvsumo.errors import AgvsumoError
+from agvsumo.files import make_dir, write_atomically
+
+#: numeric columns of a results file that are not measures
+NOT_MEASURES = ("seed", "complete", "wall_s", "duration")
 
 
 def cmd_summarize(args: argparse.Namespace) -> int:
@@ -15,11 +19,14 @@ def cmd_summarize(args: argparse.Namespace) -> int:
     from agvsumo.results import read_results
     from agvsumo.summary import DEFAULT_MEASURES, against_baseline, config_columns, summarize
 
+    if args.out is not None:
+        make_dir(args.out.parent)  # (before the table: a bad --out prints no table)
     frame = read_results(args.results)
-    measures = args.measures or [m for m in DEFAULT_MEASURES if m in frame]
+    asked = [m for text in args.measures or [] for m in text.split(",") if m]
+    measures = asked or [m for m in DEFAULT_MEASURES if m in frame]
     unknown = [m for m in measures if m not in frame]
     if unknown:
-        configs = set(config_columns(frame))
+        configs = {*config_columns(frame), *NOT_MEASURES}
         known = sorted(c for c in frame if is_numeric_dtype(frame[c]) and c not in configs)
         raise AgvsumoError(f"--measures {' '.join(unknown)}: not in {args.results} (its "
                            f"measures: {', '.join(known)})")  # fmt: skip
@@ -29,7 +36,7 @@ def cmd_summarize(args: argparse.Namespace) -> int:
     with pd_options():
         print(table.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
     if args.out is not None:
-        table.to_csv(args.out, index=False)
+        write_atomically(args.out, lambda p: table.to_csv(p, index=False))
         print(f"wrote {args.out}")
     return 0
 
@@ -40,6 +47,9 @@ def cmd_plot(args: argparse.Namespace) -> int:
     from agvsumo.plots import plot_all, run_over_time
     from agvsumo.results import read_results
 
+    if args.out.suffix.lower() in (".png", ".pdf", ".svg", ".jpg"):
+        raise AgvsumoError(f"-o {args.out}: plot writes several pictures into a folder; "
+                           f"name one, such as {args.out.with_suffix('')}")  # fmt: skip
     if args.results.is_dir():  # a run's --out folder
         samples = args.results / "samples.csv"
         if not samples.is_file():

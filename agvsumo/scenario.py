@@ -226,6 +226,21 @@ class FileSettings(dict):
         self.source = source
 
 
+def _check_battery_keys(table: dict, where: str) -> None:
+    """A ``[battery]`` table's keys are the battery settings without ``battery_``."""
+    from agvsumo.battery import battery_params
+
+    short = sorted(k.removeprefix("battery_") for k in battery_params() if k != "battery")
+    for key in table:
+        if key.startswith("battery_") and key.removeprefix("battery_") in short:
+            raise ScenarioError(f"[battery] {key}: inside [battery] write "
+                                f"{key.removeprefix('battery_')} ({key} is its name for "
+                                "--set and [settings])", where)  # fmt: skip
+        if key not in short:
+            raise ScenarioError(f"[battery] unknown key {key!r} (known: {', '.join(short)})",
+                                where)  # fmt: skip
+
+
 @dataclass(frozen=True)
 class Scenario:
     """A loaded scenario: its files, its layout and its agvsumo settings."""
@@ -242,12 +257,14 @@ class Scenario:
         ``battery = true`` with each of its keys as a ``battery_`` setting; the settings
         file named, for the errors about them."""
         out = dict(self.settings.get("settings", {}))
+        where = str(self.sumocfg.with_name(
+            self.sumocfg.name.removesuffix(".sumocfg") + SETTINGS_SUFFIX))  # fmt: skip
         table = self.settings.get("battery")
         if isinstance(table, dict):
+            _check_battery_keys(table, where)
             out["battery"] = True
             out.update((f"battery_{k}", v) for k, v in table.items())
-        return FileSettings(out, str(self.sumocfg.with_name(
-            self.sumocfg.name.removesuffix(".sumocfg") + SETTINGS_SUFFIX)))  # fmt: skip
+        return FileSettings(out, where)
 
     def starts(self, n: int, topology: Topology | None = None) -> list[str]:
         """Start stations for ``n`` AGVs: the listed ones first, then the default rule."""

@@ -68,7 +68,9 @@ def resolve_params(
     ``--set``."""
     classes = registry()
     if controller not in classes:
-        raise AgvsumoError(f"unknown controller {controller!r} (known: {', '.join(classes)})")
+        taxi = "; the SUMO taxi peer runs with peer-taxi" if controller.startswith("taxi") else ""
+        raise AgvsumoError(f"unknown controller {controller!r} (known: {', '.join(classes)})"
+                           f"{taxi}")  # fmt: skip
     cparams = classes[controller].PARAMS
     known = {**RUN_PARAMS, **cparams}
     values = _parse_settings(known, _sources(profile, scenario_settings, overrides, known))

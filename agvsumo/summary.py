@@ -86,7 +86,8 @@ def against_baseline(summary: pd.DataFrame, baseline: dict[str, str],
     refs = [_match(row, bases, others) for _, row in summary.iterrows()]
     for m in measures:
         ref = np.array([math.nan if r is None else float(r[m]) for r in refs])
-        out[f"{m}_vs_base_pct"] = 100.0 * (out[m].to_numpy(dtype=float) - ref) / ref
+        with np.errstate(divide="ignore", invalid="ignore"):  # (a baseline of 0: inf, NaN)
+            out[f"{m}_vs_base_pct"] = 100.0 * (out[m].to_numpy(dtype=float) - ref) / ref
     return out
 
 

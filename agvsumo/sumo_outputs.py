@@ -12,10 +12,19 @@ passes any other SUMO option as it is, except the ones the fleet depends on
 
 from __future__ import annotations
 
+import functools
 import shlex
+import subprocess
+import tempfile
+from importlib import metadata
 from pathlib import Path
 
+import sumo
+from lxml import etree
+
 from agvsumo.errors import AgvsumoError
+
+SUMO_VERSION = metadata.version("eclipse-sumo")
 
 #: name -> SUMO's options that write it (the file's path follows the first)
 OUTPUTS: dict[str, tuple[str, ...]] = {
@@ -51,9 +60,33 @@ def sumo_args(outputs: str | None, extra: list[str], out: Path | None) -> tuple[
         args += [first, str(Path(out) / f"{name}.xml"), *rest]
     for arg in extra:
         words = shlex.split(arg)
-        for option in (w.split("=", 1)[0] for w in words if w.startswith("-")):
+        for option in (w.split("=", 1)[0] for w in words if _is_option(w)):
             if option in RESERVED:
                 raise AgvsumoError(f"--sumo-arg {arg!r}: agvsumo sets {option} itself (the "
                                    "fleet depends on it)")  # fmt: skip
+            if option not in sumo_options():
+                raise AgvsumoError(f"--sumo-arg {arg!r}: SUMO {SUMO_VERSION} has no option "
+                                   f"{option} (sumo --help lists them)")  # fmt: skip
         args += words
     return tuple(args)
+
+
+def _is_option(word: str) -> bool:
+    return word.startswith("-") and not word[1:2].isdigit() and word[1:2] not in ("", ".")
+
+
+@functools.cache
+def sumo_options() -> frozenset[str]:
+    """Every option of the ``sumo`` binary, as ``--name`` and its synonyms (``-c``), from
+    the template SUMO writes (``sumo --save-template``)."""
+    binary = Path(sumo.SUMO_HOME) / "bin" / "sumo"
+    with tempfile.TemporaryDirectory() as tmp:
+        template = Path(tmp) / "template.xml"
+        subprocess.run([str(binary), "--save-template", str(template)], check=True,
+                       capture_output=True)  # fmt: skip
+        root = etree.parse(str(template)).getroot()
+    names = set()
+    for option in (e for group in root for e in group if isinstance(e.tag, str)):
+        for name in [option.tag, *option.get("synonymes", "").split()]:
+            names.add(f"-{name}" if len(name) == 1 else f"--{name}")
+    return frozenset(names)

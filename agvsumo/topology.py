@@ -245,12 +245,17 @@ class Topology:
     def describe(self) -> str:
         """One line: core, regions, chains, blocks and capacity."""
         kinds = [z.kind for z in self.zones.values()]
+        inside = sum(len(z.stations) for z in self.regions)
         return (
-            f"core {len(self.core)} stations, {kinds.count(REGION)} dead-end regions "
-            f"({sum(len(z.stations) for z in self.regions)} stations), {kinds.count(CHAIN)} "
-            f"one-track chains, {kinds.count(BLOCK)} blocks, {len(self.units)} units; "
-            f"capacity {self.capacity} AGVs"
+            f"core {_n(len(self.core), 'station')}, {_n(kinds.count(REGION), 'dead-end region')} "
+            f"({_n(inside, 'station')}), {_n(kinds.count(CHAIN), 'one-track chain')}, "
+            f"{_n(kinds.count(BLOCK), 'block')}, {_n(len(self.units), 'unit')}; "
+            f"capacity {_n(self.capacity, 'AGV')}"
         )
+
+
+def _n(count: int, noun: str) -> str:
+    return f"{count} {noun}{'' if count == 1 else 's'}"
 
 
 def _senses(directions) -> dict[tuple[str, str], int]:

@@ -25,7 +25,7 @@ W = "scenarios/warehouse.sumocfg"
     (["generate", "mesh", "-o", "FILE/m.xml"], "FILE is a file, not a folder"),
     (["convert", "networks/warehouse.xml", "-o", "FILE/w"], "FILE is a file, not a folder"),
     (["run", "BAD/warehouse.sumocfg", "--duration", "5"],
-     "BAD/warehouse.agvsumo.toml: unknown setting 'battery_nosuch'"),
+     "BAD/warehouse.agvsumo.toml: [battery] unknown key 'nosuch' (known: base_w"),
 ])  # fmt: skip
 def test_a_wrong_value_is_one_line_naming_it(args, needle, tmp_path):
     file = tmp_path / "FILE"
@@ -103,6 +103,12 @@ def test_gui_without_a_display_says_so_at_once_and_how_to_get_one():
                           timeout=60)  # fmt: skip
     err = one_line_error(proc, 1)
     assert "no display" in err and "xvfb-run" in err and "animate" in err
+    env["DISPLAY"] = ":987"  # set, but no X server there (a stale ssh display): at once too
+    proc = subprocess.run([sys.executable, "-m", "agvsumo", "run", W, "--gui", "--duration",
+                           "5"], cwd=ROOT, capture_output=True, text=True, env=env,
+                          timeout=20)  # fmt: skip
+    err = one_line_error(proc, 1)
+    assert "no X server answers at DISPLAY=:987" in err and "xvfb-run" in err
 
 
 def test_options_that_need_gui_or_out_say_so():
@@ -168,3 +174,53 @@ def test_the_conventions_of_a_simulation_tool(tmp_path):
     rows = len((tmp_path / "s.results.csv").read_text().splitlines())
     assert cli("batch", spec, "-q", "--retry-failed").returncode == 1  # (it fails again)
     assert len((tmp_path / "s.results.csv").read_text().splitlines()) == rows + 1
+
+
+def test_what_a_second_walk_found(tmp_path):
+    """Issue 30, walked again by someone who had not written the fixes: each of these
+    failed before its fix."""
+    import json
+
+    spec = tmp_path / "s.toml"
+    bad_specs = [("seeds = [-1]\n", "seed -1: must be from 0"),
+                 ("seeds = 0\n", "seeds = 0: a number of seeds (at least 1)"),
+                 ("[set]\nwarmup = 200\n", "warmup = 200: must be shorter than")]  # fmt: skip
+    for body, needle in bad_specs:
+        spec.write_text(f'scenarios = ["{ROOT / W}"]\ncontrollers = ["cnet"]\nduration = 120\n'
+                        + body)  # fmt: skip
+        assert needle in one_line_error(cli("batch", spec, "--dry-run"), 1)
+    out = tmp_path / "run"
+    assert cli("run", W, "--duration", "20", "-q", "--out", out).returncode == 0
+    assert (out / "positions.csv").is_file()
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["config"]["scenario"] == str(ROOT / W)  # absolute: read from anywhere
+    proc = subprocess.run([sys.executable, "-m", "agvsumo", "heatmap", str(out), "-o",
+                           str(tmp_path / "heat")], cwd=tmp_path, capture_output=True,
+                          text=True, timeout=120)  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    assert f"wrote {tmp_path / 'heat.png'}" in proc.stdout and (tmp_path / "heat.png").is_file()
+    proc = cli("run", W, "--duration", "20", "-q", "--out", out, "--positions-every", "0")
+    assert "removed" in proc.stderr and not (out / "positions.csv").exists()
+    assert "name one, such as" in one_line_error(cli("plot", out, "-o", tmp_path / "f.png"), 1)
+    csv = tmp_path / "no" / "dir" / "s.csv"
+    proc = cli("summarize", "results/report-6.2.3.csv", "--measures", "wait_s,distance_ratio",
+               "--out", csv)  # fmt: skip
+    assert proc.returncode == 0 and csv.is_file() and "distance_ratio" in csv.read_text()
+    err = one_line_error(cli("summarize", "results/report-6.2.3.csv", "--measures", "x"))
+    assert "seed" not in err.split("its measures:")[1] and "wall_s" not in err
+    assert "runs with peer-taxi" in one_line_error(cli("run", W, "--controller", "taxi"), 1)
+
+
+def test_a_parameter_one_controller_lacks_is_still_a_number_and_a_refusal_says_what_differs():
+    import json
+
+    import pandas as pd
+
+    from agvsumo.plots import _numeric
+    from agvsumo.tuning.study import _differing
+
+    assert _numeric(pd.Series([0.0, 5.0, float("nan")]))  # cnet has no paramPrior
+    assert not _numeric(pd.Series([True, False, None]))
+    old = json.dumps({"seeds": 3, "duration": 3600.0, "space": {"a": 1}})
+    new = json.dumps({"seeds": 2, "duration": 3600.0, "space": {"a": 1}})
+    assert _differing(old, new) == "seeds: 3 -> 2"

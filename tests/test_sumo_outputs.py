@@ -23,7 +23,7 @@ def test_sumo_outputs_refuse_what_would_break_the_run():
     for args, needle in [
         (["--sumo-output", "fcd"], "give --out DIR too"),
         (["--sumo-arg=--time-to-teleport 10"], "agvsumo sets --time-to-teleport itself"),
-        (["--sumo-arg=--nosuch-option 1"], "SUMO did not start"),
+        (["--sumo-arg=--nosuch-option 1"], "SUMO 1.28.0 has no option --nosuch-option"),
     ]:
         proc = cli("run", W, "--duration", "5", "-q", *args)
         assert proc.returncode == 1 and needle in proc.stderr, proc.stderr

@@ -162,6 +162,15 @@ def _storage(cfg: TuneConfig) -> str:
     return f"sqlite:///{cfg.study_path.resolve()}"
 
 
+def _differing(old: str | None, new: str) -> str:
+    """The options in which a study's key and this tuning's differ, as ``name: was -> now``."""
+    was, now = json.loads(old or "{}"), json.loads(new)
+    names = [k for k in now if was.get(k) != now[k]]
+    return ", ".join(f"{k}: {was.get(k)} -> {now[k]}" for k in names if k != "space") or (
+        "the search space" if names else "unknown"
+    )
+
+
 def _open_study(cfg: TuneConfig, space: dict) -> None:
     """Create the study, or check that the one in the file has these options."""
     import optuna
@@ -176,8 +185,8 @@ def _open_study(cfg: TuneConfig, space: dict) -> None:
     for old in optuna.get_all_study_summaries(storage):
         if old.study_name == cfg.name and old.user_attrs.get("key") != key:
             raise AgvsumoError(f"{cfg.study_path}: holds a study of {cfg.name} with other "
-                               "options (objective, seeds, duration, settings); give another "
-                               "--study")  # fmt: skip
+                               f"options ({_differing(old.user_attrs.get('key'), key)}); give "
+                               "another --study")  # fmt: skip
     study = optuna.create_study(storage=storage, study_name=cfg.name,
                                 directions=["minimize"] * len(names),
                                 load_if_exists=True)  # fmt: skip

@@ -41,6 +41,7 @@ def test_a_committed_report_profile_row_reproduces():
     reproduces("report-6.2.3-report-profile.toml", lambda r: r.controller == "cnet" and r.seed == 2)
 
 
+@pytest.mark.slow  # (28 s; CI's results check samples these rows too)
 @pytest.mark.parametrize(("controller", "rate"), [("field", "0.0002"), ("central", "0.00035")])
 def test_a_committed_battery_row_reproduces(controller, rate):
     reproduces("batteries.toml", lambda r: r.controller == controller and r.seed == 1

@@ -174,6 +174,7 @@ def test_a_bad_broker_is_a_one_line_error(cfg, url, says):
     assert r.stderr.count("\n") == 1 and says in r.stderr and "Traceback" not in r.stderr
 
 
+@pytest.mark.slow  # (19 s; the other broker tests of the fast tier drive orders too)
 def test_the_demo_master_control_of_the_docs_drives_the_plant(broker):
     cfg = ROOT / "scenarios" / "plant.sumocfg"
     proc = bridge(cfg, broker, agvs=2)

@@ -38,7 +38,7 @@ COLOURS = {
     "loaded": "#fb8c00",
     "dwelling": "#8e24aa",
     "waiting": "#e53935",
-    "charging": "#fdd835",
+    "charging": "#43a047",  # (green: SUMO draws its charging stations yellow)
 }
 MAX_FRAMES = 300  # frames when --every is not given
 #: initial priorities (1-10, report 4.3.2) the legend shows as the rings' scale
@@ -47,7 +47,7 @@ RING_SCALE = (1, 5, 10)
 
 def ring_colours(priority: np.ndarray) -> np.ndarray:
     """A waiting transport's ring by its initial priority: light blue (1) to dark purple
-    (10), a map with no yellow, the charging AGV's colour."""
+    (10): no green, the charging AGV's colour, and no yellow, SUMO's charging stations'."""
     return plt.get_cmap("BuPu")(0.35 + 0.65 * (np.asarray(priority, float) - 1) / 9)
 
 

@@ -40,6 +40,7 @@ from __future__ import annotations
 import itertools
 import json
 import math
+import os
 import sys
 import tomllib
 from dataclasses import dataclass
@@ -150,7 +151,8 @@ def read_spec(path: str | Path, profile: str | None = None) -> Spec:
             raise ScenarioError(f"grid.{name} must be a non-empty list", where)
         for v in values:
             _check_value(name, v, controllers, known_by, classes, where)
-    results = base / spec.get("results", f"{path.stem}.results.csv")
+    # (normalised: batch said it wrote specs/../results/x.csv)
+    results = Path(os.path.normpath(base / spec.get("results", f"{path.stem}.results.csv")))
     demand_dir = str(results.parent / f"{results.stem}.demand") if replay else ""
     runs = []
     for scenario, controller in itertools.product(scenarios, controllers):

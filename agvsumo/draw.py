@@ -85,6 +85,9 @@ def draw_layout(layout: Layout, path: str | Path, labels: bool = True) -> Path:
     for bidi, (colour, lw, label) in SEGMENT_STYLES.items():
         if any(seg.bidirectional == bidi for seg in layout.segments):
             ax.plot([], [], color=colour, lw=lw, label=label)  # (a legend entry only)
+    if any(s.length > layout.straight_distance(s.start, s.end) + 1e-6 for s in layout.segments):
+        ax.plot([], [], color="#757575", lw=1.0, ls="--",
+                label="dashed: a curve (longer than the straight line)")  # fmt: skip
     ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8)
     make_dir(path.parent)
     # the legend sits outside the axes: tight_layout alone cut it and the y label off

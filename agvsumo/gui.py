@@ -5,8 +5,8 @@ Each step, for what changed only:
 * every AGV coloured by what it does (:data:`agvsumo.animate.COLOURS`: idle, moving, to
   pick, loaded, dwelling, waiting for a reservation, charging);
 * every waiting transport as a ring at its pick station: its field's current range under
-  the field method (report 4.3.2), else :data:`RING` m, coloured by its priority (dark:
-  low, yellow: high, as in ``animate``);
+  the field method (report 4.3.2), else :data:`RING` m, coloured by its priority (light
+  blue: low, dark purple: high, as in ``animate``);
 * a line from each AGV to the transport it heads for: the field method's most important
   transport (4.3.3), else the transport it is assigned to;
 * the stations each AGV holds, as a pale square each;

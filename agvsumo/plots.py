@@ -270,7 +270,9 @@ def run_over_time(samples: pd.DataFrame, path: Path, title: str = "") -> Path:
     energy = "soc_mean_pct" in samples and samples.soc_mean_pct.notna().any()
     fig, axes = plt.subplots(2 if energy else 1, 1, figsize=(7, 5.5 if energy else 3.2),
                              sharex=True, squeeze=False)  # fmt: skip
-    hours = samples.time / 3600
+    # (minutes for a run under two hours: a 300 s run on an hours axis was 0-0.08 h)
+    unit, per = ("h", 3600) if samples.time.max() >= 7200 else ("min", 60)
+    hours = samples.time / per
     top = axes[0][0]
     top.plot(hours, samples.waiting, lw=0.8)
     top.set_ylabel("transports waiting")
@@ -283,7 +285,7 @@ def run_over_time(samples: pd.DataFrame, path: Path, title: str = "") -> Path:
         ax.set_ylim(0, 100)
         ax.legend()
         ax.grid(alpha=0.3)
-    axes[-1][0].set_xlabel("time (h)")
+    axes[-1][0].set_xlabel(f"time ({unit})")
     if title:
         fig.suptitle(title, fontsize=10)
     return _save(fig, path)

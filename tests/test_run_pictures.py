@@ -144,7 +144,7 @@ def test_animate_writes_an_mp4_through_ffmpeg(run_dir, tmp_path, capsys):
 
 def test_pictures_name_what_they_show(run_dir, tmp_path, monkeypatch):
     """Issue 30: heatmap panels have titles, plot RUN names the run, the animation's rings
-    have a scale and no ring colour is near the charging AGV's yellow."""
+    have a scale and no ring colour is near the charging AGV's colour."""
     import matplotlib.colors as mcolors
     from matplotlib.figure import Figure
 
@@ -169,7 +169,7 @@ def test_pictures_name_what_they_show(run_dir, tmp_path, monkeypatch):
     assert main(["plot", str(folder), "-o", str(tmp_path / "p")]) == 0
     (suptitle,) = [t for t in texts["over-time.png"][0] if t]
     assert suptitle == "run: loops, cnet, 8 AGVs, seed 1, 1200 s"
-    yellow = np.array(mcolors.to_rgb(COLOURS["charging"]))
+    charging = np.array(mcolors.to_rgb(COLOURS["charging"]))
     rings = ring_colours(np.arange(1, 11))[:, :3]
-    assert np.linalg.norm(rings - yellow, axis=1).min() > 0.5
+    assert np.linalg.norm(rings - charging, axis=1).min() > 0.5
     assert len(RING_SCALE) >= 3

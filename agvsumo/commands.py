@@ -187,6 +187,7 @@ def _remove_stale(out: Path, positions: bool, sumo_output: str | None) -> None:
     wanted = {n.strip() for n in (sumo_output or "").split(",")}
     stale = [out / f"{n}.xml" for n in OUTPUTS if n not in wanted]
     stale += [] if positions else [out / "positions.csv"]
+    stale.append(out / "jam.csv")  # (written only by a run that ends stuck)
     for path in (p for p in stale if p.is_file()):
         path.unlink()
         print(f"agvsumo: removed {path}, an earlier run's (this run does not write it)",

@@ -34,6 +34,7 @@ from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
 from agvsumo.fleet import Fleet, FleetSettings
 from agvsumo.fleet.energy import ENERGY_MEASURES
+from agvsumo.fleet.jam import jam_table
 from agvsumo.metrics import Recorder, RunInfo, measures, wait_by_pick, wait_by_priority
 from agvsumo.outputs import write_outputs  # noqa: F401  (imported from here too)
 from agvsumo.profiles import DEFAULT_PROFILE
@@ -177,7 +178,9 @@ def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
         samples,
         list(book.all.values()),
         wallclock.perf_counter() - wall0,
-        usage=fleet.usage.tables(fleet.time) | ({"positions": track.frame()} if track else {}),
+        usage=fleet.usage.tables(fleet.time)
+        | ({"positions": track.frame()} if track else {})
+        | ({"jam": jam_table(fleet.agvs, fleet.time)} if status != "ok" else {}),
     )
     result.warnings += _battery_warnings(layout, n_agvs, fleet_settings.battery)
     done = wallclock.perf_counter()

@@ -6,6 +6,7 @@ import os
 import subprocess
 import sys
 
+import pandas as pd
 import pytest
 from helpers import ROOT, cli
 from test_cli import one_line_error
@@ -71,6 +72,11 @@ def test_a_closed_stdout_loses_no_file_and_no_exit_status(tmp_path):
                  "--set", "dwell=100")  # fmt: skip
     assert code == direct.returncode == 4
     assert (out / "summary.json").is_file() and (out / "events.csv").is_file()
+    # a run that ends stuck says who waited for whom: one row per AGV
+    jam = pd.read_csv(out / "jam.csv")
+    assert list(jam.agv) == [f"agv{i}" for i in range(14)] and (jam.time == 30.0).all()
+    assert cli(*cmd[3:10]).returncode == 0  # a clean run into that folder
+    assert not (out / "jam.csv").exists()  # (not left as this run's)
 
 
 @pytest.mark.slow  # (seven runs, 30 s)

@@ -221,6 +221,7 @@ def _fleet_settings(run_p: dict, crossing_s: float, autonomous: bool = True) -> 
     """The fleet's settings; ``crossing_s``: the time to drive the layout's diameter."""
     return FleetSettings(
         dwell=run_p["dwell"],
+        top_speed=float(AGV_VTYPE["maxSpeed"]),
         reserve_ahead=run_p["reserve_ahead"],
         park_after=run_p["park_after"],
         stall_timeout=run_p["stall_timeout"],

@@ -95,6 +95,8 @@ class View:
     ready: tuple[int, ...]  # indices of AGVs standing at a station with no plan and no task
     positions_of: Callable[[], np.ndarray] | None = None  # the fleet's, all AGVs at once
     battery: BatterySettings | None = None  # the AGVs' batteries; None: no energy model
+    dwell: float = 10.0  # s a pick-up or drop takes (the run's dwell setting)
+    top_speed: float = 1.0  # m/s: the AGVs' top speed
 
     def agv(self, agv_id: str) -> AgvView:
         return self.agvs[int(agv_id.removeprefix("agv"))]

@@ -9,7 +9,7 @@ import pytest
 
 from agvsumo.battery import BatterySettings, chargers_in_use
 from agvsumo.comms import Channel, Message
-from agvsumo.controllers.charging import DWELL_S, RESERVE_PCT, ChargeRules
+from agvsumo.controllers.charging import RESERVE_PCT, ChargeRules
 from agvsumo.controllers.field import FieldController
 from agvsumo.controllers.field_charging import (
     PREFIX,
@@ -45,21 +45,25 @@ def agv(i, station, soc, task=None, plan=()) -> AgvView:
                    station, "f", 0.0, tuple(plan), task, False, False, soc)  # fmt: skip
 
 
-def view(agvs, battery=BATTERY, transports=(), time=1.0) -> View:
+def view(agvs, battery=BATTERY, transports=(), time=1.0, dwell=10.0, speed=1.0) -> View:
     ready = tuple(a.index for a in agvs if a.station and not a.plan and a.task is None)
     ts = MappingProxyType({t.id: t for t in transports})
     return View(time, int(time), 1.0, tuple(agvs), ts, RING, DIST, frozenset(), ready, None,
-                battery)  # fmt: skip
+                battery, dwell, speed)  # fmt: skip
 
 
-def test_a_trip_is_affordable_with_its_reserve_left():
+@pytest.mark.parametrize("dwell, speed", [(10.0, 1.0), (40.0, 1.0), (10.0, 0.5)])
+def test_a_trip_is_affordable_with_its_reserve_left(dwell, speed):
+    """The estimate takes the run's dwell and the AGVs' top speed from the view (it had
+    10 s and 1 m/s written in, whatever --set dwell said)."""
     rules = ChargeRules(RING, DIST)
     # from a: 10 m empty to b, 30 m loaded to e, 10 m empty on to f (the nearest charger)
-    metres_s = (20 + 30) / 1.0 + 2 * DWELL_S
-    wh = 0.1 * 20 + 0.2 * 30 + 36.0 * metres_s / 3600 + 36.0 * 2 * DWELL_S / 3600
+    seconds = (20 + 30) / speed + 2 * dwell
+    wh = 0.1 * 20 + 0.2 * 30 + 36.0 * seconds / 3600 + 36.0 * 2 * dwell / 3600
     need_pct = 100 * wh / 100 + RESERVE_PCT
-    assert rules.affordable(view([]), agv(0, "a", need_pct + 0.01), "b", "e")
-    assert not rules.affordable(view([]), agv(0, "a", need_pct - 0.01), "b", "e")
+    here = view([], dwell=dwell, speed=speed)
+    assert rules.affordable(here, agv(0, "a", need_pct + 0.01), "b", "e")
+    assert not rules.affordable(here, agv(0, "a", need_pct - 0.01), "b", "e")
     assert rules.affordable(view([], battery=None), agv(0, "a", None), "b", "e")  # no batteries
 
 

@@ -10,9 +10,10 @@ central, dyncnet), after openTCS's energy levels (issue 15; :mod:`agvsumo.batter
   ends the charge and the AGV is free.
 * A transport is taken (bid for, matched) only if the AGV's energy suffices for the trip:
   to the pick location, to the drop location and on to the charge station nearest to the
-  drop location, with the base load over the time that takes at top speed, two dwells,
-  and a reserve of :data:`RESERVE_PCT` of the capacity left at the end (our choice: the
-  report and openTCS leave the margin open).
+  drop location, with the base load over the time that takes at the AGVs' top speed, two
+  dwells of the run's ``dwell`` (both from the view), and a reserve of
+  :data:`RESERVE_PCT` of the capacity left at the end (our choice: the report and openTCS
+  leave the margin open).
 
 Without batteries (``view.battery`` is None) or without charge stations, every rule is
 off and every transport is affordable.
@@ -26,8 +27,6 @@ from agvsumo.layout import Layout
 from agvsumo.view import AgvView, Charge, Decision, Reroute, View
 
 RESERVE_PCT = 5.0  # of the capacity, left when the AGV reaches the charger after a trip
-TOP_SPEED = 1.0  # m/s: agvsumo.scenario.AGV_VTYPE's maxSpeed, the trip-time estimate's
-DWELL_S = 10.0  # s: the default dwell (a run's own dwell is the fleet's; the estimate's)
 
 
 class ChargeRules:
@@ -72,9 +71,9 @@ class ChargeRules:
         empty = agv.committed_distance + d(agv.committed, pick)
         loaded = d(pick, drop)
         empty += self._to_charger(drop)
-        seconds = (empty + loaded) / TOP_SPEED + 2 * DWELL_S
+        seconds = (empty + loaded) / view.top_speed + 2 * view.dwell
         wh = (b.empty_wh_per_m * empty + b.loaded_wh_per_m * loaded
-              + b.base_w * seconds / 3600.0 + b.dwell_w * 2 * DWELL_S / 3600.0)  # fmt: skip
+              + b.base_w * seconds / 3600.0 + b.dwell_w * 2 * view.dwell / 3600.0)  # fmt: skip
         capacity_wh = b.capacity_kwh * 1000.0
         return agv.soc / 100.0 * capacity_wh - wh >= RESERVE_PCT / 100.0 * capacity_wh
 

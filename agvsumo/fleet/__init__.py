@@ -175,6 +175,8 @@ class Fleet:
             self._ready,
             self.positions,
             self.settings.battery,
+            self.settings.dwell,
+            self.settings.top_speed,
         )
 
     def positions(self) -> np.ndarray:

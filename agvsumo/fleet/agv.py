@@ -25,6 +25,7 @@ class ControllerError(AgvsumoError):
 @dataclass(frozen=True)
 class FleetSettings:
     dwell: float = 10.0  # s to pick up or drop (report 5.1: as long as driving 10 m)
+    top_speed: float = 1.0  # m/s: the AGVs' (agvsumo.scenario.AGV_VTYPE's maxSpeed)
     reserve_ahead: int = 2  # stations authorised ahead of a moving AGV
     park_after: float = 10.0  # s idle before an AGV drives to a park station
     stall_timeout: float = 300.0  # s with AGVs wanting to move and none moving: a deadlock

@@ -35,13 +35,14 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from local_broker import Broker  # noqa: E402
+
 from agvsumo.convert import convert_layout  # noqa: E402
 from agvsumo.distances import Distances  # noqa: E402
 from agvsumo.generate import grid_layout  # noqa: E402
 from agvsumo.layout import read_layout, write_layout  # noqa: E402
 from agvsumo.scenario import load_scenario  # noqa: E402
 from agvsumo.sim import RunConfig, run  # noqa: E402
-from tests.mqtt_broker import Broker  # noqa: E402
 
 
 def plain(cfg: Path, agvs: int, duration: float) -> float:

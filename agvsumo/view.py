@@ -97,9 +97,19 @@ class View:
     battery: BatterySettings | None = None  # the AGVs' batteries; None: no energy model
     dwell: float = 10.0  # s a pick-up or drop takes (the run's dwell setting)
     top_speed: float = 1.0  # m/s: the AGVs' top speed
+    #: (time, a, b) -> route; None: static shortest routes (agvsumo.fleet.routes)
+    router: Callable[[float, str, str], list[str]] | None = None
 
     def agv(self, agv_id: str) -> AgvView:
         return self.agvs[int(agv_id.removeprefix("agv"))]
+
+    def route(self, a: str, b: str) -> list[str]:
+        """The stations of the route an AGV should drive from ``a`` to ``b``, both
+        included: the static shortest one, or with ``route_wait_m`` one that sees the
+        fleet's waits (:mod:`agvsumo.fleet.routes`)."""
+        if self.router is None:
+            return self.distances.path(a, b)
+        return self.router(self.time, a, b)
 
     def positions(self) -> np.ndarray:
         """Every AGV's ``xy`` in fleet order, as an (n, 2) array (not to be written to)."""

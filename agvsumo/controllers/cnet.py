@@ -357,7 +357,7 @@ class CnetController:
             if agv.station == target and not agv.plan:
                 out.append(action)
             elif (not agv.plan or agv.parking) and agv.committed != target:
-                out.append(Reroute(agv.id, tuple(self.distances.path(agv.committed, target)[1:])))
+                out.append(Reroute(agv.id, tuple(view.route(agv.committed, target)[1:])))
         return out
 
 

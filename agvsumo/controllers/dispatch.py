@@ -341,7 +341,7 @@ class Dispatcher:
                 (not agv.plan or agv.parking) and agv.committed != target
             ):
                 self._out.append(
-                    Reroute(agv.id, tuple(self.distances.path(agv.committed, target)[1:]))
+                    Reroute(agv.id, tuple(view.route(agv.committed, target)[1:]))
                 )
                 self.heading[agv.id] = target
 

@@ -390,4 +390,4 @@ class FieldController:
             return []
         if agv.station == agv.load_drop:
             return [Drop(agv.id)]
-        return [Reroute(agv.id, tuple(self.distances.path(agv.committed, agv.load_drop)[1:]))]
+        return [Reroute(agv.id, tuple(view.route(agv.committed, agv.load_drop)[1:]))]

@@ -31,7 +31,9 @@ from agvsumo.fleet.monitor import Coverage, Monitor
 from agvsumo.fleet.motion import Driver, Motion
 from agvsumo.fleet.parking import Parking
 from agvsumo.fleet.progress import Progress
+from agvsumo.fleet.reroute import Rerouter
 from agvsumo.fleet.reservations import Reservations
+from agvsumo.fleet.routes import TrafficRouter
 from agvsumo.fleet.tasks import Tasks
 from agvsumo.fleet.traffic import Traffic
 from agvsumo.fleet.usage import Usage
@@ -103,6 +105,10 @@ class Fleet:
         succ = distances.successors
         self.parking = Parking(distances, self.res, recorder, settings, topo, succ, self.lanes)
         escapes = Escapes(self.agvs, self.res, topo, succ, self.lanes)
+        self._router = (TrafficRouter(self.agvs, succ, self.length, settings.route_wait_m).route
+                        if settings.route_wait_m > 0 else None)  # fmt: skip
+        self.rerouter = (Rerouter(succ, self.length, topo.zones, settings.reroute_after)
+                         if settings.reroute_after > 0 else None)  # fmt: skip
         self.traffic = Traffic(self, escapes)
         self._views = tuple(LiveAgvView(self, a) for a in self.agvs)
         self._transport_views = TransportViews(book)
@@ -177,6 +183,7 @@ class Fleet:
             self.settings.battery,
             self.settings.dwell,
             self.settings.top_speed,
+            self._router,
         )
 
     def positions(self) -> np.ndarray:

@@ -39,6 +39,11 @@ class FleetSettings:
     autonomous: bool = True
     #: AGVs may queue one behind the other on one-way segments (fleet/lanes.py)
     lanes: bool = True
+    #: s an AGV waits in a jam before it takes another way (fleet/reroute.py; 0: never)
+    reroute_after: float = 0.0
+    #: extra metres per AGV waiting on a station or segment, in the routes controllers
+    #: plan (fleet/routes.py; 0: static shortest routes)
+    route_wait_m: float = 0.0
 
 
 @dataclass(eq=False, slots=True)

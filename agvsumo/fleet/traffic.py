@@ -66,6 +66,7 @@ class Traffic:
         self.energy = fleet.energy
         self.hold_pct = fleet.settings.battery.hold_pct if self.charging else 0.0
         self.escapes = escapes
+        self.rerouter = fleet.rerouter  # None: no rerouting round jams
         self.autonomous = fleet.settings.autonomous  # False: find and record, move no AGV
         self._stall_told = False  # (not autonomous) this stall is recorded already
         self.mouths: dict[str, tuple[str, ...]] = {}  # station -> regions it is the mouth of
@@ -86,6 +87,8 @@ class Traffic:
         if self.autonomous:
             self._region_yields(now)
             self._make_way(now)
+            if self.rerouter is not None:
+                self._reroute(now)
         self._break_cycles(now)
         self._check_stall(now)
         return self.stalled
@@ -114,6 +117,15 @@ class Traffic:
                     _pushed_defer(moves)
                     for a, _ in moves:
                         a.aside = len(a.plan)
+
+    def _reroute(self, now: float) -> None:
+        """AGVs that waited long in a jam take another way (:mod:`~agvsumo.fleet.reroute`)."""
+        for agv, route in self.rerouter.candidates(self.agvs, now):
+            agv.plan = route
+            agv.blocked_by, agv.blocked_at = None, ()
+            self.res.dequeue(agv)
+            self.rec.event(now, "reroute", agv.id, None, route[-1])
+            self.motion.authorise(agv, now)
 
     # ------------------------------------------------------------ 2. making way
 

@@ -68,3 +68,16 @@ def type_of(text: str) -> tuple[str, str]:
             f"{text!r}: TYPE must be one of {' '.join(STATION_TYPES)} none"
         )
     return name, kind
+
+
+def profile_option(p: argparse.ArgumentParser, default: str) -> None:
+    from agvsumo.profiles import PROFILES
+
+    p.add_argument(
+        "--profile",
+        default=None,
+        metavar="NAME",
+        help=f"a named set of settings ({', '.join(PROFILES)}: the report's conditions), under "
+        f"the scenario's settings and --set or a spec's [set] (docs/running.md); default: "
+        f"{default}",
+    )

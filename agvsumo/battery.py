@@ -22,6 +22,7 @@ from dataclasses import dataclass, fields
 import networkx as nx
 
 from agvsumo.errors import AgvsumoError
+from agvsumo.param import Param
 
 
 @dataclass(frozen=True)
@@ -62,8 +63,6 @@ def battery_params() -> dict:
     """The run settings of the batteries (:data:`agvsumo.settings.RUN_PARAMS`): ``battery``
     (off by default: the report's runs have no energy model) and one ``battery_`` setting
     per :class:`BatterySettings` field, defaulting to it."""
-    from agvsumo.controllers import Param  # the settings' own type, defined there
-
     default = BatterySettings()
     out = {"battery": Param(False, "give the AGVs batteries: energy accounts and charging")}
     for f in fields(BatterySettings):

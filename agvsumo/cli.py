@@ -17,6 +17,7 @@ from agvsumo import commands, result_commands
 from agvsumo.argtypes import duration as _duration
 from agvsumo.argtypes import positive_float as _positive_float
 from agvsumo.argtypes import positive_int as _positive_int
+from agvsumo.argtypes import profile_option as _profile_option
 from agvsumo.argtypes import rate as _rate
 from agvsumo.argtypes import seed as _seed
 from agvsumo.argtypes import setting as _setting
@@ -52,19 +53,6 @@ def _import_options(p: argparse.ArgumentParser) -> None:
 
 _LAYOUT_FILE = ("layout file: agvsumo XML, openTCS plant model, LIF, or a SUMO .net.xml or "
                 ".sumocfg (told apart by content)")  # fmt: skip
-
-
-def _profile_option(p: argparse.ArgumentParser, default: str) -> None:
-    from agvsumo.profiles import PROFILES
-
-    p.add_argument(
-        "--profile",
-        default=None,
-        metavar="NAME",
-        help=f"a named set of settings ({', '.join(PROFILES)}: the report's conditions), under "
-        f"the scenario's settings and --set or a spec's [set] (docs/running.md); default: "
-        f"{default}",
-    )
 
 
 def _layout_commands(sub) -> None:

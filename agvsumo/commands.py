@@ -125,11 +125,11 @@ EXIT_STATUS = {"ok": 0, "deadlock": 3, "livelock": 4}
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from agvsumo.outputs import summary_json
+    from agvsumo.outputs import summary_json, write_outputs
     from agvsumo.profiles import DEFAULT_PROFILE
     from agvsumo.report import print_summary
     from agvsumo.scenario import read_settings_file
-    from agvsumo.sim import RunConfig, run, write_outputs
+    from agvsumo.sim import RunConfig, run
     from agvsumo.sumo_outputs import sumo_args
     from agvsumo.sumo_scenario import runnable
 

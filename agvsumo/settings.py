@@ -9,8 +9,9 @@ unknown name or a bad value is a one-line error naming where it was given.
 from __future__ import annotations
 
 from agvsumo.battery import battery_params
-from agvsumo.controllers import Param, registry
+from agvsumo.controllers import registry
 from agvsumo.errors import AgvsumoError
+from agvsumo.param import Param
 from agvsumo.profiles import DEFAULT_PROFILE, profile_settings
 
 #: Creation rate per simulated second of one empty pick location; see docs/transports.md

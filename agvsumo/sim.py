@@ -36,7 +36,6 @@ from agvsumo.fleet import Fleet, FleetSettings
 from agvsumo.fleet.energy import ENERGY_MEASURES
 from agvsumo.fleet.jam import jam_table
 from agvsumo.metrics import Recorder, RunInfo, measures, wait_by_pick, wait_by_priority
-from agvsumo.outputs import write_outputs  # noqa: F401  (imported from here too)
 from agvsumo.profiles import DEFAULT_PROFILE
 from agvsumo.scenario import AGV_VTYPE, load_scenario, routes_xml
 from agvsumo.settings import (  # noqa: F401  (imported from here too)

@@ -9,7 +9,10 @@ from pathlib import Path
 
 
 def add_command(sub) -> None:
-    from agvsumo.cli import _duration, _positive_int, _profile_option, _setting
+    from agvsumo.argtypes import duration as _duration
+    from agvsumo.argtypes import positive_int as _positive_int
+    from agvsumo.argtypes import profile_option as _profile_option
+    from agvsumo.argtypes import setting as _setting
 
     p = sub.add_parser("size", help="how many AGVs: runs per fleet size x seed, a recommendation")
     p.add_argument("scenario", type=Path, help="a .sumocfg (agvsumo's, or one drawn in netedit)")

@@ -19,7 +19,8 @@ from agvsumo.animate import COLOURS
 from agvsumo.convert import convert_layout
 from agvsumo.gui import PRIORITY_RGBA, RING, rgba, shot_size, view_box
 from agvsumo.layout import read_layout, write_layout
-from agvsumo.sim import RunConfig, run, write_outputs
+from agvsumo.outputs import write_outputs
+from agvsumo.sim import RunConfig, run
 
 pytestmark = pytest.mark.skipif(
     shutil.which("Xvfb") is None, reason="no X server: Xvfb is not installed (apt-get install "

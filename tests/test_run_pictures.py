@@ -12,7 +12,8 @@ from agvsumo.convert import convert_layout
 from agvsumo.generate import loops_and_corridor
 from agvsumo.gui import rgba
 from agvsumo.layout import read_layout, write_layout
-from agvsumo.sim import RunConfig, run, write_outputs
+from agvsumo.outputs import write_outputs
+from agvsumo.sim import RunConfig, run
 from agvsumo.track import ACTIVITIES
 
 

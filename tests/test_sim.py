@@ -9,8 +9,9 @@ import pytest
 from helpers import cli
 
 from agvsumo.errors import AgvsumoError
+from agvsumo.outputs import write_outputs
 from agvsumo.scenario import load_scenario
-from agvsumo.sim import RunConfig, resolve_params, resolve_run_params, run, write_outputs
+from agvsumo.sim import RunConfig, resolve_params, resolve_run_params, run
 
 ROOT = Path(__file__).resolve().parent.parent
 WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"

@@ -22,14 +22,13 @@ from __future__ import annotations
 
 from collections import Counter, defaultdict
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
 from itertools import accumulate
 from typing import Any, NamedTuple
 
 import numpy as np
 
 from agvsumo.comms.airtime import Airtime
-from agvsumo.comms.reach import reach
+from agvsumo.comms.reach import Receivers, reach
 
 
 class Message(NamedTuple):
@@ -39,14 +38,6 @@ class Message(NamedTuple):
     sender: str
     payload: Any
     receiver: str | None = None
-
-
-@dataclass(frozen=True)
-class Receivers:
-    """The agents of one kind that can receive this step, with their positions."""
-
-    ids: tuple[str, ...]
-    xy: np.ndarray  # shape (n, 2)
 
 
 class _Batch(NamedTuple):

@@ -4,13 +4,19 @@ those within its range in x, never a Python loop over all pairs."""
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 from itertools import repeat
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
-if TYPE_CHECKING:
-    from agvsumo.comms.channel import Receivers
+
+@dataclass(frozen=True)
+class Receivers:
+    """The agents of one kind that can receive this step, with their positions."""
+
+    ids: tuple[str, ...]
+    xy: np.ndarray  # shape (n, 2)
 
 
 def reach(batches: list, receivers: Mapping[str, Receivers], columns: Callable[[tuple], dict],

@@ -47,11 +47,11 @@ from typing import Any, ClassVar
 import numpy as np
 
 from agvsumo.comms import Channel, Message
-from agvsumo.controllers import Param
 from agvsumo.controllers.charging import ChargeRules
 from agvsumo.controllers.mail import Mail
 from agvsumo.distances import Distances
 from agvsumo.layout import Layout
+from agvsumo.param import Param
 from agvsumo.view import (
     AgvView,
     Assign,

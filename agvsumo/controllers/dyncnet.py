@@ -43,8 +43,8 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from agvsumo.controllers import Param
 from agvsumo.controllers.dispatch import Dispatcher, transport_order
+from agvsumo.param import Param
 from agvsumo.view import AgvView, TransportView, View
 
 MAX_AUCTIONS_PER_STEP = 2

@@ -51,7 +51,6 @@ from typing import ClassVar
 import numpy as np
 
 from agvsumo.comms import Channel, Message
-from agvsumo.controllers import Param
 from agvsumo.controllers.field_adapt import PriorAdapter
 from agvsumo.controllers.field_agents import AgvAgent, TransportAgent, transport_agents
 from agvsumo.controllers.field_charging import (
@@ -74,6 +73,7 @@ from agvsumo.controllers.field_steps import (
 from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
 from agvsumo.layout import Layout
+from agvsumo.param import Param
 from agvsumo.view import (
     Append,
     Assign,

@@ -3,7 +3,7 @@ means, and the range ``tune`` searches."""
 
 from __future__ import annotations
 
-from agvsumo.controllers import Param
+from agvsumo.param import Param
 
 PARAMS: dict[str, Param] = {
     "paramPrior": Param(5.0, "influence of transport priority (report 4.4, 6.2.2)", 0.0,

@@ -42,9 +42,8 @@ no rule that moves an AGV (1 and 2, the breaking in 3): cycles and stalls are re
 
 from __future__ import annotations
 
-from agvsumo.fleet import deadlock
 from agvsumo.fleet.agv import Agv, is_idle, right_of_way
-from agvsumo.fleet.deadlock import Escapes
+from agvsumo.fleet.deadlock import Escapes, cycles, stall
 
 #: stations of a waiter's plan after what it waits for that an AGV moved out of its way
 #: avoids, where it can (Traffic._onward)
@@ -192,7 +191,7 @@ class Traffic:
     def _break_cycles(self, now: float) -> None:
         agvs = self.agvs
         active = set()
-        for cycle in deadlock.cycles(agvs):
+        for cycle in cycles(agvs):
             if self._defer_ends(cycle):
                 continue  # someone only let another go first: it goes on asking instead
             key = frozenset(cycle)
@@ -324,7 +323,7 @@ class Traffic:
     # ------------------------------------------------------------ 4. stalls
 
     def _check_stall(self, now: float) -> None:
-        progress, culprits = deadlock.stall(self.agvs, now, self.stall_timeout, self.last_progress,
+        progress, culprits = stall(self.agvs, now, self.stall_timeout, self.last_progress,
                                             self.charging)  # fmt: skip
         self.last_progress = progress
         if culprits is None:

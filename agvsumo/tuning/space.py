@@ -9,8 +9,8 @@ marked ``only_with="battery"`` are searched only in runs with batteries.
 
 from __future__ import annotations
 
-from agvsumo.controllers import Param
 from agvsumo.errors import AgvsumoError
+from agvsumo.param import Param
 
 
 def search_space(name: str, params: dict[str, Param], on: dict[str, object]) -> dict:

@@ -42,6 +42,7 @@ import pandas as pd
 
 from agvsumo.errors import AgvsumoError
 from agvsumo.files import write_atomically
+from agvsumo.outputs import write_outputs
 from agvsumo.scenario import AGV_VTYPE, load_scenario
 from agvsumo.sim import (
     Driven,
@@ -50,7 +51,6 @@ from agvsumo.sim import (
     fleet_of,
     resolve_run_params,
     run,
-    write_outputs,
 )
 from agvsumo.vda5050.agent import VdaAgv
 from agvsumo.vda5050.broker import Security, endpoint, probe

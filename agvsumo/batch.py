@@ -143,21 +143,43 @@ def run_batch(spec: Spec, out: Path | None = None, workers: int | None = None,
     bar = tqdm(total=len(spec.runs), initial=len(spec.runs) - len(todo), unit="run",
                disable=not progress, desc=spec.path.stem)  # fmt: skip
     failed = 0
+
+    def done(r: Run, row: dict) -> None:
+        nonlocal failed
+        appender.write(row)
+        failed += row["status"] == "failed"
+        bar.update(1)
+        bar.set_postfix(failed=failed)
+
     try:
         if cluster is not None:
             _run_dask(todo, cluster, appender, bar)
         else:
-            pending = list(todo)
-            while pending:
-                pending, failed = _run_pool(pending, workers, appender, bar, failed)
+            run_in_pool(todo, workers, done)
     finally:
         bar.close()
         appender.close()
     return results
 
 
-def _run_pool(todo: list[Run], workers: int, appender: Appender, bar, failed: int):
-    """Run ``todo`` in a pool of one-run processes; returns what a broken pool left."""
+def run_in_pool(runs: list[Run], workers: int, done) -> None:
+    """Run each of ``runs`` (:func:`one_run`) in a pool of ``workers`` processes, a fresh one
+    per run, calling ``done(run, row)`` once for each as it ends. A worker that dies
+    (killed, or SUMO crashed) breaks the pool, and which run it had cannot be told: the runs
+    that were running then run again each alone, and one that breaks its pool alone
+    becomes a failed row; the rest go on in a new pool. The one pool of batch, size and
+    tune."""
+    pending = list(runs)
+    while pending:
+        pending, suspects = _pool_once(pending, workers, done)
+        for r in suspects:
+            if _pool_once([r], 1, done)[1]:
+                done(r, _failed_row(r, "the worker process died"))
+
+
+def _pool_once(todo: list[Run], workers: int, done) -> tuple[list[Run], list[Run]]:
+    """Run ``todo`` in one pool: ``(left, suspects)``, the runs not started and those
+    running when the pool broke (both empty if it did not)."""
     queue = list(todo)
     with ProcessPoolExecutor(max_workers=workers, max_tasks_per_child=1) as pool:
         running = {}
@@ -171,16 +193,18 @@ def _run_pool(todo: list[Run], workers: int, appender: Appender, bar, failed: in
                 try:
                     row = fut.result()
                 except BrokenProcessPool:
-                    # a worker died (killed, or SUMO crashed): its run fails, the rest retry
-                    row = _failed_row(r, "the worker process died")
-                    appender.write(row)
-                    bar.update(1)
-                    return queue + list(running.values()), failed + 1
-                appender.write(row)
-                failed += row["status"] == "failed"
-                bar.update(1)
-                bar.set_postfix(failed=failed)
-    return [], failed
+                    rest = [x for f, x in running.items() if not _ended(f, x, done)]
+                    return queue, [r, *rest]
+                done(r, row)
+    return [], []
+
+
+def _ended(fut, r: Run, done) -> bool:
+    """A run of a broken pool that had finished all the same: its row is taken."""
+    if fut.done() and fut.exception() is None:
+        done(r, fut.result())
+        return True
+    return False
 
 
 def dask_client(address: str):

@@ -38,11 +38,17 @@ RUN_PARAMS: dict[str, Param] = {
         "segment, the station it drives to locked)",
     ),
     "reroute_after": Param(
-        0.0, "seconds an AGV waits in a jam (for AGVs that wait too) before it takes another "
-        "way to where it goes (0: never)", 0.0),
+        0.0,
+        "seconds an AGV waits in a jam (for AGVs that wait too) before it takes another "
+        "way to where it goes (0: never)",
+        0.0,
+    ),
     "route_wait_m": Param(
-        0.0, "metres a route's cost grows by for each AGV waiting on its stations and "
-        "segments, when controllers plan it (0: static shortest routes)", 0.0),
+        0.0,
+        "metres a route's cost grows by for each AGV waiting on its stations and "
+        "segments, when controllers plan it (0: static shortest routes)",
+        0.0,
+    ),
     "progress_timeout": Param(
         0.0,
         "seconds with work waiting and no pick-up or drop: a live-lock (0: twice the time "

@@ -369,3 +369,27 @@ def test_plot_of_a_run_folder_shows_waiting_and_the_state_of_charge(tmp_path):
                           capture_output=True, text=True)  # fmt: skip
     assert proc.returncode == 1 and "no samples.csv" in proc.stderr
     assert proc.stderr.strip().count("\n") == 0
+
+
+def _dies(r):
+    """A stand-in for one run: the run of seed 1 kills its worker."""
+    if r.seed == 1:
+        os._exit(1)
+    return {"seed": r.seed, "status": "ok"}
+
+
+@pytest.mark.slow  # (five pools started, one broken: 5-15 s)
+def test_a_worker_that_dies_fails_its_run_and_the_others_still_run(tmp_path, monkeypatch):
+    """The one pool of batch, size and tune (batch.run_in_pool): a dead worker breaks the
+    pool; the runs it broke run again alone, the one that dies alone is a failed row, and
+    every run ends exactly once."""
+    import agvsumo.batch as batch
+    from agvsumo.batch_spec import Run
+
+    monkeypatch.setattr(batch, "one_run", _dies)
+    runs = [Run("s.sumocfg", "cnet", seed, 60.0, None, (), str(tmp_path)) for seed in range(4)]
+    got = {}
+    batch.run_in_pool(runs, 2, lambda r, row: got.setdefault(r.seed, []).append(row))
+    assert sorted(got) == [0, 1, 2, 3] and all(len(rows) == 1 for rows in got.values())
+    assert got[1][0]["status"] == "failed" and "worker process died" in got[1][0]["error"]
+    assert all(got[s][0] == {"seed": s, "status": "ok"} for s in (0, 2, 3))

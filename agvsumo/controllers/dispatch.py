@@ -340,9 +340,7 @@ class Dispatcher:
             elif self.heading.get(agv.id) != target or (
                 (not agv.plan or agv.parking) and agv.committed != target
             ):
-                self._out.append(
-                    Reroute(agv.id, tuple(view.route(agv.committed, target)[1:]))
-                )
+                self._out.append(Reroute(agv.id, tuple(view.route(agv.committed, target)[1:])))
                 self.heading[agv.id] = target
 
     def _log(self, agv_id: str, text: str) -> None:

@@ -25,14 +25,13 @@ from __future__ import annotations
 import json
 import os
 import warnings
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 from tqdm import tqdm
 
-from agvsumo.batch import Run, dask_client, one_run
+from agvsumo.batch import Run, dask_client, one_run, run_in_pool
 from agvsumo.controllers import registry
 from agvsumo.errors import AgvsumoError
 from agvsumo.files import make_dir
@@ -234,8 +233,9 @@ def evaluate(cfg: TuneConfig, scenario: Path, values: dict, seeds) -> list[dict]
     workers = min(len(runs), cfg.workers or os.cpu_count() or 1)
     if workers == 1:
         return [one_run(r) for r in runs]
-    with ProcessPoolExecutor(max_workers=workers, max_tasks_per_child=1) as pool:
-        return list(pool.map(one_run, runs))
+    rows: dict[int, dict] = {}
+    run_in_pool(runs, workers, lambda r, row: rows.__setitem__(id(r), row))
+    return [rows[id(r)] for r in runs]
 
 
 def _on_cluster(runs: list[Run], address: str) -> list[dict]:

@@ -177,15 +177,24 @@ def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
         samples,
         list(book.all.values()),
         wallclock.perf_counter() - wall0,
-        usage=fleet.usage.tables(fleet.time)
-        | ({"positions": track.frame()} if track else {})
-        | ({"jam": jam_table(fleet.agvs, fleet.time)} if status != "ok" else {}),
+        usage=_tables(fleet, track, status),
     )
     result.warnings += _battery_warnings(layout, n_agvs, fleet_settings.battery)
     done = wallclock.perf_counter()
     result.cost = {"startup_s": stepping - entered, "steps_s": stepped - stepping,
                    "finish_s": done - stepped, "routing_mb": distances.nbytes / 1e6}  # fmt: skip
     return result
+
+
+def _tables(fleet: Fleet, track: Track | None, status: str) -> dict[str, pd.DataFrame]:
+    """The run's tables besides events and samples: time and passes per place, the
+    positions (where tracked), and who waited for whom if the run ended stuck."""
+    tables = fleet.usage.tables(fleet.time)
+    if track is not None:
+        tables["positions"] = track.frame()
+    if status != "ok":
+        tables["jam"] = jam_table(fleet.agvs, fleet.time)
+    return tables
 
 
 def fleet_of(scenario, agvs: int | None) -> tuple[int, Topology, list[str]]:

@@ -83,23 +83,24 @@ def test_a_closed_stdout_loses_no_file_and_no_exit_status(tmp_path):
 def test_plot_draws_results_with_taxi_rows_and_a_boolean_parameter(tmp_path):
     """The taxi peer's rows have no per-run tables (plot crashed on them), and ``lanes``
     is a boolean: drawn on a categorical axis."""
-    spec = tmp_path / "p.toml"
-    spec.write_text(f'scenarios = ["{ROOT / W}"]\ncontrollers = ["cnet", "field", "taxi"]\n'
-                    'duration = 60\nreplay = true\n')  # fmt: skip
+    plots = _batch_and_plot(tmp_path, "p", 'controllers = ["cnet", "field", "taxi"]\n'
+                            'duration = 60\nreplay = true\n')  # fmt: skip
+    assert {p.name for p in plots.iterdir()} >= {"wait-by-pick.png", "field-vs-cnet.png"}
+    plots = _batch_and_plot(tmp_path, "l", 'controllers = ["cnet"]\nduration = 60\n'
+                            'seeds = 2\n[grid]\nlanes = [true, false]\n')  # fmt: skip
+    assert (plots / "wait_s-vs-lanes.png").is_file()
+
+
+def _batch_and_plot(tmp_path, name: str, spec_lines: str):
+    """Run the spec ``name`` on the warehouse (``spec_lines`` after its scenarios) and plot
+    its results; both exit 0. Returns the plots' folder."""
+    spec = tmp_path / f"{name}.toml"
+    spec.write_text(f'scenarios = ["{ROOT / W}"]\n{spec_lines}')
     assert cli("batch", spec, "--workers", "2").returncode == 0
-    proc = cli("plot", tmp_path / "p.results.csv", "-o", tmp_path / "plots")
+    plots = tmp_path / f"{name}-plots"
+    proc = cli("plot", tmp_path / f"{name}.results.csv", "-o", plots)
     assert proc.returncode == 0, proc.stderr
-    assert {p.name for p in (tmp_path / "plots").iterdir()} >= {
-        "wait-by-pick.png",
-        "field-vs-cnet.png",
-    }
-    lanes = tmp_path / "l.toml"
-    lanes.write_text(f'scenarios = ["{ROOT / W}"]\ncontrollers = ["cnet"]\nduration = 60\n'
-                     'seeds = 2\n[grid]\nlanes = [true, false]\n')  # fmt: skip
-    assert cli("batch", lanes, "--workers", "2").returncode == 0
-    proc = cli("plot", tmp_path / "l.results.csv", "-o", tmp_path / "lp")
-    assert proc.returncode == 0, proc.stderr
-    assert (tmp_path / "lp" / "wait_s-vs-lanes.png").is_file()
+    return plots
 
 
 def test_gui_without_a_display_says_so_at_once_and_how_to_get_one():

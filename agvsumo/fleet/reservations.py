@@ -105,6 +105,20 @@ class Reservations:
         agv.gave_way = None  # the waiter has what it needed, or wants it no more
         return None
 
+    def holders(self, index: int, need) -> set[int]:
+        """Every AGV but ``index`` that holds part of ``need`` (for a same-direction
+        block, one inside driving it another way): a request waits for all of them."""
+        found, owner, ways = set(), self.owner, self.ways.get(index, {})
+        for r in need:
+            holder = owner.get(r, index)
+            if holder != index:
+                found.add(holder)
+            elif r in self.shared:
+                other = self._other_way(index, r, ways.get(r))
+                if other is not None:
+                    found.add(other)
+        return found
+
     def _holder(self, index: int, need: tuple[str, ...], ways: dict[str, int]):
         """An AGV holding part of ``need`` against AGV ``index``, or None."""
         owner = self.owner

@@ -48,6 +48,8 @@ from agvsumo.fleet.deadlock import Escapes, cycles, stall
 #: stations of a waiter's plan after what it waits for that an AGV moved out of its way
 #: avoids, where it can (Traffic._onward)
 ONWARD = 4
+#: the rank of a way out back along the waiter's way (Traffic._way_out): the last resort
+BACK = 4
 
 
 class Traffic:
@@ -240,7 +242,7 @@ class Traffic:
                 continue
             rank, moves = self._way_out(mover, waiter)
             if moves:
-                cost = (rank == 3, right_of_way(mover), rank, len(moves),
+                cost = (rank == BACK, right_of_way(mover), rank, len(moves),
                         sum(len(s) for _, s in moves), mover.index)  # fmt: skip
                 if best is None or cost < best[0]:
                     best = (cost, moves, waiter, mover)
@@ -251,6 +253,8 @@ class Traffic:
             # for now (a three-AGV cycle at a street mesh's junction of three one-track
             # chains came back every 52 s, each mover sent back into the next one's way)
             need = frozenset(waiter.blocked_at) | self._onward(waiter)
+            if best[0][2] == 0:  # and what the knot round it needs (it was moved off that)
+                need |= self._knot(waiter, mover)
             self._move(moves, kind, now)
             # it lets the waiter go first; only what is left of its move aside, not yet
             # granted, goes before the waiter: a plan its controller gives it on the way,
@@ -271,23 +275,47 @@ class Traffic:
                 return
 
     def _way_out(self, mover: Agv, waiter: Agv) -> tuple[int, list | None]:
-        """``(0, moves)`` that take ``mover`` to a station outside what ``waiter`` needs and
-        the stations it plans next (:meth:`_onward`), else ``(1, moves)`` outside what it
-        needs, else ``(2, moves)`` outside what it holds of that (ahead along the waiter's
+        """``(0, moves)`` that take ``mover`` off the knot round ``waiter`` as well
+        (:meth:`_knot`), else ``(1, moves)`` to a station outside what ``waiter`` needs and
+        the stations it plans next (:meth:`_onward`), else ``(2, moves)`` outside what it
+        needs, else ``(3, moves)`` outside what it holds of that (ahead along the waiter's
         way, where a one-way track leaves no other) and not back along the waiter's way,
-        else ``(3, moves)`` back along it, else ``(3, None)``: :meth:`Escapes.escape`."""
+        else ``(BACK, moves)`` back along it, else ``(BACK, None)``:
+        :meth:`Escapes.escape`."""
         escape, need = self.escapes.escape, frozenset(waiter.blocked_at)
-        moves = escape(mover, need | self._onward(waiter))
-        if moves:
-            return 0, moves
-        moves = escape(mover, need)
+        near = need | self._onward(waiter)
+        knot = self._knot(waiter, mover)
+        if knot - near:
+            moves = escape(mover, near | knot)
+            if moves:
+                return 0, moves
+        moves = escape(mover, near)
         if moves:
             return 1, moves
+        moves = escape(mover, need)
+        if moves:
+            return 2, moves
         part = frozenset(mover.held.intersection(need))
         moves = escape(mover, part | self._behind(waiter, part))
         if moves:
-            return 2, moves
-        return 3, escape(mover, part)
+            return 3, moves
+        return BACK, escape(mover, part)
+
+    def _knot(self, waiter: Agv, mover: Agv) -> frozenset[str]:
+        """What the other AGVs that hold part of ``waiter``'s need wait for, and the
+        stations they plan next. The wait-for cycle follows one holder of each request,
+        but a request waits for all of them: on a street mesh a loaded AGV in a one-track
+        chain waited for the AGV ahead in the next chain and for one on the junction
+        beyond, which waited to come the other way through both chains; the AGV ahead,
+        moved off the first AGV's way into the second one's, was sent straight back, and
+        the same three-AGV deadlock came back every 20 s for 300 s."""
+        out: set[str] = set()
+        for h in self.res.holders(waiter.index, waiter.blocked_at):
+            other = self.agvs[h]
+            if h != mover.index and other.blocked_at:
+                out.update(other.blocked_at)
+                out.update(self._onward(other))
+        return frozenset(out)
 
     @staticmethod
     def _behind(waiter: Agv, part: frozenset[str]) -> frozenset[str]:

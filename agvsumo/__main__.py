@@ -2,6 +2,6 @@
 
 import sys
 
-from agvsumo.cli import main
+from agvsumo.cli.main import main
 
 sys.exit(main())

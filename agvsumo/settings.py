@@ -8,11 +8,11 @@ unknown name or a bad value is a one-line error naming where it was given.
 
 from __future__ import annotations
 
-from agvsumo.battery import battery_params
 from agvsumo.controllers import registry
 from agvsumo.errors import AgvsumoError
 from agvsumo.param import Param
 from agvsumo.profiles import DEFAULT_PROFILE, profile_settings
+from agvsumo.world.battery import battery_params
 
 #: Creation rate per simulated second of one empty pick location; see docs/transports.md
 #: for how it was chosen (CNET, 14 AGVs, warehouse: fleet busy 60-80% of the time) and how
@@ -56,7 +56,7 @@ RUN_PARAMS: dict[str, Param] = {
         0.0,
     ),
     "warmup": Param(
-        0.0, "seconds at the start of a run left out of the measures (agvsumo.warmup)", 0.0
+        0.0, "seconds at the start of a run left out of the measures (agvsumo.sim.warmup)", 0.0
     ),
     "msg_loss": Param(0.0, "probability that a message is lost", 0.0, maximum=1.0),
     "msg_delay": Param(0, "steps by which every message is delayed", 0),

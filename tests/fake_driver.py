@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from agvsumo.distances import Distances
 from agvsumo.fleet import Fleet, FleetSettings
 from agvsumo.layout import Layout
-from agvsumo.metrics import Recorder
-from agvsumo.sumo import VehicleState
-from agvsumo.transports import TransportBook
+from agvsumo.layout.distances import Distances
+from agvsumo.sumo.driver import VehicleState
+from agvsumo.world.recorder import Recorder
+from agvsumo.world.transports import TransportBook
 
 SPEED = 1.0  # m per step
 GAP = 1.5  # m from a vehicle's front to the front of the one it follows (length + min gap)

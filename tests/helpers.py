@@ -4,8 +4,8 @@ import subprocess
 import sys
 from pathlib import Path
 
-from agvsumo.convert import convert_layout
 from agvsumo.layout import parse_layout, read_layout, write_layout
+from agvsumo.sumo.convert import convert_layout
 
 ROOT = Path(__file__).resolve().parent.parent
 

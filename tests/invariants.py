@@ -4,7 +4,7 @@ two AGVs driving the two directions of one two-way segment at once."""
 
 import contextlib
 
-from agvsumo import sumo as sumo_module
+from agvsumo.sumo import driver as sumo_module
 
 BODY = 1.5  # m: AGV length + min gap
 

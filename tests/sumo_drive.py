@@ -5,7 +5,7 @@ from pathlib import Path
 
 import libsumo
 
-from agvsumo.scenario import AGV_VTYPE
+from agvsumo.sumo.scenario import AGV_VTYPE
 
 
 def drive(net: Path, layout, stations: list[str], tmp: Path, max_steps: int = 2000) -> float:

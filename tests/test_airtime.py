@@ -9,7 +9,7 @@ from helpers import ROOT
 
 from agvsumo.comms import Airtime, Channel, Message, Receivers
 from agvsumo.comms.airtime import message_bytes
-from agvsumo.sim import RunConfig, run
+from agvsumo.sim.loop import RunConfig, run
 
 WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"
 

@@ -10,11 +10,11 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from agvsumo.batch import read_spec, run_batch
 from agvsumo.errors import ScenarioError
+from agvsumo.experiment.batch import read_spec, run_batch
+from agvsumo.experiment.results import read_results
+from agvsumo.experiment.summary import against_baseline, ci95, paired_difference, summarize
 from agvsumo.fleet.energy import ENERGY_MEASURES
-from agvsumo.results import read_results
-from agvsumo.summary import against_baseline, ci95, paired_difference, summarize
 
 ROOT = Path(__file__).resolve().parent.parent
 WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"
@@ -249,7 +249,7 @@ def test_a_file_from_before_a_measure_was_added_takes_new_rows_without_it(tmp_pa
 
 
 def test_plots_of_two_profiles_go_to_a_folder_each(tmp_path):
-    from agvsumo.plots import plot_all
+    from agvsumo.viz.plots import plot_all
 
     rows = [{"key": f"{p}{a}{s}", "scenario": "s", "controller": "cnet", "profile": p,
              "seed": s, "duration": 60.0, "agvs": a, "wait_s": 10.0 * a + s,
@@ -335,14 +335,14 @@ creation_rate = [0.0005, 0.001]
     one = run_batch(read_spec(write_spec(tmp_path, 'controllers = ["cnet", "field"]\n'
                                          'seeds = 2\nduration = 300\n', "one.toml")),
                     progress=False)  # fmt: skip
-    from agvsumo.plots import plot_all
+    from agvsumo.viz.plots import plot_all
 
     written = {p.name for p in plot_all(read_results(one), tmp_path / "png2")}
     assert {"field-vs-cnet.png", "wait-by-pick.png", "waiting-over-time.png"} <= written
 
 
 def test_plots_show_the_energy_measures_only_of_runs_with_batteries(tmp_path):
-    from agvsumo.plots import plot_all
+    from agvsumo.viz.plots import plot_all
 
     rows = read_results(Path(__file__).resolve().parent.parent / "results" / "batteries.csv")
     rows = rows[rows.controller.isin(["field", "cnet"]) & (rows.seed.astype(int) < 2)]
@@ -383,8 +383,8 @@ def test_a_worker_that_dies_fails_its_run_and_the_others_still_run(tmp_path, mon
     """The one pool of batch, size and tune (batch.run_in_pool): a dead worker breaks the
     pool; the runs it broke run again alone, the one that dies alone is a failed row, and
     every run ends exactly once."""
-    import agvsumo.batch as batch
-    from agvsumo.batch_spec import Run
+    import agvsumo.experiment.batch as batch
+    from agvsumo.experiment.spec import Run
 
     monkeypatch.setattr(batch, "one_run", _dies)
     runs = [Run("s.sumocfg", "cnet", seed, 60.0, None, (), str(tmp_path)) for seed in range(4)]

@@ -7,7 +7,6 @@ from types import MappingProxyType
 
 import pytest
 
-from agvsumo.battery import BatterySettings, chargers_in_use
 from agvsumo.comms import Channel, Message
 from agvsumo.controllers.charging import RESERVE_PCT, ChargeRules
 from agvsumo.controllers.field import FieldController
@@ -18,11 +17,12 @@ from agvsumo.controllers.field_charging import (
     is_charger,
 )
 from agvsumo.controllers.field_steps import FieldParams, TransportField, calculated_field
-from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
 from agvsumo.layout import parse_layout
-from agvsumo.sim import RunConfig, run
-from agvsumo.view import AgvView, Charge, Reroute, TransportView, View
+from agvsumo.layout.distances import Distances
+from agvsumo.sim.loop import RunConfig, run
+from agvsumo.world.battery import BatterySettings, chargers_in_use
+from agvsumo.world.view import AgvView, Charge, Reroute, TransportView, View
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -204,8 +204,8 @@ THROUGH = """<layout name="through">
 
 @pytest.mark.parametrize("controller", ["field", "cnet", "central"])
 def test_chargers_on_the_only_way_round_do_not_stop_the_fleet(controller, tmp_path):
-    from agvsumo.convert import convert_layout
     from agvsumo.layout import read_layout
+    from agvsumo.sumo.convert import convert_layout
 
     src = tmp_path / "through.xml"
     src.write_text(THROUGH)
@@ -229,8 +229,8 @@ def _cut_charges(result):
 
 
 def test_below_the_hold_level_a_charging_agv_keeps_its_charger_from_passers(tmp_path):
-    from agvsumo.convert import convert_layout
     from agvsumo.layout import read_layout
+    from agvsumo.sumo.convert import convert_layout
 
     src = tmp_path / "through.xml"
     src.write_text(THROUGH)

@@ -6,7 +6,7 @@ from views import DIAG, DIST, LAYOUT, agv, transport, view
 
 from agvsumo.comms import Airtime, Channel
 from agvsumo.controllers.cnet import CnetController
-from agvsumo.view import Assign, Consider, Drop, PickUp, Reroute
+from agvsumo.world.view import Assign, Consider, Drop, PickUp, Reroute
 
 
 @pytest.fixture

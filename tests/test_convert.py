@@ -8,9 +8,9 @@ import pytest
 import sumolib
 from sumo_drive import drive
 
-from agvsumo import convert
 from agvsumo.errors import ConversionError
 from agvsumo.layout import parse_layout, read_layout
+from agvsumo.sumo import convert
 
 
 def layout(body: str, name: str = "t"):
@@ -145,7 +145,7 @@ def test_convert_writes_a_loadable_scenario(tmp_path):
     write_layout(DEAD_END, src)
     net, cfg = convert.convert_layout(read_layout(src), tmp_path / "out")
     assert net == tmp_path / "out" / "deadend.net.xml" and cfg.name == "deadend.sumocfg"
-    from agvsumo.scenario import load_scenario
+    from agvsumo.sumo.scenario import load_scenario
 
     scen = load_scenario(cfg)
     assert scen.layout == DEAD_END and scen.net == net

@@ -13,8 +13,8 @@ import pandas as pd
 import pytest
 from test_batch import table_of, write_spec
 
-from agvsumo.batch import read_spec, run_batch
-from agvsumo.results import read_results
+from agvsumo.experiment.batch import read_spec, run_batch
+from agvsumo.experiment.results import read_results
 
 pytest.importorskip("distributed")
 

@@ -10,9 +10,9 @@ from hypothesis import strategies as st
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import shortest_path
 
-from agvsumo.distances import BATCH, Distances
-from agvsumo.generate import random_layout
 from agvsumo.layout import parse_layout
+from agvsumo.layout.distances import BATCH, Distances
+from agvsumo.layout.generate import random_layout
 
 
 @pytest.fixture(scope="module")

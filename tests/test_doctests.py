@@ -15,7 +15,7 @@ MODULES = sorted(
 
 
 def test_some_modules_have_examples():
-    assert "agvsumo.importers.nurbs" in MODULES and len(MODULES) >= 5
+    assert "agvsumo.layout.importers.nurbs" in MODULES and len(MODULES) >= 5
 
 
 @pytest.mark.parametrize("name", MODULES)

@@ -10,14 +10,14 @@ import pytest
 from fake_driver import FakeRun
 from helpers import cli
 
-from agvsumo.battery import BatterySettings
 from agvsumo.errors import AgvsumoError
 from agvsumo.fleet.agv import Agv, ControllerError
 from agvsumo.fleet.energy import WH, Energy
 from agvsumo.layout import parse_layout
-from agvsumo.sim import RunConfig, run
-from agvsumo.sumo import VehicleState
-from agvsumo.view import Charge, Reroute, Stay
+from agvsumo.sim.loop import RunConfig, run
+from agvsumo.sumo.driver import VehicleState
+from agvsumo.world.battery import BatterySettings
+from agvsumo.world.view import Charge, Reroute, Stay
 
 ROOT = Path(__file__).resolve().parent.parent
 WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"
@@ -198,7 +198,7 @@ def test_the_run_command_prints_the_energy(tmp_path):
 
 
 def test_a_fleet_its_chargers_cannot_keep_up_with_is_warned_of():
-    from agvsumo.battery import BatterySettings, supply_warning
+    from agvsumo.world.battery import BatterySettings, supply_warning
 
     s = BatterySettings()  # 50 W standing, 0.4 kW chargers
     assert supply_warning(7, 1, s) is None  # 350 W < 400 W
@@ -221,8 +221,8 @@ def test_run_prints_the_warning_and_summary_json_keeps_it(tmp_path):
 
 
 def test_chargers_on_through_tracks_are_found_and_those_on_sidings_and_spurs_are_not():
-    from agvsumo.battery import through_chargers, through_warning
     from agvsumo.layout import parse_layout
+    from agvsumo.world.battery import through_chargers, through_warning
 
     # a one-way ring a b c d with: R on the ring, S on a siding b -> S -> c beside the
     # ring's b -> c, P on a two-way spur off d, and M in a two-way corridor d - M - a

@@ -5,9 +5,9 @@ from fake_driver import FakeRun
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from agvsumo.generate import random_layout
 from agvsumo.layout import parse_layout
-from agvsumo.topology import Topology
+from agvsumo.layout.generate import random_layout
+from agvsumo.layout.topology import Topology
 
 # a one-way ring q0 -> q1 -> q2 -> p, a pocket p whose only way on is back to m (p <-> m),
 # m -> q0, and a single-station spur m <-> s

@@ -21,9 +21,9 @@ from agvsumo.controllers.field_steps import (
     freshness,
     partial_fields,
 )
-from agvsumo.distances import Distances
 from agvsumo.layout import parse_layout
-from agvsumo.view import AgvView, Append, Assign, PickUp, TransportView, View
+from agvsumo.layout.distances import Distances
+from agvsumo.world.view import AgvView, Append, Assign, PickUp, TransportView, View
 
 # X in the middle: N, N2 above, S, S2 below, W left (W - X one track, both ways);
 # N2 and S2 lead back to W.

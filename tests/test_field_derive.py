@@ -8,8 +8,8 @@ import pytest
 from agvsumo.controllers import field_derive
 from agvsumo.controllers.field_derive import derived, derived_params, layout_scales
 from agvsumo.controllers.field_params import PARAMS
-from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
+from agvsumo.layout.distances import Distances
 from tests.test_field import CROSS, D, agv, controller, view
 
 DIAG = math.hypot(10, 20)
@@ -55,8 +55,8 @@ def test_the_controller_derives_at_its_first_step(monkeypatch):
 def test_a_run_with_derived_parameters_reports_the_values_it_ran_with():
     from pathlib import Path
 
-    from agvsumo.scenario import load_scenario
-    from agvsumo.sim import RunConfig, run
+    from agvsumo.sim.loop import RunConfig, run
+    from agvsumo.sumo.scenario import load_scenario
 
     cfg = Path(__file__).resolve().parent.parent / "scenarios" / "warehouse.sumocfg"
     sc = load_scenario(cfg)

@@ -223,8 +223,8 @@ def test_a_parameter_one_controller_lacks_is_still_a_number_and_a_refusal_says_w
 
     import pandas as pd
 
-    from agvsumo.plots import _numeric
-    from agvsumo.tuning.study import _differing
+    from agvsumo.experiment.tuning.study import _differing
+    from agvsumo.viz.plots import _numeric
 
     assert _numeric(pd.Series([0.0, 5.0, float("nan")]))  # cnet has no paramPrior
     assert not _numeric(pd.Series([True, False, None]))

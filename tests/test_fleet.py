@@ -9,8 +9,8 @@ from invariants import BODY, check_invariants, recording
 
 from agvsumo.controllers import registry
 from agvsumo.layout import read_layout
-from agvsumo.scenario import load_scenario
-from agvsumo.sim import RunConfig, run
+from agvsumo.sim.loop import RunConfig, run
+from agvsumo.sumo.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parent.parent
 WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"

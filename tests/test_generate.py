@@ -5,9 +5,9 @@ shipped warehouse."""
 import networkx as nx
 import pytest
 
-from agvsumo.cli import main
-from agvsumo.generate import grid_layout
+from agvsumo.cli.main import main
 from agvsumo.layout import read_layout
+from agvsumo.layout.generate import grid_layout
 
 
 def generate(tmp_path, *args):

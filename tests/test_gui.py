@@ -15,12 +15,12 @@ import pandas as pd
 import pytest
 from PIL import Image
 
-from agvsumo.animate import COLOURS
-from agvsumo.convert import convert_layout
-from agvsumo.gui import PRIORITY_RGBA, RING, rgba, shot_size, view_box
 from agvsumo.layout import read_layout, write_layout
-from agvsumo.outputs import write_outputs
-from agvsumo.sim import RunConfig, run
+from agvsumo.palette import COLOURS
+from agvsumo.sim.gui import PRIORITY_RGBA, RING, rgba, shot_size, view_box
+from agvsumo.sim.loop import RunConfig, run
+from agvsumo.sim.outputs import write_outputs
+from agvsumo.sumo.convert import convert_layout
 
 pytestmark = pytest.mark.skipif(
     shutil.which("Xvfb") is None, reason="no X server: Xvfb is not installed (apt-get install "

@@ -7,9 +7,9 @@ from types import SimpleNamespace
 from fake_driver import FakeRun
 from test_traffic import ring
 
-from agvsumo.gui import ACTIVITY_RGBA, PRIORITY_RGBA, Overlay, shot_size
-from agvsumo.track import ACTIVITIES
-from agvsumo.view import Reroute
+from agvsumo.sim.gui import ACTIVITY_RGBA, PRIORITY_RGBA, Overlay, shot_size
+from agvsumo.sim.track import ACTIVITIES
+from agvsumo.world.view import Reroute
 
 
 class Recorder:

@@ -11,10 +11,10 @@ import pytest
 from helpers import cli
 
 from agvsumo.errors import LayoutError
-from agvsumo.importers import import_comment, parse_any, write_import
-from agvsumo.importers.draft import safe_ids
-from agvsumo.importers.nurbs import nurbs, nurbs_length, nurbs_point
 from agvsumo.layout import STATION_ID, Block, read_layout
+from agvsumo.layout.importers import import_comment, parse_any, write_import
+from agvsumo.layout.importers.draft import safe_ids
+from agvsumo.layout.importers.nurbs import nurbs, nurbs_length, nurbs_point
 
 # ---------------------------------------------------------------- openTCS documents
 
@@ -674,7 +674,7 @@ def test_lif_malformed_files_name_the_element_and_line(data, needle, line):
 def test_formats_are_told_apart_by_content_not_name(tmp_path):
     for name, data in (("a.json", model()), ("b.xml", lif()), ("c", model())):
         (tmp_path / name).write_bytes(data)
-    from agvsumo.importers import load_any
+    from agvsumo.layout.importers import load_any
 
     assert load_any(tmp_path / "a.json").format.startswith("openTCS")
     assert load_any(tmp_path / "b.xml").format.startswith("LIF")

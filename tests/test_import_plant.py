@@ -11,9 +11,9 @@ from lxml import etree
 from plant_model import MODEL, write_plant
 
 from agvsumo.controllers import registry
-from agvsumo.importers import load_any
 from agvsumo.layout import read_layout, write_layout
-from agvsumo.sim import RunConfig, run
+from agvsumo.layout.importers import load_any
+from agvsumo.sim.loop import RunConfig, run
 
 ROOT = Path(__file__).resolve().parent.parent
 PLANT = ROOT / "networks" / MODEL

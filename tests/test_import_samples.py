@@ -8,10 +8,10 @@ from pathlib import Path
 import pytest
 from helpers import cli
 
-from agvsumo.importers import load_any
-from agvsumo.importers.opentcs import parse_plant_model
 from agvsumo.layout import parse_xml, read_layout
-from agvsumo.sim import RunConfig, run
+from agvsumo.layout.importers import load_any
+from agvsumo.layout.importers.opentcs import parse_plant_model
+from agvsumo.sim.loop import RunConfig, run
 
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "tests" / "data"

@@ -8,13 +8,13 @@ from pathlib import Path
 import pytest
 import sumo
 
-from agvsumo.cli import main
+from agvsumo.cli.main import main
 from agvsumo.controllers import registry
-from agvsumo.convert import convert_layout
 from agvsumo.errors import LayoutError
-from agvsumo.importers import load_any
 from agvsumo.layout import read_layout, write_layout
-from agvsumo.sim import RunConfig, run
+from agvsumo.layout.importers import load_any
+from agvsumo.sim.loop import RunConfig, run
+from agvsumo.sumo.convert import convert_layout
 
 DATA = Path(__file__).resolve().parent / "data" / "sumo"
 NETGENERATE = Path(sumo.SUMO_HOME) / "bin" / "netgenerate"
@@ -174,8 +174,8 @@ def test_a_converted_scenario_imports_back_to_its_layout(name):
 
 
 def test_a_batch_names_a_sumo_configuration_drawn_elsewhere(tmp_path, capsys):
-    from agvsumo.batch import read_spec, run_batch
-    from agvsumo.results import read_results
+    from agvsumo.experiment.batch import read_spec, run_batch
+    from agvsumo.experiment.results import read_results
 
     grid(tmp_path)
     spec_file = tmp_path / "spec.toml"

@@ -1,20 +1,43 @@
 """The package's import graph (every import statement, in functions and under
-TYPE_CHECKING too, read with ast): no cycles, and the controllers, the layout model and
-the channel never reach for the fleet, SUMO or a run."""
+TYPE_CHECKING too, read with ast): no cycles, and each layer imports only from itself and
+the layers below it (docs/architecture.md)."""
 
 import ast
 from pathlib import Path
 
 import networkx as nx
+import pytest
 
 PACKAGE = Path(__file__).resolve().parent.parent / "agvsumo"
-#: layer -> modules it must not import (by prefix)
-FORBIDDEN = {
-    "agvsumo.controllers": ("agvsumo.fleet", "agvsumo.sumo", "agvsumo.sim", "agvsumo.gui"),
-    "agvsumo.layout": ("agvsumo.fleet", "agvsumo.sumo", "agvsumo.sim", "agvsumo.controllers"),
-    "agvsumo.comms": ("agvsumo.fleet", "agvsumo.sumo", "agvsumo.sim", "agvsumo.controllers"),
-    "agvsumo.param": ("agvsumo.",),
-}
+#: the layers, lowest first: a module may import from its own layer and those before it
+LAYERS = [
+    ("agvsumo.errors", "agvsumo.param", "agvsumo.files", "agvsumo.palette", "agvsumo.profiles"),
+    ("agvsumo.layout", "agvsumo"),  # (the package's own __init__: the layout API)
+    ("agvsumo.world", "agvsumo.comms"),
+    ("agvsumo.controllers", "agvsumo.sumo"),
+    ("agvsumo.fleet",),
+    ("agvsumo.settings", "agvsumo.sim"),
+    ("agvsumo.experiment", "agvsumo.viz", "agvsumo.vda5050"),
+    ("agvsumo.cli", "agvsumo.__main__"),
+]
+#: pairs of one layer that must not import each other
+APART = [("agvsumo.controllers", "agvsumo.sumo"), ("agvsumo.world", "agvsumo.comms")]
+
+
+def layer_of(module: str) -> int:
+    """The index in LAYERS of the longest prefix naming ``module``'s package."""
+    best, depth = None, -1
+    for k, names in enumerate(LAYERS):
+        for name in names:
+            inside = module == name or (name != "agvsumo" and module.startswith(name + "."))
+            if inside and name.count(".") > depth:
+                best, depth = k, name.count(".")
+    assert best is not None, module
+    return best
+
+
+def _part(module: str, names: tuple[str, ...]) -> str | None:
+    return next((n for n in names if module == n or module.startswith(n + ".")), None)
 
 
 def modules() -> dict[str, Path]:
@@ -52,13 +75,24 @@ def test_no_module_imports_itself_round_a_cycle():
 
 def test_the_layers_import_nothing_above_them():
     graph = import_graph()
-    wrong = [(a, b) for a, b in graph.edges
-             for layer, banned in FORBIDDEN.items()
-             if (a == layer or a.startswith(layer + ".")) and b.startswith(banned)]  # fmt: skip
-    assert wrong == []
+    up = [(a, b) for a, b in graph.edges if layer_of(b) > layer_of(a)]
+    assert up == []
+    across = []
+    for a, b in graph.edges:
+        for pair in APART:
+            pa, pb = _part(a, pair), _part(b, pair)
+            if pa and pb and pa != pb:
+                across.append((a, b))
+    assert across == []
+
+
+def test_every_module_is_in_a_layer():
+    assert {m: layer_of(m) for m in modules()}  # layer_of asserts it finds one
+    with pytest.raises(AssertionError):
+        layer_of("agvsumo.no_such_layer")
 
 
 def test_the_graph_sees_imports_in_functions_and_for_type_hints():
     graph = import_graph()
     assert graph.has_edge("agvsumo.controllers", "agvsumo.controllers.cnet")  # in registry()
-    assert graph.has_edge("agvsumo.outputs", "agvsumo.sim")  # under TYPE_CHECKING
+    assert graph.has_edge("agvsumo.sim.outputs", "agvsumo.sim.loop")  # under TYPE_CHECKING

@@ -9,7 +9,7 @@ from test_traffic import ring
 from agvsumo.fleet.agv import Agv
 from agvsumo.fleet.reservations import Reservations
 from agvsumo.fleet.traffic import Traffic
-from agvsumo.topology import Topology
+from agvsumo.layout.topology import Topology
 
 RING = ring("ring6", 6)
 

@@ -9,10 +9,10 @@ from test_traffic import ring
 
 from agvsumo.fleet.lanes import Lanes, lane_slots
 from agvsumo.layout import parse_layout
-from agvsumo.sim import RunConfig, run
-from agvsumo.topology import Topology
-from agvsumo.transports import Demand
-from agvsumo.view import PickUp, Reroute
+from agvsumo.layout.topology import Topology
+from agvsumo.sim.loop import RunConfig, run
+from agvsumo.world.transports import Demand
+from agvsumo.world.view import PickUp, Reroute
 
 # a one-way ring of eight stations 8 m apart; r3 picks, r6 drops
 RING8 = ring("ring8", 8, types={"r3": 'type="pick"', "r6": 'type="drop"'})

@@ -12,12 +12,12 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from agvsumo.cli import main
-from agvsumo.convert import convert_layout
-from agvsumo.generate import mesh, mesh_layout, rng_chooser
+from agvsumo.cli.main import main
 from agvsumo.layout import layout_to_xml, read_layout, write_layout
-from agvsumo.sim import RunConfig, run
-from agvsumo.topology import Topology
+from agvsumo.layout.generate import mesh, mesh_layout, rng_chooser
+from agvsumo.layout.topology import Topology
+from agvsumo.sim.loop import RunConfig, run
+from agvsumo.sumo.convert import convert_layout
 
 SEEDS = range(120)
 

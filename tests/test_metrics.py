@@ -6,9 +6,10 @@ import pandas as pd
 import pytest
 from helpers import SPUR_AND_CORRIDOR
 
-from agvsumo.distances import Distances
 from agvsumo.layout import parse_layout
-from agvsumo.metrics import EVENT_COLUMNS, RunInfo, measures, wait_by_pick, wait_by_priority
+from agvsumo.layout.distances import Distances
+from agvsumo.sim.metrics import RunInfo, measures, wait_by_pick, wait_by_priority
+from agvsumo.world.recorder import EVENT_COLUMNS
 
 DIST = Distances(parse_layout(SPUR_AND_CORRIDOR))
 DIAG = math.hypot(12, 12)
@@ -137,7 +138,7 @@ def _cycles(times, agvs="agv0 agv1", stations="a b", work=()):
 
 
 def test_a_deadlock_back_ten_times_with_no_work_between_is_a_livelock():
-    from agvsumo.metrics import livelocks
+    from agvsumo.sim.metrics import livelocks
 
     ten = [100.0 + 20 * k for k in range(10)]
     assert livelocks(_cycles(ten)) == 1
@@ -159,7 +160,7 @@ def _yields(times, agv="agv3", station="r4", work=()):
 
 
 def test_an_agv_yielding_at_one_station_ten_times_with_no_work_between_is_a_livelock():
-    from agvsumo.metrics import livelocks
+    from agvsumo.sim.metrics import livelocks
 
     ten = [50.0 + 30 * k for k in range(10)]
     assert livelocks(_yields(ten)) == 1

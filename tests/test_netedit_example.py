@@ -11,11 +11,11 @@ from pathlib import Path
 
 import sumo
 
-from agvsumo.cli import main
+from agvsumo.cli.main import main
 from agvsumo.controllers import registry
-from agvsumo.importers import load_any
-from agvsumo.sim import RunConfig, run
-from agvsumo.sumo_scenario import runnable
+from agvsumo.layout.importers import load_any
+from agvsumo.sim.loop import RunConfig, run
+from agvsumo.sumo.netedit import runnable
 
 ROOT = Path(__file__).resolve().parent.parent
 PAGE = ROOT / "docs" / "netedit.md"

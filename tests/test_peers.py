@@ -15,7 +15,7 @@ from agvsumo.controllers import registry
 from agvsumo.controllers.central import CentralController, matching
 from agvsumo.controllers.dyncnet import DynCnetController
 from agvsumo.controllers.greedy import GreedyController
-from agvsumo.view import Assign, Consider, PickUp, Reroute, Stay
+from agvsumo.world.view import Assign, Consider, PickUp, Reroute, Stay
 
 
 def make(cls, **params):

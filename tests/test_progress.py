@@ -5,8 +5,8 @@ from test_traffic import ring
 
 from agvsumo.fleet.agv import Agv
 from agvsumo.fleet.progress import Progress
-from agvsumo.transports import Demand
-from agvsumo.view import Reroute
+from agvsumo.world.transports import Demand
+from agvsumo.world.view import Reroute
 
 
 def _agv(i=0, load=None, task=None, stranded=False):

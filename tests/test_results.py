@@ -5,9 +5,9 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from agvsumo.batch import one_run, read_spec
-from agvsumo.reproduce import differences
-from agvsumo.results import read_results
+from agvsumo.experiment.batch import one_run, read_spec
+from agvsumo.experiment.reproduce import differences
+from agvsumo.experiment.results import read_results
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -71,7 +71,7 @@ def test_the_run_command_gives_a_committed_row(tmp_path):
     """What a user types (`run ... --out`) gives the committed study row, not only the batch
     engine: the field method's seed 3 of report 6.2.3 with our defaults (issue 30 found its
     wait 0.3 s off the row and the tables quoting it)."""
-    from agvsumo.cli import main
+    from agvsumo.cli.main import main
 
     spec = read_spec(ROOT / "specs" / "report-6.2.3.toml")
     (run,) = [r for r in spec.runs if r.controller == "field" and r.seed == 3]

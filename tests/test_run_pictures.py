@@ -6,15 +6,15 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from agvsumo.animate import COLOURS
-from agvsumo.cli import main
-from agvsumo.convert import convert_layout
-from agvsumo.generate import loops_and_corridor
-from agvsumo.gui import rgba
+from agvsumo.cli.main import main
 from agvsumo.layout import read_layout, write_layout
-from agvsumo.outputs import write_outputs
-from agvsumo.sim import RunConfig, run
-from agvsumo.track import ACTIVITIES
+from agvsumo.layout.generate import loops_and_corridor
+from agvsumo.palette import COLOURS
+from agvsumo.sim.gui import rgba
+from agvsumo.sim.loop import RunConfig, run
+from agvsumo.sim.outputs import write_outputs
+from agvsumo.sim.track import ACTIVITIES
+from agvsumo.sumo.convert import convert_layout
 
 
 @pytest.fixture(scope="module")
@@ -149,7 +149,8 @@ def test_pictures_name_what_they_show(run_dir, tmp_path, monkeypatch):
     import matplotlib.colors as mcolors
     from matplotlib.figure import Figure
 
-    from agvsumo.animate import RING_SCALE, ring_colours
+    from agvsumo.palette import ring_colours
+    from agvsumo.viz.animate import RING_SCALE
 
     texts = {}
     real = Figure.savefig

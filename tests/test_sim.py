@@ -9,9 +9,9 @@ import pytest
 from helpers import cli
 
 from agvsumo.errors import AgvsumoError
-from agvsumo.outputs import write_outputs
-from agvsumo.scenario import load_scenario
-from agvsumo.sim import RunConfig, resolve_params, resolve_run_params, run
+from agvsumo.sim.loop import RunConfig, resolve_params, resolve_run_params, run
+from agvsumo.sim.outputs import write_outputs
+from agvsumo.sumo.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parent.parent
 WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"

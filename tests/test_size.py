@@ -1,4 +1,4 @@
-"""Fleet sizing (agvsumo/sizing.py, agvsumo/size_command.py): the fleet sizes, the table
+"""Fleet sizing (agvsumo/experiment/sizing.py, agvsumo/cli/size.py): the fleet sizes, the table
 per fleet size, the recommendation rule on hand-made tables, one-line errors before any
 run, and one small sizing through the command line that resumes without running again."""
 
@@ -8,19 +8,19 @@ import math
 import pandas as pd
 import pytest
 
-from agvsumo import sizing
-from agvsumo.cli import main
-from agvsumo.convert import convert_layout
-from agvsumo.generate import mesh_layout
-from agvsumo.layout import read_layout, write_layout
-from agvsumo.sizing import (
+from agvsumo.cli.main import main
+from agvsumo.experiment import sizing
+from agvsumo.experiment.sizing import (
     default_agvs,
     parse_agvs,
     recommend,
     size_table,
     within_capacity,
 )
-from agvsumo.summary import ci95
+from agvsumo.experiment.summary import ci95
+from agvsumo.layout import read_layout, write_layout
+from agvsumo.layout.generate import mesh_layout
+from agvsumo.sumo.convert import convert_layout
 
 
 def test_the_docstring_examples_run():

@@ -1,4 +1,4 @@
-"""SUMO's own outputs of a run (agvsumo.sumo_outputs), read back with SUMO's sumolib."""
+"""SUMO's own outputs of a run (agvsumo.sumo.outputs), read back with SUMO's sumolib."""
 
 import sumolib
 from helpers import ROOT, cli

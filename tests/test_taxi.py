@@ -7,11 +7,11 @@ import numpy as np
 import pytest
 from helpers import SPUR_AND_CORRIDOR, cli, make_scenario
 
-from agvsumo.batch import one_run, read_spec
-from agvsumo.distances import Distances
+from agvsumo.experiment.batch import one_run, read_spec
 from agvsumo.layout import parse_layout
-from agvsumo.taxi import TaxiConfig, _Watch, run_taxi, taxi_measures
-from agvsumo.transports import Demand, generate_demand, read_demand, write_demand_rows
+from agvsumo.layout.distances import Distances
+from agvsumo.sumo.taxi import TaxiConfig, _Watch, run_taxi, taxi_measures
+from agvsumo.world.transports import Demand, generate_demand, read_demand, write_demand_rows
 
 LAYOUT = parse_layout(SPUR_AND_CORRIDOR)
 

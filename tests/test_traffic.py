@@ -11,10 +11,10 @@ from agvsumo.errors import AgvsumoError
 from agvsumo.fleet.agv import Agv
 from agvsumo.fleet.reservations import Reservations
 from agvsumo.layout import parse_layout
+from agvsumo.layout.topology import Topology
 from agvsumo.profiles import PROFILES
-from agvsumo.topology import Topology
-from agvsumo.transports import Demand
-from agvsumo.view import Append, PickUp, Reroute
+from agvsumo.world.transports import Demand
+from agvsumo.world.view import Append, PickUp, Reroute
 
 
 def ring(name, n, step=8.0, extra="", types=None, bidi=()):
@@ -287,7 +287,7 @@ def test_following_a_cruising_agv_is_what_progress_does():
     import random
 
     from agvsumo.fleet.motion import cruise, cruising
-    from agvsumo.sumo import VehicleState
+    from agvsumo.sumo.driver import VehicleState
 
     run = FakeRun(AISLE, ["r0"])
     motion = run.fleet.motion

@@ -22,11 +22,11 @@ from hypothesis import strategies as st
 from invariants import check_invariants, recording
 
 from agvsumo.controllers import registry
-from agvsumo.convert import convert_layout
-from agvsumo.generate import random_layout
 from agvsumo.layout import read_layout, write_layout
-from agvsumo.sim import RunConfig, run
-from agvsumo.topology import Topology
+from agvsumo.layout.generate import random_layout
+from agvsumo.layout.topology import Topology
+from agvsumo.sim.loop import RunConfig, run
+from agvsumo.sumo.convert import convert_layout
 
 DATA = Path(__file__).resolve().parent / "data" / "traffic"
 CONTROLLERS = sorted(registry())

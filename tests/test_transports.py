@@ -4,7 +4,7 @@ from helpers import SPUR_AND_CORRIDOR
 
 from agvsumo.errors import ScenarioError
 from agvsumo.layout import parse_layout
-from agvsumo.transports import (
+from agvsumo.world.transports import (
     RandomDemand,
     ReplayDemand,
     Transport,

@@ -11,13 +11,13 @@ import optuna
 import pandas as pd
 import pytest
 
-from agvsumo.cli import main
+from agvsumo.cli.main import main
 from agvsumo.controllers import registry
 from agvsumo.errors import AgvsumoError
-from agvsumo.scenario import read_settings_file
-from agvsumo.tuning.check import chosen
-from agvsumo.tuning.space import search_space
-from agvsumo.tuning.study import aggregate
+from agvsumo.experiment.tuning.check import chosen
+from agvsumo.experiment.tuning.space import search_space
+from agvsumo.experiment.tuning.study import aggregate
+from agvsumo.sumo.scenario import read_settings_file
 
 SHOP = Path(__file__).resolve().parent.parent / "docs" / "netedit"
 SMALL = ["--seeds", "2", "--check-seeds", "2", "--duration", "600", "--set",
@@ -150,7 +150,7 @@ def test_a_tuning_on_a_dask_cluster_scores_as_one_at_home(shop):
 
 @pytest.mark.slow
 def test_a_tuning_killed_in_its_first_trial_starts_again_from_the_defaults(shop, monkeypatch):
-    from agvsumo.tuning import study as tuning_study
+    from agvsumo.experiment.tuning import study as tuning_study
 
     real = tuning_study._objective
     calls = []
@@ -197,7 +197,7 @@ def test_a_tuning_killed_before_its_first_trial_runs_the_defaults_once(shop, mon
 def test_two_tunings_written_to_two_files_keep_two_studies(tmp_path):
     """docs/tuning.md's two commands, one after the other: the second was refused (one
     study file per scenario and controller, holding the first's other options)."""
-    from agvsumo.tuning.study import TuneConfig
+    from agvsumo.experiment.tuning.study import TuneConfig
 
     wait = TuneConfig(tmp_path / "w.sumocfg", out=tmp_path / "d" / "warehouse.field.wait.toml")
     fair = TuneConfig(tmp_path / "w.sumocfg", objective="wait+fairness",

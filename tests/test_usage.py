@@ -4,8 +4,8 @@ time per state and the driver's odometers."""
 from fake_driver import FakeRun
 from test_traffic import ring
 
-from agvsumo.transports import Demand
-from agvsumo.view import PickUp, Reroute
+from agvsumo.world.transports import Demand
+from agvsumo.world.view import PickUp, Reroute
 
 
 def _leapfrog(lanes: bool):

@@ -216,8 +216,8 @@ def opentcs_order(layout, path, oid, actions):
 
 
 def test_the_plant_imported_from_opentcs_runs_orders_on_its_point_names():
-    from agvsumo.distances import Distances
-    from agvsumo.scenario import load_scenario
+    from agvsumo.layout.distances import Distances
+    from agvsumo.sumo.scenario import load_scenario
     from tests.helpers import ROOT
 
     cfg = ROOT / "scenarios" / "plant.sumocfg"

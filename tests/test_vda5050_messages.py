@@ -8,7 +8,7 @@ import jsonschema
 import pytest
 
 from agvsumo.errors import AgvsumoError
-from agvsumo.scenario import AGV_VTYPE
+from agvsumo.sumo.scenario import AGV_VTYPE
 from agvsumo.vda5050.messages import (
     Snapshot,
     Vehicle,

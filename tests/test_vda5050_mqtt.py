@@ -13,7 +13,7 @@ import sys
 import pandas as pd
 import pytest
 
-from agvsumo.track import COLUMNS
+from agvsumo.sim.track import COLUMNS
 from tests.helpers import ROOT, SPUR_AND_CORRIDOR, cli, make_scenario
 from tests.mqtt_broker import Broker, Master
 from tests.test_vda5050_drive import DROP, TO_Y_AND_BACK, actions_of, instant

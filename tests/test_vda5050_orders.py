@@ -130,7 +130,7 @@ def test_other_action_names_run_the_action_they_are_given():
 
 
 def standing_view(station="A"):
-    from agvsumo.view import AgvView
+    from agvsumo.world.view import AgvView
 
     s = LAYOUT.stations[station]
     return AgvView("agv0", 0, station, ("C", "A"), 0.0, s.x, s.y, "idle", None, None, station,

@@ -19,7 +19,7 @@ import pandas as pd
 import pytest
 
 from agvsumo.errors import AgvsumoError
-from agvsumo.track import COLUMNS
+from agvsumo.sim.track import COLUMNS
 from agvsumo.vda5050.broker import Security, endpoint
 from agvsumo.vda5050.messages import Vehicle, connection
 from agvsumo.vda5050.mqtt import client_id

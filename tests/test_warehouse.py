@@ -9,11 +9,11 @@ import networkx as nx
 import pytest
 from sumo_drive import drive
 
-from agvsumo.cli import main
-from agvsumo.convert import check_network, netconvert_binary
-from agvsumo.generate import crossings, grid_layout, warehouse_layout
+from agvsumo.cli.main import main
 from agvsumo.layout import read_layout
-from agvsumo.scenario import load_scenario
+from agvsumo.layout.generate import crossings, grid_layout, warehouse_layout
+from agvsumo.sumo.convert import check_network, netconvert_binary
+from agvsumo.sumo.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parent.parent
 LAYOUT = ROOT / "networks" / "warehouse.xml"
@@ -104,7 +104,7 @@ def test_a_long_route_is_driven_in_its_length(wh, tmp_path):
 
 
 def test_benchmark_grid_converts(tmp_path):
-    from agvsumo.convert import build_net
+    from agvsumo.sumo.convert import build_net
 
     grid = grid_layout()
     assert len(grid.stations) >= 2000 and len(grid.segments) >= 2500

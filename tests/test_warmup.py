@@ -1,4 +1,4 @@
-"""A warm-up period (agvsumo.warmup): the run is the same, its measures leave the first
+"""A warm-up period (agvsumo.sim.warmup): the run is the same, its measures leave the first
 ``warmup`` seconds out, recomputed here from the run's own events."""
 
 import math
@@ -6,7 +6,7 @@ import math
 import pytest
 from helpers import ROOT, cli
 
-from agvsumo.sim import RunConfig, run
+from agvsumo.sim.loop import RunConfig, run
 
 W = ROOT / "scenarios" / "warehouse.sumocfg"
 SET = (("creation_rate", "0.001"),)

@@ -6,7 +6,7 @@ import queue
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 
-from agvsumo.sim import Driven, RunConfig, run
+from agvsumo.sim.loop import Driven, RunConfig, run
 from agvsumo.vda5050.agent import VdaAgv
 from agvsumo.vda5050.bridge import fleet_flags
 from agvsumo.vda5050.driving import PickDemand, VdaController

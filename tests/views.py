@@ -5,9 +5,9 @@ from types import MappingProxyType
 
 from helpers import SPUR_AND_CORRIDOR
 
-from agvsumo.distances import Distances
 from agvsumo.layout import parse_layout
-from agvsumo.view import AgvView, TransportView, View
+from agvsumo.layout.distances import Distances
+from agvsumo.world.view import AgvView, TransportView, View
 
 LAYOUT = parse_layout(SPUR_AND_CORRIDOR)
 DIST = Distances(LAYOUT)

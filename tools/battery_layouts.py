@@ -11,7 +11,7 @@ share the runs without), the same again without batteries (for the traffic alone
 prints, per controller, the runs that ended ok, the AGVs stranded, the lowest state of
 charge and the transports done, apart for the layouts whose
 chargers give less than their fleet draws standing (``short``: their fleets run down
-whatever is done, :func:`agvsumo.battery.supply_warning`), and each run that stranded an
+whatever is done, :func:`agvsumo.world.battery.supply_warning`), and each run that stranded an
 AGV with its deadlock count with and without batteries.
 """
 
@@ -24,12 +24,12 @@ from pathlib import Path
 
 import pandas as pd
 
-from agvsumo.batch import read_spec, run_batch
-from agvsumo.battery import BatterySettings, supply_warning
-from agvsumo.convert import convert_layout
+from agvsumo.experiment.batch import read_spec, run_batch
+from agvsumo.experiment.results import read_results
 from agvsumo.layout import read_layout
-from agvsumo.results import read_results
-from agvsumo.scenario import load_scenario
+from agvsumo.sumo.convert import convert_layout
+from agvsumo.sumo.scenario import load_scenario
+from agvsumo.world.battery import BatterySettings, supply_warning
 
 ROOT = Path(__file__).resolve().parent.parent
 TRAFFIC = ROOT / "tests" / "data" / "traffic"

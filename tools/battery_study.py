@@ -19,10 +19,10 @@ import pandas as pd
 from charger_study import section as chargers_section  # beside this file
 from charger_study import with_end_soc
 
-from agvsumo.batch import read_spec, run_batch
-from agvsumo.results import read_results
-from agvsumo.sim import RunConfig, run
-from agvsumo.summary import summarize
+from agvsumo.experiment.batch import read_spec, run_batch
+from agvsumo.experiment.results import read_results
+from agvsumo.experiment.summary import summarize
+from agvsumo.sim.loop import RunConfig, run
 
 ROOT = Path(__file__).resolve().parent.parent
 SPECS = ROOT / "specs"

@@ -4,7 +4,7 @@
 [--large]``
 
 For each case it prints simulated seconds per wall second of a full agvsumo run (fleet,
-controller, transports, measures: the wall time of :func:`agvsumo.sim.run`, start-up
+controller, transports, measures: the wall time of :func:`agvsumo.sim.loop.run`, start-up
 included) and of bare SUMO stepping the same number of vehicles on the same network for
 the same number of steps (each vehicle on a long random walk through the network, through
 libsumo, no Python per vehicle), and their ratio. Cases:
@@ -44,11 +44,11 @@ from pathlib import Path
 import libsumo
 import numpy as np
 
-from agvsumo.convert import convert_layout
-from agvsumo.generate import grid_layout
 from agvsumo.layout import edge_id, read_layout, write_layout
-from agvsumo.scenario import AGV_VTYPE, load_scenario
-from agvsumo.sim import RunConfig, run
+from agvsumo.layout.generate import grid_layout
+from agvsumo.sim.loop import RunConfig, run
+from agvsumo.sumo.convert import convert_layout
+from agvsumo.sumo.scenario import AGV_VTYPE, load_scenario
 
 ROOT = Path(__file__).resolve().parent.parent
 

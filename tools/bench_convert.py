@@ -13,8 +13,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from agvsumo.convert import build_net, check_network
-from agvsumo.generate import grid_layout, warehouse_layout
+from agvsumo.layout.generate import grid_layout, warehouse_layout
+from agvsumo.sumo.convert import build_net, check_network
 
 
 def timed(fn, *args):

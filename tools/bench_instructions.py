@@ -35,7 +35,7 @@ ROOT = Path(__file__).resolve().parent.parent
 RUN = """
 import sys
 from pathlib import Path
-from agvsumo.sim import RunConfig, run
+from agvsumo.sim.loop import RunConfig, run
 cfg, controller, duration = sys.argv[1:4]
 r = run(RunConfig(Path(cfg), controller=controller, agvs=200, duration=float(duration),
                   settings=(("creation_rate", "0.002"),)))

@@ -3,7 +3,7 @@ run: ``python tools/bench_vda5050.py [--duration S] [--large]``.
 
 For each case it prints simulated seconds per wall second of
 
-* ``run``: :func:`agvsumo.sim.run` with the greedy controller and no demand (the fleet
+* ``run``: :func:`agvsumo.sim.loop.run` with the greedy controller and no demand (the fleet
   stands: SUMO stepping and the fleet's sync, nothing else);
 * ``bridge idle``: the bridge at ``--speed-factor 0`` (as fast as it goes) with the same
   fleet standing, every AGV connected to a broker, states every 30 s and visualization
@@ -37,12 +37,12 @@ sys.path.insert(0, str(ROOT))
 
 from local_broker import Broker  # noqa: E402
 
-from agvsumo.convert import convert_layout  # noqa: E402
-from agvsumo.distances import Distances  # noqa: E402
-from agvsumo.generate import grid_layout  # noqa: E402
 from agvsumo.layout import read_layout, write_layout  # noqa: E402
-from agvsumo.scenario import load_scenario  # noqa: E402
-from agvsumo.sim import RunConfig, run  # noqa: E402
+from agvsumo.layout.distances import Distances  # noqa: E402
+from agvsumo.layout.generate import grid_layout  # noqa: E402
+from agvsumo.sim.loop import RunConfig, run  # noqa: E402
+from agvsumo.sumo.convert import convert_layout  # noqa: E402
+from agvsumo.sumo.scenario import load_scenario  # noqa: E402
 
 
 def plain(cfg: Path, agvs: int, duration: float) -> float:

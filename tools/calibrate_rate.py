@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from agvsumo.sim import RunConfig, run
+from agvsumo.sim.loop import RunConfig, run
 
 ROOT = Path(__file__).resolve().parent.parent
 WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"

@@ -19,9 +19,9 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from agvsumo.batch import read_spec, run_batch
-from agvsumo.results import read_results
-from agvsumo.summary import summarize
+from agvsumo.experiment.batch import read_spec, run_batch
+from agvsumo.experiment.results import read_results
+from agvsumo.experiment.summary import summarize
 
 ROOT = Path(__file__).resolve().parent.parent
 SPECS = ROOT / "specs"

@@ -29,12 +29,12 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from agvsumo.batch import read_spec, run_batch
-from agvsumo.battery import BatterySettings
-from agvsumo.convert import convert_layout
+from agvsumo.experiment.batch import read_spec, run_batch
+from agvsumo.experiment.results import read_results
 from agvsumo.layout import Layout, read_layout, write_layout
-from agvsumo.results import read_results
-from agvsumo.scenario import load_scenario
+from agvsumo.sumo.convert import convert_layout
+from agvsumo.sumo.scenario import load_scenario
+from agvsumo.world.battery import BatterySettings
 
 ROOT = Path(__file__).resolve().parent.parent
 SPEC = ROOT / "specs" / "battery-chargers.toml"

@@ -3,8 +3,8 @@
 ``python tools/check_results.py [SPEC ...] [--sample N] [--seed S] [--workers W] [--list]``
 
 Every run of the specs (default: every ``specs/*.toml``) that has a row in its results file
-is re-run as ``batch`` runs it (:func:`agvsumo.batch.one_run`) and compared with the row
-(:func:`agvsumo.reproduce.differences`: status, profile, every measure the file has, the
+is re-run as ``batch`` runs it (:func:`agvsumo.experiment.batch.one_run`) and compared with the row
+(:func:`agvsumo.experiment.reproduce.differences`: status, profile, every measure the file has, the
 per-run tables). All 1,093 committed rows take hours; ``--sample N`` checks N rows drawn at
 random, anew each time unless ``--seed`` is given (the seed used is printed, so a failing
 sample can be drawn again). ``.ci/run`` checks a sample of 6 after the soak tier, so over
@@ -23,8 +23,8 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
-from agvsumo.batch import one_run
-from agvsumo.reproduce import Committed, committed_rows, differences
+from agvsumo.experiment.batch import one_run
+from agvsumo.experiment.reproduce import Committed, committed_rows, differences
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -22,9 +22,9 @@ import numpy as np
 import pandas as pd
 
 from agvsumo.errors import AgvsumoError
+from agvsumo.experiment.summary import ci95
 from agvsumo.profiles import profile_settings
-from agvsumo.sim import RunConfig, run
-from agvsumo.summary import ci95
+from agvsumo.sim.loop import RunConfig, run
 
 ROOT = Path(__file__).resolve().parent.parent
 WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"

@@ -6,12 +6,12 @@ regression] [--meshes 20] [--randoms 10] [--first K] [--fills 0.05 0.1 0.25 0.5 
 [--seed 1 ...] [--set NAME=VALUE ...] [--tag TAG] [--summary-only] [--list]``
 
 Layouts (families): the shipped ``warehouse`` and ``plant`` scenarios, ``mesh`` layouts
-(:func:`agvsumo.generate.mesh_layout`, seeds ``K .. K+meshes-1``), ``random`` layouts
-(:func:`agvsumo.generate.random_layout`, seeds ``K .. K+randoms-1``) and the traffic
+(:func:`agvsumo.layout.generate.mesh_layout`, seeds ``K .. K+meshes-1``), ``random`` layouts
+(:func:`agvsumo.layout.generate.random_layout`, seeds ``K .. K+randoms-1``) and the traffic
 regression set (``tests/data/traffic/*.xml``). Each is written and converted once under
 ``DIR/layouts`` and ``DIR/scenarios`` (delete them to rebuild); the two shipped scenarios
 are run as they are. For each fill ``f`` the fleet is ``max(1, round(f * capacity))``
-(:attr:`agvsumo.topology.Topology.capacity`), each size once per layout with every fill that
+(:attr:`agvsumo.layout.topology.Topology.capacity`), each size once per layout with every fill that
 gives it; the warehouse (capacity 225) also runs 28 and 112 AGVs, the issue's sizes.
 Every layout x fleet size x controller x seed is one run of ``--duration`` simulated
 seconds at ``creation_rate`` ``--rate`` (saturating demand) and the ``--set`` settings, on
@@ -67,13 +67,12 @@ import numpy as np
 import pandas as pd
 from density_summary import BAD, NO_PROGRESS_S, summarize
 
-from agvsumo import generate
-from agvsumo.convert import convert_layout
 from agvsumo.errors import AgvsumoError
-from agvsumo.layout import read_layout, write_layout
-from agvsumo.scenario import load_scenario
-from agvsumo.sim import RunConfig, resolve_params, run
-from agvsumo.topology import Topology
+from agvsumo.layout import generate, read_layout, write_layout
+from agvsumo.layout.topology import Topology
+from agvsumo.sim.loop import RunConfig, resolve_params, run
+from agvsumo.sumo.convert import convert_layout
+from agvsumo.sumo.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parent.parent
 FAMILIES = ("warehouse", "plant", "mesh", "random", "regression")

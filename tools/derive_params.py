@@ -19,13 +19,13 @@ from pathlib import Path
 
 import numpy as np
 
-from agvsumo.cli import main as agvsumo
+from agvsumo.cli.main import main as agvsumo
 from agvsumo.controllers import registry
 from agvsumo.controllers.field_derive import SCALES, layout_scales
-from agvsumo.distances import Distances
-from agvsumo.scenario import load_scenario
-from agvsumo.tuning.check import chosen
-from agvsumo.tuning.study import TuneConfig, tune
+from agvsumo.experiment.tuning.check import chosen
+from agvsumo.experiment.tuning.study import TuneConfig, tune
+from agvsumo.layout.distances import Distances
+from agvsumo.sumo.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parent.parent
 PER_AGV_HOUR = 3.7  # transports: the warehouse scenario at its default load (52 an hour, 14 AGVs)

@@ -25,9 +25,9 @@ import sumo
 from PIL import Image, ImageGrab
 from scipy import ndimage
 
-from agvsumo.convert import SUMO_VERSION
-from agvsumo.draw import draw_layout
-from agvsumo.importers import load_any
+from agvsumo.layout.importers import load_any
+from agvsumo.sumo.convert import SUMO_VERSION
+from agvsumo.viz.draw import draw_layout
 
 ROOT = Path(__file__).resolve().parent.parent
 BIN = Path(sumo.SUMO_HOME) / "bin"

@@ -36,9 +36,9 @@ from pathlib import Path
 import numpy as np
 from lxml import etree
 
-from agvsumo.convert import convert_layout
-from agvsumo.importers import load_any, write_import
 from agvsumo.layout import read_layout
+from agvsumo.layout.importers import load_any, write_import
+from agvsumo.sumo.convert import convert_layout
 
 ROOT = Path(__file__).resolve().parent.parent
 MODEL = "plant.opentcs.xml"

@@ -21,9 +21,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from agvsumo.batch import read_spec, run_batch
-from agvsumo.plots import json_table
-from agvsumo.results import read_results
+from agvsumo.experiment.batch import read_spec, run_batch
+from agvsumo.experiment.results import read_results
+from agvsumo.viz.plots import json_table
 
 ROOT = Path(__file__).resolve().parent.parent
 FORMS = {"report-6.3-paramPrior": "paramPrior / p (the report's)",

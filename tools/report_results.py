@@ -33,8 +33,8 @@ from report_studies import (  # beside this file
 )
 from tuning_study import section as tuning_section  # beside this file
 
-from agvsumo.batch import read_spec, run_batch
-from agvsumo.results import read_results
+from agvsumo.experiment.batch import read_spec, run_batch
+from agvsumo.experiment.results import read_results
 
 ROOT = Path(__file__).resolve().parent.parent
 SPECS = ROOT / "specs"

@@ -14,7 +14,8 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from agvsumo.plots import (
+from agvsumo.experiment.summary import DEFAULT_MEASURES, paired_difference, summarize
+from agvsumo.viz.plots import (
     field_vs_cnet,
     json_table,
     measure_vs_parameter,
@@ -23,7 +24,6 @@ from agvsumo.plots import (
     wait_by_priority,
     waiting_over_time,
 )
-from agvsumo.summary import DEFAULT_MEASURES, paired_difference, summarize
 
 FIGS = Path(__file__).resolve().parent.parent / "docs" / "results"
 SHOWN = DEFAULT_MEASURES
@@ -275,7 +275,7 @@ def study_peers(frame: pd.DataFrame, name: str) -> Study:
         "0.0002 (light), 0.00035 (the default) and 0.0006 (heavy) transports per second per "
         "pick location, i.e. about 40, 71 and 121 transports per hour. The taxi peer moves "
         "without reservations and passes through other taxis on bidirectional segments "
-        "(`agvsumo/taxi.py`): a reference, not a like-for-like rival. Its message, "
+        "(`agvsumo/sumo/taxi.py`): a reference, not a like-for-like rival. Its message, "
         "considered and distance-ratio cells are empty (n/a). Messages are compared as "
         "transmitted (a server's unicast is one transmission and one reception alike)."
     )

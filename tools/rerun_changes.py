@@ -19,7 +19,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from agvsumo.results import read_results
+from agvsumo.experiment.results import read_results
 
 MEASURES = [("wait_s", "wait (s)"), ("wait_all_s", "wait, all (s)"),
             ("throughput_per_hour", "throughput (/h)"),

@@ -3,7 +3,7 @@
 ``python tools/stress_traffic.py [--layouts N] [--first K] [--duration S] [--workers W]
 [--controllers cnet field ...] [--agvs N | --fill F] [--shape random|loops|spurgrid]``
 
-Each layout comes from :func:`agvsumo.generate.random_layout` with the seed ``K, K+1, ...``
+Each layout comes from :func:`agvsumo.layout.generate.random_layout` with the seed ``K, K+1, ...``
 (or is one of the named test layouts), is converted once, and is run with every controller
 for ``--duration`` simulated seconds at a fleet of ``--agvs`` AGVs, or of ``--fill`` times
 the largest fleet the traffic rules admit (default 1: the capacity itself). Printed: one
@@ -24,12 +24,11 @@ from pathlib import Path
 
 import numpy as np
 
-from agvsumo import generate
-from agvsumo.convert import convert_layout
 from agvsumo.errors import AgvsumoError
-from agvsumo.layout import read_layout, write_layout
-from agvsumo.sim import RunConfig, run
-from agvsumo.topology import Topology
+from agvsumo.layout import generate, read_layout, write_layout
+from agvsumo.layout.topology import Topology
+from agvsumo.sim.loop import RunConfig, run
+from agvsumo.sumo.convert import convert_layout
 
 BAD = ("collisions", "shared_station_steps", "head_on_steps", "teleports")
 

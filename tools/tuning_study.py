@@ -19,9 +19,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from agvsumo.batch import read_spec, run_batch
-from agvsumo.results import read_results
-from agvsumo.summary import ci95, paired_difference
+from agvsumo.experiment.batch import read_spec, run_batch
+from agvsumo.experiment.results import read_results
+from agvsumo.experiment.summary import ci95, paired_difference
 
 ROOT = Path(__file__).resolve().parent.parent
 STUDIES = {

@@ -20,10 +20,10 @@ from pathlib import Path
 
 import paho.mqtt.client as mqtt
 
-from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
-from agvsumo.scenario import load_scenario
-from agvsumo.sumo_scenario import runnable
+from agvsumo.layout.distances import Distances
+from agvsumo.sumo.netedit import runnable
+from agvsumo.sumo.scenario import load_scenario
 from agvsumo.vda5050.agent import REJECTIONS
 from agvsumo.vda5050.messages import timestamp
 from agvsumo.vda5050.mqtt import broker_address

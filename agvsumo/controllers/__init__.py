@@ -1,11 +1,11 @@
-"""Controllers: a read-only :class:`~agvsumo.view.View` in, decisions out.
+"""Controllers: a read-only :class:`~agvsumo.world.view.View` in, decisions out.
 
 A controller is a class with
 
 * ``NAME``: its registry name (``--controller NAME``);
 * ``PARAMS``: ``{name: Param}``, the settings ``--set name=value`` may change;
 * ``__init__(self, layout, distances, channel, params, rng, trace=None)``: built once per
-  run, with the layout, its :class:`~agvsumo.distances.Distances`, the message
+  run, with the layout, its :class:`~agvsumo.layout.distances.Distances`, the message
   :class:`~agvsumo.comms.Channel`, the parameter values, the run's seeded generator and
   the id of an AGV whose decisions to print on stderr (``--trace``);
 * ``decide(self, view, inbox) -> list[Decision]``: called once per step; ``inbox`` holds the
@@ -21,7 +21,7 @@ from typing import Protocol
 
 from agvsumo.comms import Channel, Message
 from agvsumo.param import Param
-from agvsumo.view import Decision, View
+from agvsumo.world.view import Decision, View
 
 
 class Controller(Protocol):

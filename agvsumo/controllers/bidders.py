@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from agvsumo.view import AgvView, TransportView, View
+from agvsumo.world.view import AgvView, TransportView, View
 
 
 class Bidders:

@@ -36,7 +36,7 @@ import numpy as np
 
 from agvsumo.controllers.dispatch import SERVER_PARAMS, Dispatcher
 from agvsumo.param import Param
-from agvsumo.view import TransportView, View
+from agvsumo.world.view import TransportView, View
 
 UNREACHABLE = 1e12  # a finite stand-in for "no route", so the solver always has a matching
 

@@ -1,5 +1,5 @@
 """Charging rules for the controllers that assign transports for good (CNET, greedy,
-central, dyncnet), after openTCS's energy levels (issue 15; :mod:`agvsumo.battery`).
+central, dyncnet), after openTCS's energy levels (issue 15; :mod:`agvsumo.world.battery`).
 
 * An AGV with nothing to do whose state of charge is below *good* drives to the nearest
   charge station that no other AGV stands on or drives to, and charges there (openTCS
@@ -21,10 +21,10 @@ off and every transport is affordable.
 
 from __future__ import annotations
 
-from agvsumo.battery import chargers_in_use
-from agvsumo.distances import Distances
 from agvsumo.layout import Layout
-from agvsumo.view import AgvView, Charge, Decision, Reroute, View
+from agvsumo.layout.distances import Distances
+from agvsumo.world.battery import chargers_in_use
+from agvsumo.world.view import AgvView, Charge, Decision, Reroute, View
 
 RESERVE_PCT = 5.0  # of the capacity, left when the AGV reaches the charger after a trip
 

@@ -49,10 +49,10 @@ import numpy as np
 from agvsumo.comms import Channel, Message
 from agvsumo.controllers.charging import ChargeRules
 from agvsumo.controllers.mail import Mail
-from agvsumo.distances import Distances
 from agvsumo.layout import Layout
+from agvsumo.layout.distances import Distances
 from agvsumo.param import Param
-from agvsumo.view import (
+from agvsumo.world.view import (
     AgvView,
     Assign,
     Consider,

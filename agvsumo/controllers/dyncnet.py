@@ -45,7 +45,7 @@ import numpy as np
 
 from agvsumo.controllers.dispatch import Dispatcher, transport_order
 from agvsumo.param import Param
-from agvsumo.view import AgvView, TransportView, View
+from agvsumo.world.view import AgvView, TransportView, View
 
 MAX_AUCTIONS_PER_STEP = 2
 

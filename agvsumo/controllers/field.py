@@ -70,11 +70,11 @@ from agvsumo.controllers.field_steps import (
     calculated_field,
     freshness,
 )
-from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
 from agvsumo.layout import Layout
+from agvsumo.layout.distances import Distances
 from agvsumo.param import Param
-from agvsumo.view import (
+from agvsumo.world.view import (
     Append,
     Assign,
     Charge,

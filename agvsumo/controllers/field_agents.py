@@ -7,7 +7,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from agvsumo.comms import Channel, Message
-from agvsumo.view import View
+from agvsumo.world.view import View
 
 SWEEP_EVERY = 5.0  # s between removals of stale cache entries (stale ones are never read)
 

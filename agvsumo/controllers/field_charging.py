@@ -60,13 +60,13 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from agvsumo.battery import BatterySettings
 from agvsumo.comms import Channel
 from agvsumo.controllers.charging import ChargeRules
 from agvsumo.controllers.field_steps import HOLD
-from agvsumo.distances import Distances
 from agvsumo.layout import Layout
-from agvsumo.view import View
+from agvsumo.layout.distances import Distances
+from agvsumo.world.battery import BatterySettings
+from agvsumo.world.view import View
 
 PREFIX = "charge:"  # the id of a charge station's field: PREFIX + station
 MIN_WEIGHT = 1e-3

@@ -22,8 +22,8 @@ import math
 
 import numpy as np
 
-from agvsumo.distances import Distances
 from agvsumo.layout import Layout
+from agvsumo.layout.distances import Distances
 
 SCALES = ("one", "segment", "diameter", "pick_drop", "agvs_per_pick")
 

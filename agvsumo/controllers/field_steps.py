@@ -10,8 +10,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import NamedTuple
 
-from agvsumo.distances import Distances
-from agvsumo.transports import MAX_PRIORITY
+from agvsumo.layout.distances import Distances
+from agvsumo.world.transports import MAX_PRIORITY
 
 HOLD = None  # the hold-position direction (report 4.3.3, 4.4.3)
 

@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 
 from agvsumo.controllers.dispatch import Dispatcher, transport_order
-from agvsumo.view import TransportView, View
+from agvsumo.world.view import TransportView, View
 
 
 class GreedyController(Dispatcher):

@@ -1,6 +1,6 @@
 """The AGVs as SUMO drives them, made safe: the layer between the controllers and SUMO.
 
-Controllers talk to the fleet (decisions from :mod:`agvsumo.view`), never to SUMO. Each
+Controllers talk to the fleet (decisions from :mod:`agvsumo.world.view`), never to SUMO. Each
 step the :class:`Fleet` calls its parts in one order:
 
 1. :meth:`Fleet.sync`: :mod:`~agvsumo.fleet.motion` follows SUMO (progress, arrivals,
@@ -13,15 +13,13 @@ step the :class:`Fleet` calls its parts in one order:
    rules of :mod:`agvsumo.fleet.traffic`.
 
 The zones the rules use (chains, dead-end regions, blocks) and the layout's capacity come
-from :mod:`agvsumo.topology`; ``docs/running.md`` states the rules and what they guarantee.
+from :mod:`agvsumo.layout.topology`; ``docs/running.md`` states the rules and what they guarantee.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from agvsumo.battery import chargers_in_use
-from agvsumo.distances import Distances
 from agvsumo.errors import AgvsumoError
 from agvsumo.fleet.agv import Agv, ControllerError, FleetSettings, is_idle
 from agvsumo.fleet.deadlock import Escapes
@@ -39,10 +37,12 @@ from agvsumo.fleet.traffic import Traffic
 from agvsumo.fleet.usage import Usage
 from agvsumo.fleet.views import LiveAgvView, TransportViews
 from agvsumo.layout import Layout
-from agvsumo.metrics import Recorder
-from agvsumo.topology import Topology
-from agvsumo.transports import TransportBook
-from agvsumo.view import (
+from agvsumo.layout.distances import Distances
+from agvsumo.layout.topology import Topology
+from agvsumo.world.battery import chargers_in_use
+from agvsumo.world.recorder import Recorder
+from agvsumo.world.transports import TransportBook
+from agvsumo.world.view import (
     Append,
     Assign,
     Charge,

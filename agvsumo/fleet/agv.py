@@ -5,10 +5,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from agvsumo.battery import BatterySettings
 from agvsumo.errors import AgvsumoError
-from agvsumo.sumo import VehicleState
-from agvsumo.view import CHARGING, DWELLING, IDLE, MOVING, WAITING
+from agvsumo.sumo.driver import VehicleState
+from agvsumo.world.battery import BatterySettings
+from agvsumo.world.view import CHARGING, DWELLING, IDLE, MOVING, WAITING
 
 Direction = tuple[str, str]
 
@@ -25,7 +25,7 @@ class ControllerError(AgvsumoError):
 @dataclass(frozen=True)
 class FleetSettings:
     dwell: float = 10.0  # s to pick up or drop (report 5.1: as long as driving 10 m)
-    top_speed: float = 1.0  # m/s: the AGVs' (agvsumo.scenario.AGV_VTYPE's maxSpeed)
+    top_speed: float = 1.0  # m/s: the AGVs' (agvsumo.sumo.scenario.AGV_VTYPE's maxSpeed)
     reserve_ahead: int = 2  # stations authorised ahead of a moving AGV
     park_after: float = 10.0  # s idle before an AGV drives to a park station
     stall_timeout: float = 300.0  # s with AGVs wanting to move and none moving: a deadlock

@@ -7,7 +7,7 @@ by moving one member off what its predecessor needs (:meth:`Escapes.escape`): th
 units to the nearest station it may stop on, pushing the AGV of each unit on the way one
 unit on, up to the first free unit, never into a unit the mover drives through (the two
 would meet head on on a two-way track). With at most ``capacity`` AGVs no trap is full
-(:mod:`agvsumo.topology`), so the units a member reaches through units holding an AGV
+(:mod:`agvsumo.layout.topology`), so the units a member reaches through units holding an AGV
 include a free one: such a way exists unless AGVs busy at a station (for the dwell) or
 driving stand on it; those finish, so the cycle is broken later.
 """
@@ -20,7 +20,7 @@ from collections import deque
 from agvsumo.fleet.agv import Agv
 from agvsumo.fleet.lanes import Lanes
 from agvsumo.fleet.reservations import Reservations
-from agvsumo.topology import Topology
+from agvsumo.layout.topology import Topology
 
 
 def cycle_from(agvs: list[Agv], start: Agv) -> list[int] | None:

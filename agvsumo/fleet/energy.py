@@ -21,15 +21,15 @@ loaded AGV short of changing the vehicle's mass; an AGV data sheet gives the fig
 instead (pack capacity, running time, charging time), and the fleet needs the state of
 charge of every AGV every step, which SUMO would answer one string parameter per AGV.
 
-The settings and their defaults: :mod:`agvsumo.battery`.
+The settings and their defaults: :mod:`agvsumo.world.battery`.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from agvsumo.battery import BatterySettings
 from agvsumo.fleet.agv import Agv
+from agvsumo.world.battery import BatterySettings
 
 #: the run's energy measures (nan without batteries)
 ENERGY_MEASURES = ["energy_kwh", "charged_kwh", "charging_pct", "charges_per_agv_hour",

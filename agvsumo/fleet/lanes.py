@@ -21,7 +21,7 @@ drives the queue.
 from __future__ import annotations
 
 from agvsumo.fleet.agv import Direction
-from agvsumo.topology import Topology
+from agvsumo.layout.topology import Topology
 
 
 def lane_slots(length: float, spacing: float) -> int:

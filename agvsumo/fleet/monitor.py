@@ -12,7 +12,7 @@
 from __future__ import annotations
 
 from agvsumo.fleet.agv import Agv, Direction
-from agvsumo.view import CHARGING, DWELLING, IDLE, MOVING, WAITING
+from agvsumo.world.view import CHARGING, DWELLING, IDLE, MOVING, WAITING
 
 
 class Coverage:

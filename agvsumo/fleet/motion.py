@@ -10,7 +10,7 @@ the AGV is inside once it drives there; and, when the station after it enters a 
 AGV does not hold, that station and that zone too (an AGV never waits in front of a
 chain, a region or a block it is about to enter: it waits before).
 
-The driver is anything with the few calls of :class:`Driver` (:class:`agvsumo.sumo.Sumo`,
+The driver is anything with the few calls of :class:`Driver` (:class:`agvsumo.sumo.driver.Sumo`,
 or a fake in the tests).
 """
 
@@ -24,8 +24,8 @@ from agvsumo.fleet.monitor import Coverage
 from agvsumo.fleet.reservations import Reservations
 from agvsumo.fleet.usage import Usage
 from agvsumo.layout import edge_id
-from agvsumo.sumo import VehicleState
-from agvsumo.topology import CHAIN, Topology
+from agvsumo.layout.topology import CHAIN, Topology
+from agvsumo.sumo.driver import VehicleState
 
 NO_WAYS: dict = {}
 

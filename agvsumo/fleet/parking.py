@@ -15,12 +15,12 @@ from __future__ import annotations
 
 from itertools import pairwise
 
-from agvsumo.distances import Distances
 from agvsumo.fleet.agv import Agv, FleetSettings, is_idle
 from agvsumo.fleet.lanes import Lanes
 from agvsumo.fleet.reservations import Reservations
-from agvsumo.metrics import Recorder
-from agvsumo.topology import Topology
+from agvsumo.layout.distances import Distances
+from agvsumo.layout.topology import Topology
+from agvsumo.world.recorder import Recorder
 
 WORK = frozenset({"pick", "drop", "charge"})
 

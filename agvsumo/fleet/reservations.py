@@ -1,6 +1,6 @@
 """Who holds which resource and who waits for what: pure Python, no SUMO.
 
-A resource is a station id or a zone id (:mod:`agvsumo.topology`). Stations and most zones
+A resource is a station id or a zone id (:mod:`agvsumo.layout.topology`). Stations and most zones
 have one owner. A same-direction block has several: the AGVs inside it, each with the way
 it drives it (None until it drives a member direction); an AGV may drive a member
 direction only if no other inside drives another way.
@@ -16,7 +16,7 @@ that one still waits for, except along its way aside; and that one does not queu
 from __future__ import annotations
 
 from agvsumo.fleet.agv import Agv, Direction
-from agvsumo.topology import Topology
+from agvsumo.layout.topology import Topology
 
 
 class Reservations:

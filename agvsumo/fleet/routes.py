@@ -3,7 +3,7 @@ added to the metres.
 
 The controllers route on static distances (report 4.2: "a static shortest-path router").
 With ``route_wait_m`` above 0 they route through :meth:`View.route
-<agvsumo.view.View.route>`, which asks :class:`TrafficRouter`: each segment costs its
+<agvsumo.world.view.View.route>`, which asks :class:`TrafficRouter`: each segment costs its
 metres, plus ``route_wait_m`` for each AGV standing and waiting on the station it leads
 to, plus ``route_wait_m`` for each AGV queued and stopped on it. A route is chosen when a
 controller plans one (an assignment, a plan run out, a move aside ended), not again each

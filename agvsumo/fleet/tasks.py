@@ -10,8 +10,8 @@ from __future__ import annotations
 from agvsumo.fleet.agv import Agv, ControllerError
 from agvsumo.fleet.energy import Energy
 from agvsumo.fleet.progress import Progress
-from agvsumo.metrics import Recorder
-from agvsumo.transports import OPEN_DROP, TransportBook
+from agvsumo.world.recorder import Recorder
+from agvsumo.world.transports import OPEN_DROP, TransportBook
 
 EPS = 1e-9
 

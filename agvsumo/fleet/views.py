@@ -1,5 +1,5 @@
 """What controllers see of the fleet: live, read-only views of the AGVs, and each step's
-:class:`~agvsumo.view.View`."""
+:class:`~agvsumo.world.view.View`."""
 
 from __future__ import annotations
 
@@ -7,12 +7,12 @@ from operator import attrgetter
 from types import MappingProxyType
 
 from agvsumo.fleet.agv import Agv, state_of
-from agvsumo.transports import TransportBook
-from agvsumo.view import TransportView
+from agvsumo.world.transports import TransportBook
+from agvsumo.world.view import TransportView
 
 
 class LiveAgvView:
-    """An :class:`~agvsumo.view.AgvView` read straight from the fleet's state: the same
+    """An :class:`~agvsumo.world.view.AgvView` read straight from the fleet's state: the same
     fields, computed when asked, read-only. One per AGV for the whole run, so a step costs
     nothing for the AGVs a controller does not look at."""
 

@@ -34,7 +34,7 @@ from agvsumo.vda5050.inbound import references
 from agvsumo.vda5050.messages import INSTANT_ACTIONS, Snapshot, Vehicle, action_names
 from agvsumo.vda5050.orders import Action, Order, Rejected, receive
 from agvsumo.vda5050.progress import FAILED, FINISHED, RUNNING, WAITING, Progress
-from agvsumo.view import AgvView, Append, Charge, Drop, PickUp, Stay, StopCharge
+from agvsumo.world.view import AgvView, Append, Charge, Drop, PickUp, Stay, StopCharge
 
 #: the error types of a rejected order: a master control (openTCS's driver) takes any of
 #: them in the state for a rejection, so they go once an order or update is accepted

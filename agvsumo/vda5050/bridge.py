@@ -1,7 +1,7 @@
 """``python -m agvsumo vda5050``: a scenario's AGVs as VDA 5050 vehicles on an MQTT broker,
 driven by a master control (issue 18).
 
-The run is an ordinary :func:`agvsumo.sim.run` (SUMO moves the vehicles, the fleet's
+The run is an ordinary :func:`agvsumo.sim.loop.run` (SUMO moves the vehicles, the fleet's
 reservations keep them apart) in which the master control's orders take the place of a
 controller and a demand (:class:`~agvsumo.vda5050.driving.VdaController`). Simulated time
 runs at wall time x ``speed_factor`` (0: as fast as it goes). Each step, after the fleet
@@ -42,9 +42,7 @@ import pandas as pd
 
 from agvsumo.errors import AgvsumoError
 from agvsumo.files import write_atomically
-from agvsumo.outputs import write_outputs
-from agvsumo.scenario import AGV_VTYPE, load_scenario
-from agvsumo.sim import (
+from agvsumo.sim.loop import (
     Driven,
     RunConfig,
     RunResult,
@@ -52,6 +50,8 @@ from agvsumo.sim import (
     resolve_run_params,
     run,
 )
+from agvsumo.sim.outputs import write_outputs
+from agvsumo.sumo.scenario import AGV_VTYPE, load_scenario
 from agvsumo.vda5050.agent import VdaAgv
 from agvsumo.vda5050.broker import Security, endpoint, probe
 from agvsumo.vda5050.driving import PickDemand, VdaController

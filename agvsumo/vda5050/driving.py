@@ -1,7 +1,7 @@
 """The run's side of a master control (issue 18): its messages handed to the AGVs each
 step, the AGVs' decisions to the fleet, and the packets their pick actions ask for.
 
-This is what :class:`agvsumo.sim.Driven` puts in place of a registered controller and a
+This is what :class:`agvsumo.sim.loop.Driven` puts in place of a registered controller and a
 demand. It sees the fleet through the same read-only view as every controller.
 """
 
@@ -11,11 +11,11 @@ import queue
 from collections.abc import Callable
 from typing import ClassVar
 
-from agvsumo.battery import chargers_in_use
-from agvsumo.transports import OPEN_DROP, Demand
 from agvsumo.vda5050.agent import VdaAgv
 from agvsumo.vda5050.inbound import decode, log, normalise, out_of_range, references
 from agvsumo.vda5050.messages import schema
+from agvsumo.world.battery import chargers_in_use
+from agvsumo.world.transports import OPEN_DROP, Demand
 
 PRIORITY = 5  # VDA 5050 orders carry none: the transports' priority (for the tables only)
 

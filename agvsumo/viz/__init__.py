@@ -1,0 +1,2 @@
+"""Pictures from layouts and run files: the layout drawing, bottleneck heatmaps, animations
+and plots of batch results."""

@@ -1,4 +1,4 @@
-"""The commands of README.md and docs/*.md that a test walks (tests/test_docs_walk.py).
+"""The commands of README.md and docs/*.md that a test walks (tests/cli/test_docs_walk.py).
 
 A block is walked when the line before its ```` ```bash ```` fence is a marker::
 

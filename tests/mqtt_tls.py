@@ -1,4 +1,4 @@
-"""What the TLS tests of the bridge need around mosquitto (tests/test_vda5050_tls.py): a CA
+"""What the TLS tests of the bridge need around mosquitto (tests/vda5050/test_vda5050_tls.py): a CA
 and certificates made on the spot, mosquitto's password file, and mosquitto itself with
 a configuration of the test's own.
 
@@ -25,7 +25,7 @@ import subprocess
 import time
 from pathlib import Path
 
-from tests.mqtt_broker import free_port
+from mqtt_broker import free_port
 
 PASSPHRASE = "not-given"  # of client-encrypted.key
 #: (name, common name, subject alternative names, extended key usage) signed by ``ca``

@@ -76,7 +76,7 @@ def write_variant() -> Path:
 
 def with_end_soc(frame: pd.DataFrame) -> pd.DataFrame:
     """``end_soc_pct``: the fleet's mean state of charge at the end, from the energy
-    accounts (start + charged - drawn, which they keep exactly: tests/test_energy.py)."""
+    accounts (start + charged - drawn, which they keep exactly: tests/fleet/test_energy.py)."""
     capacity = BatterySettings().capacity_kwh  # the spec keeps the default
     start = frame.battery_start_pct.astype(float)
     net = (frame.charged_kwh - frame.energy_kwh) / (frame.agvs.astype(float) * capacity)

@@ -7,7 +7,7 @@ Needs ``Xvfb`` and ``xdotool`` (Debian: ``apt-get install xvfb xdotool``): the p
 are netedit's own window, switched between modes with its keyboard shortcuts and clicked
 on the elements whose attributes a step sets. The example files are written first, with
 netconvert from the plain nodes and edges a person draws (netedit writes the same net);
-``tests/test_netedit_example.py`` imports and runs them.
+``tests/sumo/test_netedit_example.py`` imports and runs them.
 """
 
 from __future__ import annotations

@@ -5,7 +5,7 @@ A results row reproduces when re-running its configuration
 measure the committed file has bit for bit (NaN matching NaN) and the same per-run
 tables. A measure added after the file was written is not compared until the study is
 re-run with it. ``tools/check_results.py`` checks every row of every spec (or a sample
-drawn anew), ``tests/test_results.py`` a dozen pinned ones.
+drawn anew), ``tests/experiment/test_results.py`` a dozen pinned ones.
 """
 
 from __future__ import annotations

@@ -102,7 +102,7 @@ class Monitor:
         The classification is :func:`~agvsumo.fleet.agv.state_of` and
         :func:`~agvsumo.fleet.agv.is_busy` written out: calling the two for each of 200
         AGVs cost 0.2 ms a step on the 2,060-station grid, 8% of a CNET step (cProfile,
-        900 steps); ``tests/test_traffic.py`` pins the two to each other."""
+        900 steps); ``tests/fleet/test_traffic.py`` pins the two to each other."""
         idle = moving = waiting = dwelling = charging = busy = 0
         ready = []
         for agv in agvs:

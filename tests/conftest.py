@@ -4,7 +4,9 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tools"))  # plant_model.py, opentcs_check.py
+# the tools some tests check: tools/examples (plant_model, opentcs/) and the stand-in MQTT
+# broker of tools/benchmarks (local_broker, which the VDA 5050 tests start too)
+sys.path[:0] = [str(ROOT / "tools" / "examples"), str(ROOT / "tools" / "benchmarks")]
 
 
 @pytest.hookimpl(tryfirst=True)

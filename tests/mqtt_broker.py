@@ -1,4 +1,5 @@
-"""A real MQTT broker for the bridge's tests (tools/local_broker.py: mosquitto where it is
+"""A real MQTT broker for the bridge's tests (tools/benchmarks/local_broker.py: mosquitto where it
+is
 installed, else amqtt from PyPI) and a small master control of the tests' own that records
 and validates every message."""
 

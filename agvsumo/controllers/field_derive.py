@@ -7,7 +7,7 @@ pick and drop locations, the average length of a segment)". The rule here is
     value = constant * scale
 
 per parameter, where the scale is one of the layout's properties below (or 1, for a
-parameter that is best left a constant). Both were fitted by ``tools/derive_params.py``
+parameter that is best left a constant). Both were fitted by ``tools/studies/derive_params.py``
 on a family of generated layouts and fleets, each tuned on its own: for each parameter the
 scale is the property against which the tuned values vary least (in log), and the
 constant their geometric mean over it. It is checked on the warehouse and the plant, which
@@ -27,7 +27,7 @@ from agvsumo.layout.distances import Distances
 
 SCALES = ("one", "segment", "diameter", "pick_drop", "agvs_per_pick")
 
-#: parameter -> (scale, constant), written by tools/derive_params.py (docs/tuning.md)
+#: parameter -> (scale, constant), written by tools/studies/derive_params.py (docs/tuning.md)
 RULE: dict[str, tuple[str, float]] = {
     "paramPrior": ("agvs_per_pick", 21.307238125562108),
     "paramFresh": ("agvs_per_pick", 2.2223308336902194),

@@ -4,7 +4,7 @@ A results row reproduces when re-running its configuration
 (:func:`agvsumo.experiment.batch.one_run`) gives the same status and profile, every
 measure the committed file has bit for bit (NaN matching NaN) and the same per-run
 tables. A measure added after the file was written is not compared until the study is
-re-run with it. ``tools/check_results.py`` checks every row of every spec (or a sample
+re-run with it. ``tools/studies/check_results.py`` checks every row of every spec (or a sample
 drawn anew), ``tests/experiment/test_results.py`` a dozen pinned ones.
 """
 

@@ -61,7 +61,8 @@ def cruising(agv: Agv, old: VehicleState | None, st: VehicleState) -> bool:
 def cruise(agv: Agv, st: VehicleState, now: float) -> None:
     """What :meth:`Motion.progress` does to a cruising AGV, written out: it saves 0.26 M
     of CNET's 7.0 M instructions per step on the 200-AGV grid (``python
-    tools/bench_instructions.py``); ``tests/fleet/test_traffic.py`` pins the two together."""
+    tools/benchmarks/bench_instructions.py``); ``tests/fleet/test_traffic.py`` pins the two
+    together."""
     if abs(st.offset - agv.last_offset) > 1e-6:
         agv.still_since = now
     agv.last_offset = st.offset

@@ -37,7 +37,7 @@ QOS_RETAINED = 1  # connection and factsheet (6.14, 6.15)
 
 
 def broker_address(url: str) -> tuple[str, int]:
-    """``(host, port)`` of a plain ``mqtt://HOST[:PORT]`` (tools/vda5050_demo.py's broker),
+    """``(host, port)`` of a plain ``mqtt://HOST[:PORT]`` (tools/examples/vda5050_demo.py's broker),
     or a one-line error naming it; the bridge's own: :func:`.broker.endpoint`."""
     scheme, host, port = parse_broker(url)
     if scheme != "mqtt":

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- the shop of docs/netedit.md, written by tools/netedit_pictures.py with netconvert 1.28.0 from its plain nodes and edges -->
+<!-- the shop of docs/netedit.md, written by tools/examples/netedit_pictures.py with netconvert 1.28.0 from its plain nodes and edges -->
 
 <net version="1.20" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 

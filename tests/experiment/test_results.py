@@ -95,7 +95,7 @@ def test_the_run_command_gives_a_committed_row(tmp_path):
 
 
 def test_a_changed_row_is_told_by_what_differs():
-    """The comparison the row checker uses (tools/check_results.py) names each difference:
+    """The comparison the row checker uses (tools/studies/check_results.py) names each difference:
     one committed row, edited, against its own unedited values."""
     spec = read_spec(ROOT / "specs" / "report-6.2.3.toml")
     committed = read_results(spec.results).set_index("key").iloc[0]

@@ -9,7 +9,7 @@
   stall (below the capacity, without a livelock either: see docs/running.md on what the
   capacity promises) and with no collision, shared station, head-on meeting or teleport,
   checked from SUMO's own positions every step. CI runs ``AGVSUMO_EXAMPLES`` draws (default
-  12, the same ones every time); ``python tools/stress_traffic.py`` runs thousands.
+  12, the same ones every time); ``python tools/benchmarks/stress_traffic.py`` runs thousands.
 """
 
 import os

@@ -1,4 +1,4 @@
-"""docs/netedit.md as a reader follows it: the shop's files (as tools/netedit_pictures.py
+"""docs/netedit.md as a reader follows it: the shop's files (as tools/examples/netedit_pictures.py
 writes them) import to the stations the page describes and run with every controller; the
 netgenerate grid's commands, taken from the page, give what the page says they print."""
 
@@ -6,7 +6,6 @@ import re
 import shlex
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import sumo
@@ -24,11 +23,8 @@ SHOP_FILES = ("shop.net.xml", "shop.stops.add.xml", "shop.sumocfg")
 
 
 def test_the_shipped_shop_is_what_the_tool_writes(tmp_path):
-    sys.path.insert(0, str(ROOT / "tools"))
-    try:
-        import netedit_pictures
-    finally:
-        sys.path.pop(0)
+    import netedit_pictures  # tools/examples (tests/conftest.py)
+
     netedit_pictures.write_example(tmp_path)
     for name in SHOP_FILES:
         assert (tmp_path / name).read_text() == (SHOP / name).read_text(), name

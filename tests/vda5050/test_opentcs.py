@@ -1,5 +1,6 @@
 """A live openTCS 7.5.0 kernel, with its own VDA 5050 driver, drives the bridge (issue 33):
-tools/opentcs_check.py builds it (openTCS's build.sh: $AGVSUMO_OPENTCS, else ../shared/opentcs;
+tools/examples/opentcs_check.py builds it (openTCS's build.sh: $AGVSUMO_OPENTCS, else
+../shared/opentcs;
 cached in ~/.cache/agvsumo-opentcs), starts mosquitto, the bridge and the kernel, sends
 transport orders through the web API, withdraws one at once while its vehicle drives (the
 driver's cancelOrder, sent again with the same actionId), pauses a vehicle and unpauses it,
@@ -11,7 +12,9 @@ it with the soak tier (``python -m pytest -m slow``); alone: ``python -m pytest 
 openTCS folder, or the build fails for lack of network."""
 
 import pytest
-from opentcs import Unavailable  # tools/opentcs/ (tests/conftest.py puts tools/ on the path)
+from opentcs import (
+    Unavailable,  # tools/examples/opentcs/ (tests/conftest.py puts tools/ on the path)
+)
 from opentcs.build import build, prerequisites
 from opentcs.check import Options, run_check
 

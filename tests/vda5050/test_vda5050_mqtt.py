@@ -182,7 +182,7 @@ def test_the_demo_master_control_of_the_docs_drives_the_plant(broker):
     try:
         online(master, "agv1")
         demo = subprocess.run(
-            [sys.executable, "tools/vda5050_demo.py", str(cfg), "--broker", broker.url,
+            [sys.executable, "tools/examples/vda5050_demo.py", str(cfg), "--broker", broker.url,
              "--agv", "agv1", "--pick", "RA2", "--drop", "RA1", "--timeout", "60"],
             cwd=ROOT, capture_output=True, text=True, timeout=180,
         )  # fmt: skip

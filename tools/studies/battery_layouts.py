@@ -3,7 +3,7 @@ layouts (``tests/data/traffic``) with the first half of their park stations made
 stations (so chargers lie on through aisles, in blocks and on spurs), every controller
 but the taxi, from 30% charged for three hours.
 
-``python tools/battery_layouts.py [--out DIR] [--workers N] [--seeds K ...] [--set
+``python tools/studies/battery_layouts.py [--out DIR] [--workers N] [--seeds K ...] [--set
 KEY=VALUE ...] [--tag TAG]`` writes the layouts and their scenarios under DIR (default
 ``/tmp/agvsumo-battery-layouts``), runs them as a batch for the seeds K (default 0 and 1)
 with the battery settings given (into ``with-TAG.csv``: settings compared in one folder
@@ -31,7 +31,7 @@ from agvsumo.sumo.convert import convert_layout
 from agvsumo.sumo.scenario import load_scenario
 from agvsumo.world.battery import BatterySettings, supply_warning
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 TRAFFIC = ROOT / "tests" / "data" / "traffic"
 CONTROLLERS = ["field", "cnet", "greedy", "central", "dyncnet"]
 

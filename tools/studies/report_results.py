@@ -1,6 +1,6 @@
 """Run the report's studies (``specs/report-*.toml``) and write ``docs/results.md``.
 
-``python tools/report_results.py [--workers N] [--cluster tcp://HOST:8786]``
+``python tools/studies/report_results.py [--workers N] [--cluster tcp://HOST:8786]``
 
 Each spec is run as a batch (finished runs in ``results/`` are reused, so the script can
 be stopped and started again), then summarised and plotted (``docs/results/``), and each
@@ -36,10 +36,10 @@ from tuning_study import section as tuning_section  # beside this file
 from agvsumo.experiment.batch import read_spec, run_batch
 from agvsumo.experiment.results import read_results
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SPECS = ROOT / "specs"
 DOCS = ROOT / "docs"
-#: what the last re-run of the studies under new fleet rules changed (tools/rerun_changes.py
+#: what the last re-run of the studies under new fleet rules changed (tools/studies/rerun_changes.py
 #: writes it), put in as it is after the head
 CHANGES = DOCS / "results" / "changes.md"
 
@@ -143,7 +143,7 @@ def main(argv: list[str] | None = None) -> int:
 
 HEAD = """# Results: the report's chapter 6 reproduced, and the peers
 
-Written by `python tools/report_results.py` from the specs in `specs/` (results in
+Written by `python tools/studies/report_results.py` from the specs in `specs/` (results in
 `results/`, figures in `docs/results/`). This run: {runs} runs, {hours:.0f} simulated hours,
 {minutes:.1f} min of wall time for the runs not yet in `results/` on {machine} with the
 default workers. Values are means ± the half-width of their 95% confidence interval over

@@ -1,6 +1,6 @@
 """Time the conversion of a generated layout of about 2,000 stations and 2,500 segments.
 
-``python tools/bench_convert.py``: prints the wall time of each stage (build and check of
+``python tools/benchmarks/bench_convert.py``: prints the wall time of each stage (build and check of
 the layout, netconvert, the converter's own checks) and the total, beside the time of
 converting the warehouse in the same run, as a ratio. The goal (layouts issue): under 30 s
 on a 2-core machine.

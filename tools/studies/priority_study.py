@@ -1,6 +1,6 @@
 """Figure 6.10 for both priority terms: the report's ``paramPrior / p`` and the linear one.
 
-    python tools/priority_study.py [--workers N]
+    python tools/studies/priority_study.py [--workers N]
 
 Runs ``specs/priority-linear.toml`` (the report's form is ``specs/report-6.3-paramPrior.toml``,
 the same seeds, load and duration; finished runs in ``results/`` are reused), draws
@@ -25,7 +25,7 @@ from agvsumo.experiment.batch import read_spec, run_batch
 from agvsumo.experiment.results import read_results
 from agvsumo.viz.plots import json_table
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 FORMS = {"report-6.3-paramPrior": "paramPrior / p (the report's)",
          "priority-linear": "paramPrior (11 - p) / 10 (linear)"}  # fmt: skip
 

@@ -1,4 +1,5 @@
-"""A live openTCS kernel drives the VDA 5050 bridge (issue 33): ``python tools/opentcs_check.py``.
+"""A live openTCS kernel drives the VDA 5050 bridge (issue 33): ``python
+tools/examples/opentcs_check.py``.
 
 It builds openTCS 7.5.0 with its VDA 5050 driver (``build.sh`` of the openTCS folder:
 ``$AGVSUMO_OPENTCS``, else ``../shared/opentcs`` beside the project; the build caches in
@@ -43,7 +44,7 @@ failed for lack of network). Every process it started is stopped however it ends
 kernel's whole process group). On a failure the work folder (the kernel's log, the bridge's
 output and ``--out``) is kept and named.
 
-    python tools/opentcs_check.py [--agvs 3] [--speed-factor 20] [--keep]
+    python tools/examples/opentcs_check.py [--agvs 3] [--speed-factor 20] [--keep]
 
 About 35 s when built (the kernel's start-up 5-15 s of it); the first build about 2 minutes.
 
@@ -53,12 +54,12 @@ and stops every process; :mod:`.webapi` is openTCS's web API and its status even
 :mod:`.monitor` watches the AGVs' MQTT topics; :mod:`.harness` starts everything and says,
 fails and waits; :mod:`.scenario` drives the orders, the withdrawal and the pause and checks
 how they end; :mod:`.check` runs it all and stops everything; :mod:`.cli` is the command
-line (``tools/opentcs_check.py``).
+line (``tools/examples/opentcs_check.py``).
 """
 
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent.parent
+ROOT = Path(__file__).resolve().parents[3]
 #: the bridge's AGVs as openTCS's driver addresses them (the kernel's model and the monitor)
 MANUFACTURER, INTERFACE = "agvsumo", "uagv"
 

@@ -1,6 +1,6 @@
 """Check that committed study rows reproduce: re-run them and compare, bit for bit.
 
-``python tools/check_results.py [SPEC ...] [--sample N] [--seed S] [--workers W] [--list]``
+``python tools/studies/check_results.py [SPEC ...] [--sample N] [--seed S] [--workers W] [--list]``
 
 Every run of the specs (default: every ``specs/*.toml``) that has a row in its results file
 is re-run as ``batch`` runs it (:func:`agvsumo.experiment.batch.one_run`) and compared with the row
@@ -26,7 +26,7 @@ from pathlib import Path
 from agvsumo.experiment.batch import one_run
 from agvsumo.experiment.reproduce import Committed, committed_rows, differences
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def choose(rows: list[Committed], sample: int | None, seed: int) -> list[Committed]:

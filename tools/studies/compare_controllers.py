@@ -1,6 +1,6 @@
 """Field method against CNET on the warehouse (report 6.2.3, figure 6.3), with 95% intervals.
 
-``python tools/compare_controllers.py [--seeds 5] [--duration 7200] [--profile report]
+``python tools/studies/compare_controllers.py [--seeds 5] [--duration 7200] [--profile report]
 [--set NAME=VALUE] [--out FILE.md]``
 
 Runs both controllers with the defaults over the seeds (one process per run, in parallel),
@@ -26,7 +26,7 @@ from agvsumo.experiment.summary import ci95
 from agvsumo.profiles import profile_settings
 from agvsumo.sim.loop import RunConfig, run
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"
 
 #: (measure, label, the report's figure for CNET vs field, as CNET's % difference)

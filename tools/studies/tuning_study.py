@@ -1,6 +1,6 @@
 """The tuned field methods against the default one and every peer (docs/tuning.md).
 
-    python tools/tuning_study.py [--layout warehouse|plant] [--workers N]
+    python tools/studies/tuning_study.py [--layout warehouse|plant] [--workers N]
 
 Runs ``specs/tuning-*.toml`` (``tuning-plant-*.toml`` for the plant; finished runs in
 ``results/`` are reused) on the tuning's held-back seeds and prints, per load, each
@@ -23,7 +23,7 @@ from agvsumo.experiment.batch import read_spec, run_batch
 from agvsumo.experiment.results import read_results
 from agvsumo.experiment.summary import ci95, paired_difference
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 STUDIES = {
     "warehouse": {"tuning-peers": None, "tuning-field-wait": "field, tuned for wait",
                   "tuning-field-fair": "field, tuned for wait+fairness",

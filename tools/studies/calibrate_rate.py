@@ -1,6 +1,6 @@
 """How the default creation rate was chosen: CNET's busy share on the warehouse by rate.
 
-``python tools/calibrate_rate.py [--seeds 5] [--duration 7200] [--rates ...]`` runs CNET
+``python tools/studies/calibrate_rate.py [--seeds 5] [--duration 7200] [--rates ...]`` runs CNET
 with 14 AGVs on the shipped warehouse for each rate and seed (one process per run) and
 prints the mean busy share (AGV time with a transport assigned or on board), its spread,
 the throughput and the mean wait. The run issue asks for a fleet busy 60-80% of the time.
@@ -18,7 +18,7 @@ import numpy as np
 
 from agvsumo.sim.loop import RunConfig, run
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 WAREHOUSE = ROOT / "scenarios" / "warehouse.sumocfg"
 
 

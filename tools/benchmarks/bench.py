@@ -1,6 +1,6 @@
 """Speed of agvsumo runs against bare SUMO, measured in the same process run.
 
-``python tools/bench.py [--duration S] [--controllers cnet field] [--repeat N] [--quick]
+``python tools/benchmarks/bench.py [--duration S] [--controllers cnet field] [--repeat N] [--quick]
 [--large]``
 
 For each case it prints simulated seconds per wall second of a full agvsumo run (fleet,
@@ -50,7 +50,7 @@ from agvsumo.sim.loop import RunConfig, run
 from agvsumo.sumo.convert import convert_layout
 from agvsumo.sumo.scenario import AGV_VTYPE, load_scenario
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def bare_sumo(cfg: Path, agvs: int, duration: float, seed: int = 0) -> float:

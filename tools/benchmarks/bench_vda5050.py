@@ -1,5 +1,5 @@
 """What the VDA 5050 bridge costs, against a plain run of the same fleet, in the same process
-run: ``python tools/bench_vda5050.py [--duration S] [--large]``.
+run: ``python tools/benchmarks/bench_vda5050.py [--duration S] [--large]``.
 
 For each case it prints simulated seconds per wall second of
 
@@ -32,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
 from local_broker import Broker  # noqa: E402

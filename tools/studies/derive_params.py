@@ -1,7 +1,7 @@
 """Fit the rule of ``--set params=derived`` (agvsumo/controllers/field_derive.py) on a family
 of generated layouts and fleets.
 
-    python tools/derive_params.py [--trials 20] [--seeds 3] [--duration 3600] [--workers N]
+    python tools/studies/derive_params.py [--trials 20] [--seeds 3] [--duration 3600] [--workers N]
 
 Each family member is generated (``generate warehouse`` / ``grid``), converted with its
 fleet size into ``build/family/``, and the field method tuned on it for the mean wait
@@ -27,7 +27,7 @@ from agvsumo.experiment.tuning.study import TuneConfig, tune
 from agvsumo.layout.distances import Distances
 from agvsumo.sumo.scenario import load_scenario
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 PER_AGV_HOUR = 3.7  # transports: the warehouse scenario at its default load (52 an hour, 14 AGVs)
 BUILD = ROOT / "build" / "family"
 # name -> (generate arguments, fleet size): sizes 0.3 to 1.3 km across, 6 to 20 AGVs

@@ -1,6 +1,6 @@
 """The demo openTCS plant model and the scenario converted from it.
 
-``python tools/plant_model.py`` (re)writes ``networks/plant.opentcs.xml`` (an openTCS plant
+``python tools/examples/plant_model.py`` (re)writes ``networks/plant.opentcs.xml`` (an openTCS plant
 model, model version 7.0.0, valid against openTCS's ``model-7.0.0.xsd``), imports it as
 ``python -m agvsumo convert networks/plant.opentcs.xml -o scenarios --net-dir networks``
 does (``networks/plant.xml``, ``networks/plant.net.xml``) and writes the scenario
@@ -40,7 +40,7 @@ from agvsumo.layout import read_layout
 from agvsumo.layout.importers import load_any, write_import
 from agvsumo.sumo.convert import convert_layout
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 MODEL = "plant.opentcs.xml"
 VISUAL_SCALE = 50.0  # mm per drawing unit in the openTCS visual layout
 MAIN_SPEED = 1000  # mm/s on the loop and the aisles
@@ -326,7 +326,7 @@ def write_plant(root: Path = ROOT) -> list[Path]:
     net, cfg = convert_layout(layout, scen, nets, result.agvs, result.settings)
     settings = scen / f"{layout.name}.agvsumo.toml"
     with settings.open("a") as fh:
-        fh.write(f"creation_rate = {CREATION_RATE}  # written by tools/plant_model.py\n")
+        fh.write(f"creation_rate = {CREATION_RATE}  # written by tools/examples/plant_model.py\n")
     rou, stops = scen / f"{layout.name}.rou.xml", scen / f"{layout.name}.stops.add.xml"
     return [model, Path(layout.source), net, cfg, rou, stops, settings]
 

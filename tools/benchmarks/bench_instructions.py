@@ -1,10 +1,11 @@
 """Instructions per simulated step of CNET and the field method at 200 AGVs, by callgrind.
 
-``python tools/bench_instructions.py [--from S] [--to S] [--controllers cnet field]``
+``python tools/benchmarks/bench_instructions.py [--from S] [--to S] [--controllers cnet field]``
 
 Wall-clock timings on a shared machine swing by half from one minute to the next (see
-``tools/bench.py``); the number of instructions a run executes does not. Each controller
-runs the 2,060-station grid of ``tools/bench.py`` (200 AGVs, ``creation_rate`` 0.002) under
+``tools/benchmarks/bench.py``); the number of instructions a run executes does not. Each controller
+runs the 2,060-station grid of ``tools/benchmarks/bench.py`` (200 AGVs, ``creation_rate`` 0.002)
+under
 valgrind's callgrind twice, for ``--from`` and for ``--to`` simulated seconds; the
 difference is what the steps in between cost (start-up cancels out), printed per step and
 as a ratio to the first controller, measured in the same run. Needs ``valgrind`` on the
@@ -31,7 +32,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from bench import grid_scenario
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 RUN = """
 import sys
 from pathlib import Path

@@ -3,7 +3,7 @@ AGV an order along the shortest route to a pick station (pick there) and on to a
 station (drop there), and prints the AGV's states until both actions are over.
 
     python -m agvsumo vda5050 scenarios/plant.sumocfg &
-    python tools/vda5050_demo.py scenarios/plant.sumocfg --agv agv0 --pick RA2 --drop RA1
+    python tools/examples/vda5050_demo.py scenarios/plant.sumocfg --agv agv0 --pick RA2 --drop RA1
 
 Exit status 0 when both actions FINISHED, 1 when the order was rejected, an action FAILED
 or nothing came within --timeout seconds.

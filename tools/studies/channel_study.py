@@ -1,9 +1,9 @@
 """The channel study (issue 13): every controller against message loss and against the
 channel's capacity, as a section of ``docs/results.md``.
 
-``python tools/channel_study.py [--workers N]`` runs ``specs/channel-loss.toml`` and
+``python tools/studies/channel_study.py [--workers N]`` runs ``specs/channel-loss.toml`` and
 ``specs/channel-bandwidth.toml`` (finished runs are reused) and prints the section;
-``tools/report_results.py`` puts it into ``docs/results.md``. Each finding is computed from
+``tools/studies/report_results.py`` puts it into ``docs/results.md``. Each finding is computed from
 the rows: the loss at which each method's mean wait has grown by half, and the smallest
 capacity at which it still works (mean wait within 1.5x and throughput within 10% of the
 unlimited channel's).
@@ -23,7 +23,7 @@ from agvsumo.experiment.batch import read_spec, run_batch
 from agvsumo.experiment.results import read_results
 from agvsumo.experiment.summary import summarize
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SPECS = ROOT / "specs"
 FIGS = ROOT / "docs" / "results"
 #: A WLAN cell's broadcasts go at its basic rate, 6 Mbit/s in 802.11g/n at 2.4 GHz.

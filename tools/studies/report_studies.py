@@ -25,7 +25,7 @@ from agvsumo.viz.plots import (
     waiting_over_time,
 )
 
-FIGS = Path(__file__).resolve().parent.parent / "docs" / "results"
+FIGS = Path(__file__).resolve().parents[2] / "docs" / "results"
 SHOWN = DEFAULT_MEASURES
 
 

@@ -75,7 +75,8 @@ def kernel_base(kernel: Path, base: Path, agvs: int, broker_port: int, web_port:
     (base / "log").mkdir(parents=True, exist_ok=True)
     props = kernel_properties(broker_port, web_port)
     (base / "config" / "opentcs-kernel.properties").write_text(
-        "# written by tools/opentcs_check.py\n" + "".join(f"{k} = {v}\n" for k, v in props.items())
+        "# written by tools/examples/opentcs_check.py\n"
+        + "".join(f"{k} = {v}\n" for k, v in props.items())
     )
     return write_model(base / "data" / "model.xml", agvs)
 

@@ -1,7 +1,7 @@
 """The example and the pictures of docs/netedit.md: a small shop floor as netedit saves it,
 opened in netedit under Xvfb and photographed in the modes the steps use.
 
-    python tools/netedit_pictures.py [--out docs/netedit]
+    python tools/examples/netedit_pictures.py [--out docs/netedit]
 
 Needs ``Xvfb`` and ``xdotool`` (Debian: ``apt-get install xvfb xdotool``): the pictures
 are netedit's own window, switched between modes with its keyboard shortcuts and clicked
@@ -29,7 +29,7 @@ from agvsumo.layout.importers import load_any
 from agvsumo.sumo.convert import SUMO_VERSION
 from agvsumo.viz.draw import draw_layout
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 BIN = Path(sumo.SUMO_HOME) / "bin"
 SCREEN = (1440, 1000)
 
@@ -55,8 +55,8 @@ CONFIG = """<configuration>
 </configuration>
 """
 JUNCTION_PARAM = ("C", "agv.type", "pick drop")
-HEADER = (f"<!-- the shop of docs/netedit.md, written by tools/netedit_pictures.py with netconvert "
-          f"{SUMO_VERSION} from its plain nodes and edges -->")  # fmt: skip
+HEADER = ("<!-- the shop of docs/netedit.md, written by tools/examples/netedit_pictures.py "
+          f"with netconvert {SUMO_VERSION} from its plain nodes and edges -->")  # fmt: skip
 
 
 def write_example(out: Path) -> Path:

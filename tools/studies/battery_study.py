@@ -1,8 +1,8 @@
 """The battery study (issue 15): the field method, CNET, central and dyncnet without and
 with batteries, as a section of ``docs/results.md``.
 
-``python tools/battery_study.py [--workers N]`` runs ``specs/batteries.toml`` (finished runs
-are reused) and prints the section; ``tools/report_results.py`` puts it into
+``python tools/studies/battery_study.py [--workers N]`` runs ``specs/batteries.toml`` (finished runs
+are reused) and prints the section; ``tools/studies/report_results.py`` puts it into
 ``docs/results.md``. It also runs each controller on the warehouse for eight hours with
 batteries from full and plots the fleet's state of charge over time
 (``docs/results/battery-soc.png``). Every figure is computed from the rows.
@@ -24,7 +24,7 @@ from agvsumo.experiment.results import read_results
 from agvsumo.experiment.summary import summarize
 from agvsumo.sim.loop import RunConfig, run
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SPECS = ROOT / "specs"
 FIGS = ROOT / "docs" / "results"
 SHOWN = ["wait_all_s", "throughput_per_hour", "charging_pct", "min_soc_pct", "end_soc_pct",

@@ -1,4 +1,5 @@
-"""The density benchmark's summary (``tools/density.py``): tables and the issue's criteria.
+"""The density benchmark's summary (``tools/benchmarks/density.py``): tables and the issue's
+criteria.
 
 Pure functions of the results frame (one row per run, the columns of ``density.py``'s CSV),
 so that the summary can be rebuilt from the CSV and tested without SUMO.

@@ -1,6 +1,6 @@
 """What re-running the shipped studies with new fleet rules changed, as a Markdown table.
 
-``python tools/rerun_changes.py OLD_DIR [--results results] [--out FILE] [--why TEXT]``:
+``python tools/studies/rerun_changes.py OLD_DIR [--results results] [--out FILE] [--why TEXT]``:
 for every results file in
 ``--results`` that has a namesake in ``OLD_DIR`` (the files as committed before the
 re-run), the runs both have (by key) are set side by side: how many, how many ended ok
@@ -8,7 +8,7 @@ before and now, and per measure the mean before, the mean now and the change in 
 (mean wait of picked and of all transports, throughput, distance per transport, deadlocks
 broken, live-locks). Every figure is computed from the two files' rows. With ``--out``
 the table goes, under a heading and ``--why``, into FILE (``docs/results/changes.md``, which
-``tools/report_results.py`` puts into ``docs/results.md``).
+``tools/studies/report_results.py`` puts into ``docs/results.md``).
 """
 
 from __future__ import annotations

@@ -1,6 +1,7 @@
 """The density benchmark: does traffic keep moving as the fleet grows?
 
-``python tools/density.py [--out DIR] [--workers N] [--families warehouse plant mesh random
+``python tools/benchmarks/density.py [--out DIR] [--workers N] [--families warehouse plant mesh
+random
 regression] [--meshes 20] [--randoms 10] [--first K] [--fills 0.05 0.1 0.25 0.5 0.75]
 [--controllers cnet field greedy central dyncnet] [--duration 3600] [--rate 0.01]
 [--seed 1 ...] [--set NAME=VALUE ...] [--tag TAG] [--summary-only] [--list]``
@@ -74,7 +75,7 @@ from agvsumo.sim.loop import RunConfig, resolve_params, run
 from agvsumo.sumo.convert import convert_layout
 from agvsumo.sumo.scenario import load_scenario
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 FAMILIES = ("warehouse", "plant", "mesh", "random", "regression")
 CONTROLLERS = ("cnet", "field", "greedy", "central", "dyncnet")
 FILLS = (0.05, 0.1, 0.25, 0.5, 0.75)

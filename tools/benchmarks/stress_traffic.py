@@ -1,6 +1,6 @@
 """Stress the fleet's traffic rules on many random layouts: stalls, deadlocks, invariants.
 
-``python tools/stress_traffic.py [--layouts N] [--first K] [--duration S] [--workers W]
+``python tools/benchmarks/stress_traffic.py [--layouts N] [--first K] [--duration S] [--workers W]
 [--controllers cnet field ...] [--agvs N | --fill F] [--shape random|loops|spurgrid]``
 
 Each layout comes from :func:`agvsumo.layout.generate.random_layout` with the seed ``K, K+1, ...``

@@ -12,10 +12,10 @@ field method, CNET and central for a day at the default load from 40% for N = 2 
 a short run a fleet lives off its batteries: in four hours from half charged, more
 chargers meant less throughput for every method (AGVs charged what the run never needed).
 
-``python tools/charger_study.py [--workers N]`` (re)writes the variant when it is missing,
+``python tools/studies/charger_study.py [--workers N]`` (re)writes the variant when it is missing,
 runs both specs (finished runs are reused) and prints the section;
-``tools/report_results.py`` puts it into ``docs/results.md`` (through
-``tools/battery_study.py``). Every figure is computed from the rows.
+``tools/studies/report_results.py`` puts it into ``docs/results.md`` (through
+``tools/studies/battery_study.py``). Every figure is computed from the rows.
 """
 
 from __future__ import annotations
@@ -36,7 +36,7 @@ from agvsumo.sumo.convert import convert_layout
 from agvsumo.sumo.scenario import load_scenario
 from agvsumo.world.battery import BatterySettings
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SPEC = ROOT / "specs" / "battery-chargers.toml"
 BASE = ROOT / "specs" / "battery-chargers-reference.toml"
 LAYOUT = ROOT / "networks" / "warehouse-chargers.xml"
@@ -59,7 +59,7 @@ def variant() -> Layout:
 def write_variant() -> Path:
     """Write the variant's layout and scenario (the warehouse's fleet and start stations)."""
     layout = variant()
-    write_layout(layout, LAYOUT, comment="tools/charger_study.py: the warehouse, k1-k12 "
+    write_layout(layout, LAYOUT, comment="tools/studies/charger_study.py: the warehouse, k1-k12 "
                  "also charge stations (after c1-c5)")  # fmt: skip
     shipped = load_scenario(ROOT / "scenarios" / "warehouse.sumocfg")
     _, cfg = convert_layout(read_layout(LAYOUT), ROOT / "scenarios", ROOT / "networks",

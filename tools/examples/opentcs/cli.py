@@ -1,4 +1,4 @@
-"""The command line: ``python tools/opentcs_check.py [options]``; exit status 0 when every
+"""The command line: ``python tools/examples/opentcs_check.py [options]``; exit status 0 when every
 check passed, 1 when one failed, 2 when it cannot run here, 130 when interrupted."""
 
 from __future__ import annotations

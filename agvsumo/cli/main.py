@@ -126,13 +126,7 @@ def _run_command(sub) -> None:
         help="with --out: seconds between samples of positions.csv, for animate (default "
         "1; 0: none)",
     )
-    p.add_argument("--gui", action="store_true", help="watch the run in sumo-gui")
-    p.add_argument("--gui-delay", type=float, default=0.0, metavar="MS",
-                   help="with --gui: milliseconds between steps")  # fmt: skip
-    p.add_argument("--gui-paused", action="store_true",
-                   help="with --gui: start paused (press play in sumo-gui)")  # fmt: skip
-    p.add_argument("--gui-screenshot", action="append", default=[], metavar="S:FILE.png",
-                   help="with --gui: save the view at second S (repeatable)")  # fmt: skip
+    _gui_options(p)
     p.add_argument(
         "--trace",
         metavar="AGV_ID",
@@ -148,6 +142,16 @@ def _run_command(sub) -> None:
                    "--out's summary.json holds) instead of the table")  # fmt: skip
     _profile_option(p, "default")
     p.set_defaults(func=commands.cmd_run)
+
+
+def _gui_options(p) -> None:
+    p.add_argument("--gui", action="store_true", help="watch the run in sumo-gui")
+    p.add_argument("--gui-delay", type=float, default=0.0, metavar="MS",
+                   help="with --gui: milliseconds between steps")  # fmt: skip
+    p.add_argument("--gui-paused", action="store_true",
+                   help="with --gui: start paused (press play in sumo-gui)")  # fmt: skip
+    p.add_argument("--gui-screenshot", action="append", default=[], metavar="S:FILE.png",
+                   help="with --gui: save the view at second S (repeatable)")  # fmt: skip
 
 
 def _batch_command(sub) -> None:

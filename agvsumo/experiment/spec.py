@@ -138,19 +138,8 @@ def read_spec(path: str | Path, profile: str | None = None) -> Spec:
         c: TAXI_SETTINGS if c in TAXI_PEERS else {"agvs", *RUN_PARAMS, *classes[c].PARAMS}
         for c in controllers
     }
-    for name, values in list(grid.items()) + [(k, [v]) for k, v in fixed.items()]:
-        if name in _SPEC_KEYS - {"grid", "set"}:
-            table = "grid" if name in grid else "set"
-            raise ScenarioError(f"{name!r} is inside [{table}]: TOML puts every key after a "
-                                f"[table] line into it; write {name} = ... above [grid] and "
-                                "[set]", where)  # fmt: skip
-        if not any(name in known for known in known_by.values()):
-            every = sorted(set().union(*known_by.values()))
-            raise ScenarioError(f"unknown parameter {name!r} (known: {', '.join(every)})", where)
-        if not isinstance(values, list) or not values:
-            raise ScenarioError(f"grid.{name} must be a non-empty list", where)
-        for v in values:
-            _check_value(name, v, controllers, known_by, classes, where)
+    _check_grid(grid, fixed, controllers, known_by, classes, where)
+    _check_warmups(grid, fixed, duration, where)
     # (normalised: batch said it wrote specs/../results/x.csv)
     results = Path(os.path.normpath(base / spec.get("results", f"{path.stem}.results.csv")))
     demand_dir = str(results.parent / f"{results.stem}.demand") if replay else ""
@@ -165,13 +154,35 @@ def read_spec(path: str | Path, profile: str | None = None) -> Spec:
             runs += [Run(scenario, controller, seed, duration, agvs, settings, str(base),
                          replay, demand_dir, profile, runs_as[scenario])
                      for seed in seeds]  # fmt: skip
+    params = sorted({n for n in list(grid) + list(fixed) if n != "agvs"})
+    return Spec(path, runs, results, params)
+
+
+def _check_grid(grid: dict, fixed: dict, controllers, known_by: dict, classes: dict,
+                where: str) -> None:  # fmt: skip
+    """Every name of ``[grid]`` and ``[set]`` known to some controller, every value valid
+    for it; one line naming the first that is not."""
+    for name, values in list(grid.items()) + [(k, [v]) for k, v in fixed.items()]:
+        if name in _SPEC_KEYS - {"grid", "set"}:
+            table = "grid" if name in grid else "set"
+            raise ScenarioError(f"{name!r} is inside [{table}]: TOML puts every key after a "
+                                f"[table] line into it; write {name} = ... above [grid] and "
+                                "[set]", where)  # fmt: skip
+        if not any(name in known for known in known_by.values()):
+            every = sorted(set().union(*known_by.values()))
+            raise ScenarioError(f"unknown parameter {name!r} (known: {', '.join(every)})", where)
+        if not isinstance(values, list) or not values:
+            raise ScenarioError(f"grid.{name} must be a non-empty list", where)
+        for v in values:
+            _check_value(name, v, controllers, known_by, classes, where)
+
+
+def _check_warmups(grid: dict, fixed: dict, duration: float, where: str) -> None:
     for w in (v for n, vs in [*grid.items(), *((k, [v]) for k, v in fixed.items())]
               if n == "warmup" for v in vs):  # fmt: skip
         if isinstance(w, int | float) and w >= duration:
             raise ScenarioError(f"warmup = {w}: must be shorter than duration = {duration:g}",
                                 where)  # fmt: skip
-    params = sorted({n for n in list(grid) + list(fixed) if n != "agvs"})
-    return Spec(path, runs, results, params)
 
 
 def _runs_as(path: Path) -> str:

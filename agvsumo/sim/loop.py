@@ -132,8 +132,7 @@ def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
     book = TransportBook(layout, period, run_p["deletion"], packet_rng)
     demand = _demand(config, layout, run_p, demand_rng) if driven is None else driven.demand
     rec = Recorder()
-    if config.trace is not None and config.trace not in {f"agv{i}" for i in range(n_agvs)}:
-        raise AgvsumoError(f"--trace {config.trace!r}: no such AGV (agv0 .. agv{n_agvs - 1})")
+    _check_trace(config.trace, n_agvs)
     fleet_settings = _fleet_settings(run_p, period, autonomous=driven is None)
     wall0 = wallclock.perf_counter()
     with tempfile.TemporaryDirectory(prefix="agvsumo-run-") as tmp:
@@ -143,12 +142,7 @@ def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
         try:
             dt = sumo.api.simulation.getDeltaT()
             channel = _channel(run_p, comm_rng, dt)
-            if driven is None:
-                controller = registry()[config.controller](
-                    layout, distances, channel, ctrl_p, ctrl_rng, trace=config.trace
-                )
-            else:  # (a master control's: no controller parameters)
-                controller = driven.controller(layout, distances, channel, ctrl_rng, starts)
+            controller = _controller(config, driven, distances, channel, ctrl_p, ctrl_rng, starts)
             fleet = Fleet(layout, distances, sumo, starts, book, rec, fleet_settings, topology)
             channel.locate = Locator(fleet, book, layout)
             try:
@@ -167,24 +161,43 @@ def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
                 raise SumoError(f"SUMO refused a command at t={fleet.time:g}: {exc}") from None
         finally:
             sumo.close()
-    events, samples = rec.events_frame(), rec.samples_frame()
-    result = RunResult(
-        config,
-        status,
-        {**run_p, **getattr(controller, "params", ctrl_p)},  # as run: params=derived's values
-        _measures(events, samples, fleet, dt, distances, warm.window)
-        | channel_measures(channel, fleet.time),
-        events,
-        samples,
-        list(book.all.values()),
-        wallclock.perf_counter() - wall0,
-        usage=_tables(fleet, track, status),
-    )
+    params = {**run_p, **getattr(controller, "params", ctrl_p)}  # as run: derived's values
+    result = _result(config, status, params, rec, fleet, book, channel, distances,
+                     warm.window, track, dt, wall0)  # fmt: skip
     result.warnings += _battery_warnings(layout, n_agvs, fleet_settings.battery)
     done = wallclock.perf_counter()
     result.cost = {"startup_s": stepping - entered, "steps_s": stepped - stepping,
                    "finish_s": done - stepped, "routing_mb": distances.nbytes / 1e6}  # fmt: skip
     return result
+
+
+def _check_trace(trace: str | None, n_agvs: int) -> None:
+    if trace is not None and trace not in {f"agv{i}" for i in range(n_agvs)}:
+        raise AgvsumoError(f"--trace {trace!r}: no such AGV (agv0 .. agv{n_agvs - 1})")
+
+
+def _controller(config: RunConfig, driven: Driven | None, distances: Distances, channel,
+                ctrl_p: dict, rng: np.random.Generator, starts: list[str]):  # fmt: skip
+    """The run's controller: the registry's (with its parameters), or a master control's
+    (no controller parameters)."""
+    layout = distances.layout
+    if driven is None:
+        cls = registry()[config.controller]
+        return cls(layout, distances, channel, ctrl_p, rng, trace=config.trace)
+    return driven.controller(layout, distances, channel, rng, starts)
+
+
+def _result(config: RunConfig, status: str, params: dict, rec: Recorder, fleet: Fleet,
+            book: TransportBook, channel: Channel, distances: Distances, window: Window,
+            track: Track | None, dt: float, wall0: float) -> RunResult:  # fmt: skip
+    """The run's result: its records as frames and the measures computed from them (its
+    wall time counted from ``wall0`` up to the measures)."""
+    events, samples = rec.events_frame(), rec.samples_frame()
+    measures = _measures(events, samples, fleet, dt, distances, window)
+    measures |= channel_measures(channel, fleet.time)
+    return RunResult(config, status, params, measures, events, samples,
+                     list(book.all.values()), wallclock.perf_counter() - wall0,
+                     usage=_tables(fleet, track, status))  # fmt: skip
 
 
 def _tables(fleet: Fleet, track: Track | None, status: str) -> dict[str, pd.DataFrame]:

@@ -39,22 +39,41 @@ def warehouse_layout(aisles: int = ROWS, sidings: int = SIDINGS, step: float = S
             f"a warehouse needs at least 1 aisle, {REMOTE + 3} sidings per aisle and a "
             f"positive step (got {aisles}, {sidings}, {step})"
         )
-    stations: list[Station] = []
-    segments: list[Segment] = []
+    plan = _Plan()
+    east_x, west_x = step * (sidings + 1), -step  # 88 and -8: the east and west spines
+    _aisles(plan, aisles, sidings, step, east_x, west_x)
+    _outer_aisles(plan, aisles, sidings, step, east_x, west_x)
+    # charge stations on bidirectional dead-end spurs west of the west spine
+    for r in range(aisles):
+        c = plan.st(f"c{r + 1}", west_x - step, ROW_GAP * r, "park", "charge")
+        plan.seg(f"w{r}", c, bidirectional=True)
+    return Layout.build("warehouse", plan.stations, plan.segments, source=source)
 
-    def st(sid: str, x: float, y: float, *types: str) -> str:
-        stations.append(Station(sid, x, y, frozenset(types)))
+
+class _Plan:
+    """The stations and segments of a layout being drawn, in the order they are added."""
+
+    def __init__(self):
+        self.stations: list[Station] = []
+        self.segments: list[Segment] = []
+
+    def st(self, sid: str, x: float, y: float, *types: str) -> str:
+        self.stations.append(Station(sid, x, y, frozenset(types)))
         return sid
 
-    def seg(a: str, b: str, bidirectional: bool = False) -> None:
-        segments.append(Segment(a, b, None, None, bidirectional))
+    def seg(self, a: str, b: str, bidirectional: bool = False) -> None:
+        self.segments.append(Segment(a, b, None, None, bidirectional))
 
-    def chain(ids: list[str]) -> None:
+    def chain(self, ids: list[str]) -> None:
         for a, b in pairwise(ids):
-            seg(a, b)
+            self.seg(a, b)
 
-    east_x = step * (sidings + 1)  # 88: the east spine
-    west_x = -step  # -8: the west spine
+
+def _aisles(plan: _Plan, aisles: int, sidings: int, step: float, east_x: float,
+            west_x: float) -> None:  # fmt: skip
+    """The eastbound main aisles with their pick/drop sidings (p7, d7, ...), and the two
+    spines joining them."""
+    st, chain, seg = plan.st, plan.chain, plan.seg
     number = REMOTE + 1  # picks p1..p6 are the remote ones
     for r in range(aisles):
         y = ROW_GAP * r
@@ -73,21 +92,27 @@ def warehouse_layout(aisles: int = ROWS, sidings: int = SIDINGS, step: float = S
         seg(f"r{r}a{sidings}", east[r])
     chain(east)
     chain(west[::-1])
-    # top: westbound return aisle with parking sidings above it
+
+
+def _outer_aisles(plan: _Plan, aisles: int, sidings: int, step: float, east_x: float,
+                  west_x: float) -> None:  # fmt: skip
+    """The westbound top aisle with its parking sidings, the eastbound bottom aisle and the
+    remote loop with p1..p6 below it."""
+    st, chain, seg = plan.st, plan.chain, plan.seg
+    west_top, east_top = f"w{aisles - 1}", f"e{aisles - 1}"
     top_y = ROW_GAP * (aisles - 1) + 16.0
     top = [st(f"t{j}", east_x - step * j, top_y) for j in range(sidings + 3)]
-    seg(east[-1], top[0])
+    seg(east_top, top[0])
     chain(top)
-    seg(top[-1], west[-1])
+    seg(top[-1], west_top)
     for j in range(len(top) - 1):
         k = st(f"k{j + 1}", east_x - step * j - step / 2, top_y + SIDE, "park")
         chain([top[j], k, top[j + 1]])
-    # bottom: eastbound aisle from the west spine to the east spine
     bottom = [st(f"b{j}", west_x + step * j, -16.0) for j in range(sidings + 3)]
-    seg(west[0], bottom[0])
+    seg("w0", bottom[0])
     chain(bottom)
-    seg(bottom[-1], east[0])
-    # the remote loop with p1..p6, far below every drop location
+    seg(bottom[-1], "e0")
+    # the remote loop, far below every drop location
     v1, v2 = st("v1", step, -32.0), st("v2", step * sidings, -32.0)
     south = [st(f"s{j}", step * (j + 1), -48.0) for j in range(sidings)]
     chain([bottom[2], v1, south[0]])
@@ -96,11 +121,6 @@ def warehouse_layout(aisles: int = ROWS, sidings: int = SIDINGS, step: float = S
     for n, j in enumerate(range(2, 2 + REMOTE), start=1):
         p = st(f"p{n}", step * (j + 1) + step / 2, -48.0 - SIDE, "pick")
         chain([south[j], p, south[j + 1]])
-    # charge stations on bidirectional dead-end spurs west of the west spine
-    for r in range(aisles):
-        c = st(f"c{r + 1}", west_x - step, ROW_GAP * r, "park", "charge")
-        seg(west[r], c, bidirectional=True)
-    return Layout.build("warehouse", stations, segments, source=source)
 
 
 def crossings(layout: Layout) -> list[tuple[Segment, Segment]]:

@@ -36,7 +36,7 @@ import numpy as np
 
 from agvsumo.controllers.dispatch import SERVER_PARAMS, Dispatcher
 from agvsumo.param import Param
-from agvsumo.world.view import TransportView, View
+from agvsumo.world.view import CHARGE, TransportView, View
 
 UNREACHABLE = 1e12  # a finite stand-in for "no route", so the solver always has a matching
 
@@ -82,7 +82,7 @@ class CentralController(Dispatcher):
             a
             for a in view.agvs
             if a.load is None
-            and (a.task is None or a.task == "charge")
+            and (a.task is None or a.task == CHARGE)
             and not self._picks_now(view, a)
             and not (rules is not None and rules.busy(view, a))
         ]

@@ -51,6 +51,7 @@ from agvsumo.layout import Layout
 from agvsumo.layout.distances import Distances
 from agvsumo.param import Param
 from agvsumo.world.view import (
+    CHARGE,
     AgvView,
     Assign,
     Consider,
@@ -346,7 +347,7 @@ class CnetController:
         out: list[Decision] = []
         for agv in agvs:
             tid = self.assigned.get(agv.id)
-            if tid is None or (agv.task is not None and agv.task != "charge"):
+            if tid is None or (agv.task is not None and agv.task != CHARGE):
                 continue  # (a new plan ends a charge)
             if agv.load is None:
                 target = self.pick_of[tid]  # if another AGV took it, it finds out there

@@ -53,6 +53,8 @@ from agvsumo.layout import Layout
 from agvsumo.layout.distances import Distances
 from agvsumo.param import Param
 from agvsumo.world.view import (
+    CHARGE,
+    PICK,
     AgvView,
     Assign,
     Consider,
@@ -154,7 +156,7 @@ class Dispatcher:
             return False
         if agv.task is None:
             return not (self.charging.on(self._view) and self.charging.busy(self._view, agv))
-        return agv.task == "charge" and not self.charging.busy(self._view, agv)
+        return agv.task == CHARGE and not self.charging.busy(self._view, agv)
 
     def affordable(self, agv: AgvView, t: TransportView) -> bool:
         """Whether the AGV has the energy for ``t`` (always, without batteries)."""
@@ -270,7 +272,7 @@ class Dispatcher:
     def _lose(self, agv_id: str, tid: str) -> None:
         """The AGV is told it no longer serves ``tid`` (or finds its packet taken); once
         it picks up, it is bound."""
-        if self.target.get(agv_id) != tid or self._view.agv(agv_id).task == "pick":
+        if self.target.get(agv_id) != tid or self._view.agv(agv_id).task == PICK:
             return
         del self.target[agv_id]
         self._out.append(Consider(agv_id, None))
@@ -284,7 +286,7 @@ class Dispatcher:
             self._picture = {a.id: AgvView.copy_of(a) for a in view.agvs}  # where they start
             self._current = set(self._picture)
         for agv in view.agvs:
-            if agv.task == "pick" and self.target.get(agv.id) in self.holder:
+            if agv.task == PICK and self.target.get(agv.id) in self.holder:
                 self._picked(agv.id, self.target[agv.id])  # the packet leaves its station
             if agv.load is not None and agv.id not in self.carrying:
                 self.carrying.add(agv.id)
@@ -317,7 +319,7 @@ class Dispatcher:
         """Route each AGV to the pick location of its transport, or to the drop location
         of its load, and pick up or drop there."""
         for agv in view.agvs:
-            if agv.task is not None and agv.task != "charge":
+            if agv.task is not None and agv.task != CHARGE:
                 continue  # (a new plan ends a charge)
             if agv.id in self.carrying:
                 target, action = agv.load_drop, [Drop(agv.id)]

@@ -45,7 +45,7 @@ import numpy as np
 
 from agvsumo.controllers.dispatch import Dispatcher, transport_order
 from agvsumo.param import Param
-from agvsumo.world.view import AgvView, TransportView, View
+from agvsumo.world.view import CHARGE, AgvView, TransportView, View
 
 MAX_AUCTIONS_PER_STEP = 2
 
@@ -117,7 +117,7 @@ class DynCnetController(Dispatcher):
     def bid(self, view: View, agv: AgvView, t: TransportView) -> float | None:
         """The AGV's bid for ``t`` (route metres), or None (decline; with batteries also
         while it charges below the good level or lacks the energy for ``t``)."""
-        if agv.load is not None or (agv.task is not None and agv.task != "charge"):
+        if agv.load is not None or (agv.task is not None and agv.task != CHARGE):
             return None
         if self.charging.on(view) and (
             self.charging.busy(view, agv) or not self.affordable(agv, t)
@@ -204,7 +204,7 @@ class DynCnetController(Dispatcher):
         """The winner takes ``tid`` and aborts the transport it worked for."""
         agv = view.agv(agv_id)
         left = self.target.get(agv_id)
-        busy = agv.task is not None and agv.task != "charge"  # a new plan ends a charge
+        busy = agv.task is not None and agv.task != CHARGE  # a new plan ends a charge
         if left == tid or agv.load is not None or busy:
             return  # busy: the transport learns at its next announcement
         if left is not None:

@@ -75,6 +75,8 @@ from agvsumo.layout import Layout
 from agvsumo.layout.distances import Distances
 from agvsumo.param import Param
 from agvsumo.world.view import (
+    CHARGE,
+    DROP,
     Append,
     Assign,
     Charge,
@@ -186,7 +188,7 @@ class FieldController:
                 if agv.station is not None:  # standing: route to the drop, or drop
                     if agv.task is None:
                         step.out.extend(self._carry(view, agv))
-                    elif agv.task == "drop":  # putting its packet down: it listens again
+                    elif agv.task == DROP:  # putting its packet down: it listens again
                         step.dropping.append(agv.id)
                 continue
             payload = self._decide_for(step, agv)
@@ -209,8 +211,8 @@ class FieldController:
         low = step.good < math.inf and agv.soc < step.good  # (one test without batteries)
         agents = self.agents
         task = agv.task
-        if task is not None and (task != "charge" or (low and agents[agv.id].urgent)):
-            if task == "charge":  # keeps others off its charger
+        if task is not None and (task != CHARGE or (low and agents[agv.id].urgent)):
+            if task == CHARGE:  # keeps others off its charger
                 return (agents[agv.id].mit, 0.0)
             return None  # picking up, or an urgent charge below good: nothing to decide
         agent = agents.get(agv.id)

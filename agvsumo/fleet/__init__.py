@@ -43,6 +43,7 @@ from agvsumo.world.battery import chargers_in_use
 from agvsumo.world.recorder import Recorder
 from agvsumo.world.transports import TransportBook
 from agvsumo.world.view import (
+    CHARGE,
     Append,
     Assign,
     Charge,
@@ -210,7 +211,7 @@ class Fleet:
             agv = self._agv(d.agv)
             if agv.stranded:
                 continue  # it cannot act on anything any more
-            if agv.task == "charge" and isinstance(d, (Append, Reroute)):
+            if agv.task == CHARGE and isinstance(d, (Append, Reroute)):
                 self.tasks.end_charge(agv, now)  # sent away: charging ends
             if isinstance(d, Append):
                 if agv.parking:
@@ -233,7 +234,7 @@ class Fleet:
             elif isinstance(d, Charge):
                 self.tasks.charge(agv, now)
             elif isinstance(d, StopCharge):
-                if agv.task == "charge":
+                if agv.task == CHARGE:
                     self.tasks.end_charge(agv, now)
             elif isinstance(d, Assign):
                 if agv.assigned != d.transport:

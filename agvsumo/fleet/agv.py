@@ -8,7 +8,19 @@ from dataclasses import dataclass, field
 from agvsumo.errors import AgvsumoError
 from agvsumo.sumo.driver import VehicleState
 from agvsumo.world.battery import BatterySettings
-from agvsumo.world.view import CHARGING, DWELLING, IDLE, MOVING, WAITING
+from agvsumo.world.view import (
+    CHARGE,
+    CHARGING,
+    DROP,
+    DWELLING,
+    IDLE,
+    MOVING,
+    PICK,
+    WAIT_DROP,
+    WAITING,
+    Activity,
+    Task,
+)
 
 Direction = tuple[str, str]
 
@@ -64,7 +76,7 @@ class Agv:
     plan: list[str] = field(default_factory=list)  # stations after the authorised path
     load: str | None = None
     assigned: str | None = None
-    task: str | None = None  # pick | drop | wait-drop | charge
+    task: Task | None = None  # what it is busy with at its station
     task_transport: str | None = None
     task_until: float = math.inf
     parking: bool = False
@@ -127,17 +139,17 @@ class Agv:
         self.go()
 
 
-def state_of(agv: Agv) -> str:
+def state_of(agv: Agv) -> Activity:
     """Idle, moving, waiting, dwelling or charging: the one classification the fleet's time
     per state, its views and its rules use."""
     task = agv.task
-    if task == "pick" or task == "drop":
+    if task in (PICK, DROP):
         return DWELLING
     if not agv.standing:
         return WAITING if agv.waiting_since is not None else MOVING  # (queued in a lane)
-    if task == "charge":
+    if task == CHARGE:
         return CHARGING
-    return WAITING if agv.plan or task == "wait-drop" else IDLE
+    return WAITING if agv.plan or task == WAIT_DROP else IDLE
 
 
 def is_idle(agv: Agv) -> bool:
@@ -157,4 +169,4 @@ def right_of_way(agv: Agv) -> tuple[int, float]:
 
 def is_busy(agv: Agv) -> bool:
     """Working for a transport: assigned to one, carrying one or picking one up."""
-    return bool(agv.load or agv.assigned or agv.task == "pick")
+    return bool(agv.load or agv.assigned or agv.task == PICK)

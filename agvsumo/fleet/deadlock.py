@@ -21,6 +21,7 @@ from agvsumo.fleet.agv import Agv
 from agvsumo.fleet.lanes import Lanes
 from agvsumo.fleet.reservations import Reservations
 from agvsumo.layout.topology import Topology
+from agvsumo.world.view import CHARGE, DROP, PICK
 
 
 def cycle_from(agvs: list[Agv], start: Agv) -> list[int] | None:
@@ -56,7 +57,7 @@ def cycles(agvs: list[Agv]) -> list[list[int]]:
 def pushable(agv: Agv) -> bool:
     """The fleet may move ``agv`` on: it stands, not busy picking up or dropping (an AGV
     waiting for its drop location to clear gives that up)."""
-    return agv.at is not None and agv.task not in ("pick", "drop")
+    return agv.at is not None and agv.task not in (PICK, DROP)
 
 
 class Escapes:
@@ -254,7 +255,7 @@ def waits_for_charging(agv: Agv, agvs: list[Agv]) -> bool:
     seen = {agv.index}
     while agv.blocked_by is not None and agv.blocked_by not in seen:
         agv = agvs[agv.blocked_by]
-        if agv.task == "charge":
+        if agv.task == CHARGE:
             return True
         seen.add(agv.index)
     return False

@@ -30,6 +30,7 @@ import numpy as np
 
 from agvsumo.fleet.agv import Agv
 from agvsumo.world.battery import BatterySettings
+from agvsumo.world.view import CHARGE, DROP, PICK
 
 #: the run's energy measures (nan without batteries)
 ENERGY_MEASURES = ["energy_kwh", "charged_kwh", "charging_pct", "charges_per_agv_hour",
@@ -67,8 +68,8 @@ class Energy:
         speed = np.array([a.state.speed if a.state else 0.0 for a in agvs])
         loaded = np.array([a.load is not None for a in agvs])
         task = [a.task for a in agvs]
-        dwelling = np.array([t == "pick" or t == "drop" for t in task])
-        charging = np.array([t == "charge" for t in task])
+        dwelling = np.array([t in (PICK, DROP) for t in task])
+        charging = np.array([t == CHARGE for t in task])
         per_m = np.where(loaded, s.loaded_wh_per_m, s.empty_wh_per_m)
         drawn = (s.base_w + s.dwell_w * dwelling) * dt / WH + per_m * speed * dt
         drawn[self.stranded] = 0.0

@@ -12,7 +12,7 @@
 from __future__ import annotations
 
 from agvsumo.fleet.agv import Agv, Direction
-from agvsumo.world.view import CHARGING, DWELLING, IDLE, MOVING, WAITING
+from agvsumo.world.view import CHARGE, CHARGING, DROP, DWELLING, IDLE, MOVING, PICK, WAITING
 
 
 class Coverage:
@@ -107,21 +107,21 @@ class Monitor:
         ready = []
         for agv in agvs:
             task = agv.task
-            if task == "pick" or task == "drop":
+            if task in (PICK, DROP):
                 dwelling += 1
             elif not agv.standing:
                 if agv.waiting_since is None:
                     moving += 1
                 else:  # queued in a lane, stopped
                     waiting += 1
-            elif task == "charge":
+            elif task == CHARGE:
                 charging += 1
             elif agv.plan or task:  # task: wait-drop
                 waiting += 1
             else:
                 idle += 1
                 ready.append(agv.index)
-            if agv.load or agv.assigned or task == "pick":
+            if agv.load or agv.assigned or task == PICK:
                 busy += 1
         seconds = self.state_seconds
         seconds[IDLE] += idle * dt

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from agvsumo.fleet.agv import Agv
 from agvsumo.fleet.deadlock import waits_for_charging
+from agvsumo.world.view import CHARGE
 
 
 class Progress:
@@ -47,7 +48,7 @@ def _work_waits(open_transports: int, agvs: list[Agv]) -> bool:
     that waits, through the AGVs it waits for, for one that charges: a queue behind a
     charger on a through track moves when the charge ends)."""
     for a in agvs:
-        if a.stranded or a.task == "charge":
+        if a.stranded or a.task == CHARGE:
             continue
         if (a.load is not None or open_transports) and not (
             a.blocked_by is not None and waits_for_charging(a, agvs)

@@ -12,6 +12,7 @@ from agvsumo.fleet.energy import Energy
 from agvsumo.fleet.progress import Progress
 from agvsumo.world.recorder import Recorder
 from agvsumo.world.transports import OPEN_DROP, TransportBook
+from agvsumo.world.view import CHARGE, DROP, PICK, WAIT_DROP
 
 EPS = 1e-9
 
@@ -38,7 +39,7 @@ class Tasks:
         t = None if agv.load else self.book.start_pick(tid, agv.id, station)
         if t is None:
             raise ControllerError(f"{agv.id} cannot pick up {tid} at {station}")
-        agv.task, agv.task_transport = "pick", tid
+        agv.task, agv.task_transport = PICK, tid
         if agv.assigned != tid:  # (the field method assigns at the pick-up)
             agv.work_since = now
         agv.task_until = now + self.dwell
@@ -50,12 +51,12 @@ class Tasks:
         station = self._standing_free(agv, "drop")
         if agv.load is None or self.book.all[agv.load].drop not in (station, OPEN_DROP):
             raise ControllerError(f"{agv.id} cannot drop at {station}")
-        agv.task, agv.task_transport = "wait-drop", agv.load
+        agv.task, agv.task_transport = WAIT_DROP, agv.load
         if self.book.drop_free(station):
             self._start_drop(agv, now)
 
     def _start_drop(self, agv: Agv, now: float) -> None:
-        agv.task = "drop"
+        agv.task = DROP
         agv.task_until = now + self.dwell
         self.progress.worked = True
         self.rec.event(now, "drop", agv.id, agv.task_transport, agv.at)
@@ -64,19 +65,19 @@ class Tasks:
         """Advance the AGV's task: a pick-up or a drop whose dwell is over, a waiting drop
         whose location has become free, or a charge that has reached the full level."""
         task = agv.task
-        if task == "pick" and now >= agv.task_until - EPS:
+        if task == PICK and now >= agv.task_until - EPS:
             t = self.book.finish_pick(agv.task_transport)
             agv.load = t.id
             agv.task = agv.task_transport = None
             self.rec.event(now, "picked", agv.id, t.id, agv.at)
             agv.idle_since = now
-        elif task == "wait-drop":
+        elif task == WAIT_DROP:
             if self.book.drop_free(agv.at):
                 self._start_drop(agv, now)
-        elif task == "charge":
+        elif task == CHARGE:
             if self.energy.pct(agv.index) >= self.energy.settings.full_pct:
                 self.end_charge(agv, now)
-        elif task == "drop" and now >= agv.task_until - EPS:
+        elif task == DROP and now >= agv.task_until - EPS:
             station = agv.at
             t = self.book.finish_drop(agv.task_transport, station)
             agv.load = agv.task = agv.task_transport = None
@@ -92,7 +93,7 @@ class Tasks:
         station = self._standing_free(agv, "charge")
         if self.energy is None or station not in self.chargers:
             raise ControllerError(f"{agv.id} cannot charge at {station}: no charger there")
-        agv.task = "charge"
+        agv.task = CHARGE
         agv.parking = False
         self.rec.event(now, "charge", agv.id, None, station, self.energy.pct(agv.index))
 
@@ -104,5 +105,5 @@ class Tasks:
     def cancel_wait(self, agv: Agv) -> None:
         """A loaded AGV waiting for its drop location to clear gives the drop up for now
         (it is moved aside; its controller sends it back)."""
-        if agv.task == "wait-drop":
+        if agv.task == WAIT_DROP:
             agv.task = agv.task_transport = None

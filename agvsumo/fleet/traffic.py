@@ -44,6 +44,7 @@ from __future__ import annotations
 
 from agvsumo.fleet.agv import Agv, is_idle, right_of_way
 from agvsumo.fleet.deadlock import Escapes, cycles, stall
+from agvsumo.world.view import CHARGE, DROP, PICK
 
 #: stations of a waiter's plan after what it waits for that an AGV moved out of its way
 #: avoids, where it can (Traffic._onward)
@@ -140,7 +141,7 @@ class Traffic:
             if agv.blocked_by is None:
                 continue
             other = agvs[agv.blocked_by]
-            charging = other.task == "charge" and _passes(agv, other.at)
+            charging = other.task == CHARGE and _passes(agv, other.at)
             if charging and self.energy.pct(other.index) < self.hold_pct:
                 continue  # it keeps its charger: agv queues behind it
             if not (is_idle(other) or charging) or other.load or other.assigned or other.blocked_by:
@@ -161,7 +162,7 @@ class Traffic:
                 self._end_charge(other, charging, now)
                 self._move(moves, "make_way", now)
             elif charging:
-                other.task = "charge"  # nowhere to go: it charges on
+                other.task = CHARGE  # nowhere to go: it charges on
 
     def _aside(self, agv: Agv, avoid: frozenset[str], now: float) -> bool:
         """Plan ``agv`` (idle) to a park station, or a next station, outside ``avoid``."""
@@ -238,7 +239,7 @@ class Traffic:
         for k, i in enumerate(cycle):
             waiter, mover = agvs[i], agvs[cycle[(k + 1) % len(cycle)]]
             held = mover.held.intersection(waiter.blocked_at) - self.res.shared
-            if mover.task in ("pick", "drop") or not held:
+            if mover.task in (PICK, DROP) or not held:
                 continue
             rank, moves = self._way_out(mover, waiter)
             if moves:

@@ -34,7 +34,7 @@ from agvsumo.vda5050.inbound import references
 from agvsumo.vda5050.messages import INSTANT_ACTIONS, Snapshot, Vehicle, action_names
 from agvsumo.vda5050.orders import Action, Order, Rejected, receive
 from agvsumo.vda5050.progress import FAILED, FINISHED, RUNNING, WAITING, Progress
-from agvsumo.world.view import AgvView, Append, Charge, Drop, PickUp, Stay, StopCharge
+from agvsumo.world.view import CHARGE, AgvView, Append, Charge, Drop, PickUp, Stay, StopCharge
 
 #: the error types of a rejected order: a master control (openTCS's driver) takes any of
 #: them in the state for a rejection, so they go once an order or update is accepted
@@ -260,7 +260,7 @@ class VdaAgv:
             return [Drop(v.id)]
         if a.kind == "startCharging":
             return [Charge(v.id)]
-        if v.task == "charge":  # stopCharging
+        if v.task == CHARGE:  # stopCharging
             return [StopCharge(v.id)]
         self._end_action(FINISHED, "was not charging")
         return []
@@ -279,8 +279,8 @@ class VdaAgv:
             if v.load is None and v.task is None:
                 self._end_action(FINISHED)
         elif a.kind == "startCharging":  # it charges, or was full at once
-            self._end_action(FINISHED, "charging" if v.task == "charge" else "battery full")
-        elif v.task != "charge":  # stopCharging
+            self._end_action(FINISHED, "charging" if v.task == CHARGE else "battery full")
+        elif v.task != CHARGE:  # stopCharging
             self._end_action(FINISHED)
         return []
 

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from enum import StrEnum
 from types import MappingProxyType
 
 import numpy as np
@@ -31,8 +32,34 @@ from agvsumo.layout import Layout
 from agvsumo.layout.distances import Distances
 from agvsumo.world.battery import BatterySettings
 
-IDLE, MOVING, WAITING, DWELLING = "idle", "moving", "waiting", "dwelling"
-CHARGING = "charging"  # standing on a charge station with the charge task (batteries on)
+
+class Activity(StrEnum):
+    """What an AGV does (the one classifier: :func:`agvsumo.fleet.agv.state_of`); equal to
+    its name as a string, so files and messages carry the name."""
+
+    IDLE = "idle"
+    MOVING = "moving"
+    WAITING = "waiting"
+    DWELLING = "dwelling"  # picking up or dropping
+    CHARGING = "charging"  # standing on a charge station with the charge task (batteries on)
+
+
+IDLE, MOVING, WAITING = Activity.IDLE, Activity.MOVING, Activity.WAITING
+DWELLING, CHARGING = Activity.DWELLING, Activity.CHARGING
+
+
+class Task(StrEnum):
+    """What an AGV is busy with at the station it stands on (``None``: nothing)."""
+
+    PICK = "pick"
+    DROP = "drop"
+    WAIT_DROP = "wait-drop"  # loaded at its drop location while the last packet lies there
+    CHARGE = "charge"
+
+
+# (the members as module names: ``Task.PICK`` costs about 0.1 us a lookup in Python 3.11,
+# against 0.01 us for a module name, and the fleet compares tasks for every AGV every step)
+PICK, DROP, WAIT_DROP, CHARGE = Task.PICK, Task.DROP, Task.WAIT_DROP, Task.CHARGE
 
 
 @dataclass(frozen=True)
@@ -47,14 +74,14 @@ class AgvView:
     offset: float  # m driven along ``edge``
     x: float
     y: float
-    state: str  # idle | moving | waiting | dwelling | charging
+    state: Activity
     load: str | None  # the transport it carries
     load_drop: str | None  # that transport's drop location
     committed: str  # last station it is committed to (see module doc)
     committed_from: str  # the station it reaches ``committed`` from
     committed_distance: float  # m to drive to reach ``committed``
     plan: tuple[str, ...]  # stations after ``committed`` it intends to visit
-    task: str | None  # "pick" | "drop" | "wait-drop" | "charge" while busy at a station
+    task: Task | None  # while busy at a station
     parking: bool  # driving to (or standing on) a park station by the fleet's rule
     detoured: bool  # the fleet moved it aside to resolve a deadlock this step
     soc: float | None = None  # state of charge, percent; None without batteries
@@ -171,4 +198,4 @@ class Consider:
     transport: str | None
 
 
-Decision = Append | Reroute | PickUp | Drop | Stay | Assign | Consider
+Decision = Append | Reroute | PickUp | Drop | Stay | Charge | StopCharge | Assign | Consider

@@ -56,7 +56,8 @@ class Channel:
     """Collects messages during a step and delivers them at its end."""
 
     def __init__(self, rng: np.random.Generator | None = None, loss: float = 0.0, delay: int = 0,
-                 airtime: Airtime | None = None):  # fmt: skip
+                 airtime: Airtime | None = None,
+                 locate: Callable[[str], tuple[float, float] | None] | None = None):  # fmt: skip
         if not 0.0 <= loss <= 1.0:
             raise ValueError(f"loss probability {loss!r} must lie in [0, 1]")
         if delay < 0 or int(delay) != delay:
@@ -65,9 +66,9 @@ class Channel:
         self.loss = loss
         self.delay = int(delay)
         self.airtime = airtime
-        #: where an agent is (x, y), or None (the server, on the wired side): set by the
-        #: run when the airtime has radio cells
-        self.locate: Callable[[str], tuple[float, float] | None] = lambda name: None
+        #: where an agent is (x, y), or None (the server, on the wired side): what the
+        #: airtime's radio cells need (default: nobody is anywhere, one medium)
+        self.locate = locate if locate is not None else (lambda name: None)
         self._singles: list[tuple[Message, str, float, float, float]] = []  # not yet batched
         self._batches: list[_Batch] = []  # this step's broadcasts, in the order sent
         self._unicasts: list[Message] = []

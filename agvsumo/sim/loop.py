@@ -141,10 +141,9 @@ def run(config: RunConfig, driven: Driven | None = None) -> RunResult:
         sumo = _start_sumo(config, scenario.sumocfg, routes, layout)
         try:
             dt = sumo.api.simulation.getDeltaT()
-            channel = _channel(run_p, comm_rng, dt)
-            controller = _controller(config, driven, distances, channel, ctrl_p, ctrl_rng, starts)
             fleet = Fleet(layout, distances, sumo, starts, book, rec, fleet_settings, topology)
-            channel.locate = Locator(fleet, book, layout)
+            channel = _channel(run_p, comm_rng, dt, Locator(fleet, book, layout))
+            controller = _controller(config, driven, distances, channel, ctrl_p, ctrl_rng, starts)
             try:
                 stepping = wallclock.perf_counter()
                 observers, track = _observers(config, sumo, layout, fleet, controller, rec)
@@ -265,12 +264,13 @@ def progress_timeout(run_p: dict, crossing_s: float) -> float:
     return max(run_p["stall_timeout"], 2.0 * (crossing_s + run_p["dwell"]))
 
 
-def _channel(run_p: dict, rng: np.random.Generator, dt: float) -> Channel:
-    """The run's message channel: loss, delay and (if set) a capacity."""
+def _channel(run_p: dict, rng: np.random.Generator, dt: float, locate: Locator) -> Channel:
+    """The run's message channel: loss, delay and (if set) a capacity, with radio cells
+    where the fleet's AGVs and the stations are."""
     airtime = None
     if run_p["msg_bandwidth"] > 0:
         airtime = Airtime(run_p["msg_bandwidth"], dt, run_p["msg_cell"], run_p["msg_queue"])
-    return Channel(rng, run_p["msg_loss"], run_p["msg_delay"], airtime)
+    return Channel(rng, run_p["msg_loss"], run_p["msg_delay"], airtime, locate)
 
 
 def _start_sumo(config: RunConfig, sumocfg: Path, routes: Path, layout) -> Sumo:

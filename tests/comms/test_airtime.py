@@ -66,3 +66,19 @@ def test_every_controller_feels_loss_and_a_narrow_channel(controller):
     assert base["receptions"] != lossy["receptions"]  # they went through the channel
     assert narrow["channel_load_pct"] > 30 and narrow["airtime_wait_s"] > 0
     assert narrow["receptions"] != base["receptions"]
+
+
+def test_radio_cells_in_a_run_split_the_floor_where_the_agvs_are():
+    """A run with ``msg_cell`` gives each cell the capacity (the channel knows where each
+    AGV and station is): the busiest cell carries less than the one medium did."""
+
+    def measures(**settings):
+        config = RunConfig(WAREHOUSE, controller="cnet", duration=600, seed=4,
+                           settings=tuple((k, str(v)) for k, v in settings.items()))  # fmt: skip
+        result = run(config)
+        assert result.status == "ok"
+        return result.measures
+
+    one, cells = measures(msg_bandwidth=60), measures(msg_bandwidth=60, msg_cell=20)
+    assert cells["channel_load_pct"] < one["channel_load_pct"]
+    assert cells["airtime_wait_s"] < one["airtime_wait_s"]

@@ -33,7 +33,7 @@ from agvsumo.fleet.reroute import Rerouter
 from agvsumo.fleet.reservations import Reservations
 from agvsumo.fleet.routes import TrafficRouter
 from agvsumo.fleet.tasks import Tasks
-from agvsumo.fleet.traffic import Traffic
+from agvsumo.fleet.traffic import Traffic, TrafficParts
 from agvsumo.fleet.usage import Usage
 from agvsumo.fleet.views import LiveAgvView, TransportViews
 from agvsumo.layout import Layout
@@ -110,7 +110,9 @@ class Fleet:
                         if settings.route_wait_m > 0 else None)  # fmt: skip
         self.rerouter = (Rerouter(succ, self.length, topo.zones, settings.reroute_after)
                          if settings.reroute_after > 0 else None)  # fmt: skip
-        self.traffic = Traffic(self, escapes)
+        self.traffic = Traffic(TrafficParts(self.agvs, self.res, self.motion, self.parking,
+                                            self.tasks, recorder, topo, settings, escapes,
+                                            self.energy, self.rerouter))  # fmt: skip
         self._views = tuple(LiveAgvView(self, a) for a in self.agvs)
         self._transport_views = TransportViews(book)
         self.ids = tuple(a.id for a in self.agvs)

@@ -16,24 +16,16 @@ In order (``docs/running.md`` states what they guarantee):
 3. **Cycles are broken.** A cycle of standing AGVs waiting on each other is recorded as a
    ``deadlock`` event (time, AGVs, stations), except the pair of an AGV waiting at a zone's
    entrance for it and the zone's holder waiting for that entrance, which is a ``yield``
-   as in 1. Either is broken by moving one member off what its predecessor in the cycle
-   needs, the one that moves the fewest AGVs (:meth:`Escapes.escape`). Only if no member
-   can get off the whole of what its predecessor needs is one moved off the part it holds
-   (ahead along the waiter's way, where a one-way track leaves no other): such a move can
-   end on the rest of the need (the dead-end region the waiter waits to enter with its
-   mouth), so the waiter still cannot go and the same cycle closes again. Failing both, a
-   member only driving to a park station gives that trip up. The member moved lets that
-   predecessor have what it needs first (``Agv.gave_way``): its body still holds some of
-   it as it leaves and its controller may send it straight back, which undid the break
-   and brought the same deadlock back, hundreds of times in a run. Only what is left of
-   its move aside goes before the waiter (a plan back along it waits like any other). Each
-   AGV moved asks for the rest of its move alone, whatever its controller plans after it
-   (``Agv.aside``): asked together with a dead-end region planned next, the move's last
-   station could wait for as long as the AGV pushed into that region stays there. A cycle
-   closed only by such deferring is no deadlock: the deferring ends.
-4. **Stalls end the run**: AGVs want to move and none has moved for ``stall_timeout``
-   seconds, or one that SUMO should drive has not moved for that long: the run ends with
-   status ``deadlock``.
+   as in 1. Either is broken by moving one member out of its predecessor's way
+   (:meth:`Traffic._way_out`: off what the other holders of that need wait for too, else
+   off the need and the stations planned next, else off the need, else off the part the
+   member holds; :meth:`Escapes.escape`); failing all, a member only driving to a park
+   station gives that trip up. The member moved lets its predecessor have that first
+   (``Agv.gave_way``), and each AGV moved asks for the rest of its move alone
+   (``Agv.aside``): without either, the same deadlock came back hundreds of times in a
+   run. A cycle closed only by such deferring is no deadlock: the deferring ends.
+4. **Stalls end the run** (status ``deadlock``): AGVs want to move and none has moved for
+   ``stall_timeout`` seconds, or one that SUMO should drive has not moved for that long.
 
 A fleet that is not ``autonomous`` (a master control gives every move, VDA 5050) applies
 no rule that moves an AGV (1 and 2, the breaking in 3): cycles and stalls are recorded as
@@ -42,8 +34,18 @@ no rule that moves an AGV (1 and 2, the breaking in 3): cycles and stalls are re
 
 from __future__ import annotations
 
-from agvsumo.fleet.agv import Agv, is_idle, right_of_way
+from dataclasses import dataclass
+
+from agvsumo.fleet.agv import Agv, FleetSettings, is_idle, right_of_way
 from agvsumo.fleet.deadlock import Escapes, cycles, stall
+from agvsumo.fleet.energy import Energy
+from agvsumo.fleet.motion import Motion
+from agvsumo.fleet.parking import Parking
+from agvsumo.fleet.reroute import Rerouter
+from agvsumo.fleet.reservations import Reservations
+from agvsumo.fleet.tasks import Tasks
+from agvsumo.layout.topology import Topology
+from agvsumo.world.recorder import Recorder
 from agvsumo.world.view import CHARGE, DROP, PICK
 
 #: stations of a waiter's plan after what it waits for that an AGV moved out of its way
@@ -53,26 +55,38 @@ ONWARD = 4
 BACK = 4
 
 
+@dataclass(frozen=True)
+class TrafficParts:
+    """What the traffic rules act through, given by the fleet that owns each part."""
+
+    agvs: list[Agv]
+    res: Reservations
+    motion: Motion
+    parking: Parking
+    tasks: Tasks
+    rec: Recorder
+    topology: Topology
+    settings: FleetSettings
+    escapes: Escapes
+    energy: Energy | None = None
+    rerouter: Rerouter | None = None  # None: no rerouting round jams
+
+
 class Traffic:
-    def __init__(self, fleet, escapes: Escapes):
-        self.agvs: list[Agv] = fleet.agvs
-        self.res = fleet.res
-        self.motion = fleet.motion
-        self.parking = fleet.parking
-        self.tasks = fleet.tasks
-        self.rec = fleet.rec
-        self.zones = fleet.topology.zones
-        self.enters = fleet.topology.enters
-        self.stall_timeout = fleet.settings.stall_timeout
-        self.charging = fleet.settings.battery is not None  # queues for chargers may wait
-        self.energy = fleet.energy
-        self.hold_pct = fleet.settings.battery.hold_pct if self.charging else 0.0
-        self.escapes = escapes
-        self.rerouter = fleet.rerouter  # None: no rerouting round jams
-        self.autonomous = fleet.settings.autonomous  # False: find and record, move no AGV
+    def __init__(self, parts: TrafficParts):
+        settings, topology = parts.settings, parts.topology
+        self.agvs = parts.agvs
+        self.res, self.motion, self.parking = parts.res, parts.motion, parts.parking
+        self.tasks, self.rec, self.energy = parts.tasks, parts.rec, parts.energy
+        self.zones, self.enters = topology.zones, topology.enters
+        self.stall_timeout = settings.stall_timeout
+        self.charging = settings.battery is not None  # queues for chargers may wait
+        self.hold_pct = settings.battery.hold_pct if self.charging else 0.0
+        self.escapes, self.rerouter = parts.escapes, parts.rerouter
+        self.autonomous = settings.autonomous  # False: find and record, move no AGV
         self._stall_told = False  # (not autonomous) this stall is recorded already
         self.mouths: dict[str, tuple[str, ...]] = {}  # station -> regions it is the mouth of
-        for z in fleet.topology.regions:
+        for z in topology.regions:
             self.mouths[z.mouth] = (*self.mouths.get(z.mouth, ()), z.id)
         self._cycles: set[frozenset[int]] = set()  # cycles met in the last step
         self._detoured: list[Agv] = []  # AGVs whose detoured flag is set
@@ -303,13 +317,10 @@ class Traffic:
         return BACK, escape(mover, part)
 
     def _knot(self, waiter: Agv, mover: Agv) -> frozenset[str]:
-        """What the other AGVs that hold part of ``waiter``'s need wait for, and the
-        stations they plan next. The wait-for cycle follows one holder of each request,
-        but a request waits for all of them: on a street mesh a loaded AGV in a one-track
-        chain waited for the AGV ahead in the next chain and for one on the junction
-        beyond, which waited to come the other way through both chains; the AGV ahead,
-        moved off the first AGV's way into the second one's, was sent straight back, and
-        the same three-AGV deadlock came back every 20 s for 300 s."""
+        """What the other AGVs holding part of ``waiter``'s need wait for and plan next:
+        the cycle follows one holder of a request, which waits for all of them (a mover
+        put in the way of another holder was sent back, and the same three-AGV deadlock
+        of a street mesh came back every 20 s; docs/running.md, "the whole knot")."""
         out: set[str] = set()
         for h in self.res.holders(waiter.index, waiter.blocked_at):
             other = self.agvs[h]

@@ -1,7 +1,6 @@
-"""A real MQTT broker for the bridge's tests (tools/benchmarks/local_broker.py: mosquitto where it
-is
-installed, else amqtt from PyPI) and a small master control of the tests' own that records
-and validates every message."""
+"""A real MQTT broker for the bridge's tests (tools/benchmarks/local_broker.py: mosquitto
+where it is installed, else amqtt from PyPI) and a small master control of the tests' own
+that records and validates every message."""
 
 import json
 import math

@@ -107,7 +107,7 @@ class Reservations:
 
     def holders(self, index: int, need) -> set[int]:
         """Every AGV but ``index`` that holds part of ``need`` (for a same-direction
-        block, one inside driving it another way): a request waits for all of them."""
+        block, the first found inside driving it another way): a request waits for all."""
         found, owner, ways = set(), self.owner, self.ways.get(index, {})
         for r in need:
             holder = owner.get(r, index)

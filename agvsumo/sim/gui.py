@@ -221,7 +221,7 @@ def write_view_settings(layout: Layout, folder: Path, delay_ms: float) -> Path:
     fig.savefig(legend)
     plt.close(fig)
     cx, cy, w, h = legend_place(layout)
-    view = folder / "agvsumo.world.view.xml"
+    view = folder / "agvsumo.view.xml"
     view.write_text(
         f'<viewsettings>\n  <scheme name="agvsumo">\n'
         # the colour each AGV is given (scheme 0), drawn 5x its size: 1 m AGVs on a floor

@@ -68,6 +68,7 @@ import pandas as pd
 
 from agvsumo.layout.distances import Distances
 from agvsumo.sim.warmup import Window
+from agvsumo.world.view import IDLE
 
 #: a deadlock met this many times in a row with no work done by its AGVs is a live-lock
 LIVELOCK_REPEATS = 10
@@ -103,7 +104,7 @@ def measures(
     agv_time = span * info.agvs
     odo = ev[ev.kind == "odometer"].value.sum() - sum(w.odometers.values())
     n_done = len(dropped)
-    idle = info.state_seconds.get("idle", 0.0) - w.state_seconds.get("idle", 0.0)
+    idle = info.state_seconds.get(IDLE, 0.0) - w.state_seconds.get(IDLE, 0.0)
     out = {
         "transports_created": float(len(created)),
         "transports_picked": float(len(pickups)),

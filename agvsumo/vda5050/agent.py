@@ -34,7 +34,17 @@ from agvsumo.vda5050.inbound import references
 from agvsumo.vda5050.messages import INSTANT_ACTIONS, Snapshot, Vehicle, action_names
 from agvsumo.vda5050.orders import Action, Order, Rejected, receive
 from agvsumo.vda5050.progress import FAILED, FINISHED, RUNNING, WAITING, Progress
-from agvsumo.world.view import CHARGE, AgvView, Append, Charge, Drop, PickUp, Stay, StopCharge
+from agvsumo.world.view import (
+    CHARGE,
+    CHARGING,
+    AgvView,
+    Append,
+    Charge,
+    Drop,
+    PickUp,
+    Stay,
+    StopCharge,
+)
 
 #: the error types of a rejected order: a master control (openTCS's driver) takes any of
 #: them in the state for a rejection, so they go once an order or update is accepted
@@ -380,7 +390,7 @@ class VdaAgv:
             p.order.id if p else "", p.order.update_id if p else 0,
             p.node_states() if p else (), p.edge_states() if p else (), actions, self.paused,
             v.speed, v.load is not None, v.soc if v.soc is not None else 100.0,
-            v.state == "charging", tuple(self.errors),
+            v.state == CHARGING, tuple(self.errors),
         )  # fmt: skip
 
 

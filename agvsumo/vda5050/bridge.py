@@ -57,6 +57,7 @@ from agvsumo.vda5050.broker import Security, endpoint, probe
 from agvsumo.vda5050.driving import PickDemand, VdaController
 from agvsumo.vda5050.messages import Vehicle, action_names, factsheet, state, visualization
 from agvsumo.vda5050.mqtt import Link, client_id, close_all, subscriptions
+from agvsumo.world.view import CHARGING
 
 FOREVER = 10 * 365 * 86400.0  # s: a run until it is stopped
 FIRST_STATE_EVERY = 1.0  # s of wall time between states until an AGV's topics hear anything
@@ -145,7 +146,7 @@ class Bridge:
 def fleet_flags(v) -> tuple:
     """What a state reports that the fleet changes, not the agent (which sets ``dirty``):
     driving, loaded, charging."""
-    return (v.station is None or v.speed > 0, v.load is not None, v.state == "charging")
+    return (v.station is None or v.speed > 0, v.load is not None, v.state == CHARGING)
 
 
 def serve(config: BridgeConfig, ready=None) -> RunResult:

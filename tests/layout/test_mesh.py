@@ -1,4 +1,4 @@
-"""Street meshes (agvsumo/generate/mesh.py): valid and strongly connected for every seed and
+"""Street meshes (agvsumo/layout/generate/mesh.py): valid and strongly connected for every seed and
 every drawn choice, the same bytes for the same seed, the family the user asked for (one-way
 streets both ways, two-way streets, middle stations on half of the streets, dead-end trees of
 3-7 stations, two chargers), the command line, and a short run."""

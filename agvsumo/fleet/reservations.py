@@ -108,29 +108,24 @@ class Reservations:
     def holders(self, index: int, need) -> set[int]:
         """Every AGV but ``index`` that holds part of ``need`` (for a same-direction
         block, the first found inside driving it another way): a request waits for all."""
-        found, owner, ways = set(), self.owner, self.ways.get(index, {})
-        for r in need:
-            holder = owner.get(r, index)
-            if holder != index:
-                found.add(holder)
-            elif r in self.shared:
-                other = self._other_way(index, r, ways.get(r))
-                if other is not None:
-                    found.add(other)
-        return found
+        return set(self._holding(index, need, self.ways.get(index, {})))
 
     def _holder(self, index: int, need: tuple[str, ...], ways: dict[str, int]):
-        """An AGV holding part of ``need`` against AGV ``index``, or None."""
+        """The first AGV holding part of ``need`` against AGV ``index``, or None."""
+        return next(self._holding(index, need, ways), None)
+
+    def _holding(self, index: int, need, ways: dict[str, int]):
+        """The AGVs holding part of ``need`` against AGV ``index``, in the order of
+        ``need`` (a holder of several parts once for each)."""
         owner = self.owner
         for r in need:
             holder = owner.get(r, index)
             if holder != index:
-                return holder
-            if r in self.shared:
+                yield holder
+            elif r in self.shared:
                 other = self._other_way(index, r, ways.get(r))
                 if other is not None:
-                    return other
-        return None
+                    yield other
 
     def _other_way(self, index: int, zone: str, way: int | None) -> int | None:
         """An AGV inside the shared ``zone`` driving it another way than ``way``."""

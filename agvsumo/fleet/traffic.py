@@ -255,21 +255,14 @@ class Traffic:
             held = mover.held.intersection(waiter.blocked_at) - self.res.shared
             if mover.task in (PICK, DROP) or not held:
                 continue
-            rank, moves = self._way_out(mover, waiter)
+            rank, moves, need = self._way_out(mover, waiter)
             if moves:
                 cost = (rank == BACK, right_of_way(mover), rank, len(moves),
                         sum(len(s) for _, s in moves), mover.index)  # fmt: skip
                 if best is None or cost < best[0]:
-                    best = (cost, moves, waiter, mover)
+                    best = (cost, moves, waiter, mover, need)
         if best is not None:
-            _, moves, waiter, mover = best
-            # what it waits for and the stations it plans next (before the moves: one may
-            # push the waiter): the mover lets it have them first, not only what it waits
-            # for now (a three-AGV cycle at a street mesh's junction of three one-track
-            # chains came back every 52 s, each mover sent back into the next one's way)
-            need = frozenset(waiter.blocked_at) | self._onward(waiter)
-            if best[0][2] == 0:  # and what the knot round it needs (it was moved off that)
-                need |= self._knot(waiter, mover)
+            _, moves, waiter, mover, need = best
             self._move(moves, kind, now)
             # it lets the waiter go first; only what is left of its move aside, not yet
             # granted, goes before the waiter: a plan its controller gives it on the way,
@@ -289,32 +282,36 @@ class Traffic:
                 self.res.dequeue(m)
                 return
 
-    def _way_out(self, mover: Agv, waiter: Agv) -> tuple[int, list | None]:
-        """``(0, moves)`` that take ``mover`` off the knot round ``waiter`` as well
-        (:meth:`_knot`), else ``(1, moves)`` to a station outside what ``waiter`` needs and
-        the stations it plans next (:meth:`_onward`), else ``(2, moves)`` outside what it
-        needs, else ``(3, moves)`` outside what it holds of that (ahead along the waiter's
-        way, where a one-way track leaves no other) and not back along the waiter's way,
-        else ``(BACK, moves)`` back along it, else ``(BACK, None)``:
-        :meth:`Escapes.escape`."""
+    def _way_out(self, mover: Agv, waiter: Agv) -> tuple[int, list | None, frozenset[str]]:
+        """``(rank, moves, given)``: moves that take ``mover`` off the knot round ``waiter``
+        as well (:meth:`_knot`; rank 0), else to a station outside what ``waiter`` needs and
+        the stations it plans next (:meth:`_onward`; 1), else outside what it needs (2),
+        else outside what it holds of that (ahead along the waiter's way, where a one-way
+        track leaves no other) and not back along the waiter's way (3), else back along
+        it (``BACK``), else ``(BACK, None, ...)``: :meth:`Escapes.escape`. ``given`` is
+        what the mover then lets the waiter have first: what it waits for and the stations
+        it plans next, not only what it waits for now (a three-AGV cycle at a street mesh's
+        junction of three one-track chains came back every 52 s, each mover sent back into
+        the next one's way), and with rank 0 the knot too (read before any move: one may
+        push the waiter)."""
         escape, need = self.escapes.escape, frozenset(waiter.blocked_at)
         near = need | self._onward(waiter)
         knot = self._knot(waiter, mover)
         if knot - near:
             moves = escape(mover, near | knot)
             if moves:
-                return 0, moves
+                return 0, moves, near | knot
         moves = escape(mover, near)
         if moves:
-            return 1, moves
+            return 1, moves, near
         moves = escape(mover, need)
         if moves:
-            return 2, moves
+            return 2, moves, near
         part = frozenset(mover.held.intersection(need))
         moves = escape(mover, part | self._behind(waiter, part))
         if moves:
-            return 3, moves
-        return BACK, escape(mover, part)
+            return 3, moves, near
+        return BACK, escape(mover, part), near
 
     def _knot(self, waiter: Agv, mover: Agv) -> frozenset[str]:
         """What the other AGVs holding part of ``waiter``'s need wait for and plan next:

@@ -24,20 +24,20 @@ LAYERS = [
 APART = [("agvsumo.controllers", "agvsumo.sumo"), ("agvsumo.world", "agvsumo.comms")]
 
 
+def _inside(module: str, name: str) -> bool:
+    """``module`` is ``name`` or lies in it (the package's own ``agvsumo`` only itself)."""
+    return module == name or (name != "agvsumo" and module.startswith(name + "."))
+
+
 def layer_of(module: str) -> int:
-    """The index in LAYERS of the longest prefix naming ``module``'s package."""
-    best, depth = None, -1
-    for k, names in enumerate(LAYERS):
-        for name in names:
-            inside = module == name or (name != "agvsumo" and module.startswith(name + "."))
-            if inside and name.count(".") > depth:
-                best, depth = k, name.count(".")
-    assert best is not None, module
-    return best
+    """The index in LAYERS of the layer naming ``module`` or its package."""
+    found = [k for k, names in enumerate(LAYERS) for name in names if _inside(module, name)]
+    assert len(found) == 1, (module, found)
+    return found[0]
 
 
 def _part(module: str, names: tuple[str, ...]) -> str | None:
-    return next((n for n in names if module == n or module.startswith(n + ".")), None)
+    return next((n for n in names if _inside(module, n)), None)
 
 
 def modules() -> dict[str, Path]:

@@ -37,6 +37,11 @@ RUN_PARAMS: dict[str, Param] = {
         "AGVs may queue one behind the other on one-way segments (false: one AGV per "
         "segment, the station it drives to locked)",
     ),
+    "stacks": Param(
+        True,
+        "dead-end regions of more than one station hold several AGVs, last in first out "
+        "(false: one AGV at a time in each)",
+    ),
     "reroute_after": Param(
         0.0,
         "seconds an AGV waits in a jam (for AGVs that wait too) before it takes another "

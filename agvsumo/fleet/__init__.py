@@ -73,8 +73,12 @@ class Fleet:
         self.rec = recorder
         self.settings = settings
         self.length = distances.length
-        self.topology = topo = topology or Topology(layout)
+        topo = topology or Topology(layout)
         topo.check_fleet(starts)
+        # a master control (VDA 5050) releases nodes one by one: a way down a stack granted
+        # whole would take an AGV past the node where a cancelled order has to stop it
+        stacks = settings.stacks and settings.autonomous
+        self.topology = topo = topo.stacked() if stacks else topo
         self.agvs: list[Agv] = []
         self.res = Reservations(topo, self.agvs)
         for i, station in enumerate(starts):
@@ -97,7 +101,7 @@ class Fleet:
         self.usage.start(self.agvs)
         self.lanes = Lanes(topo if settings.lanes else None, self.length, settings.clearance)
         self.motion = Motion(topo, self.length, self.res, sumo, settings, self.monitor.coverage,
-                             self.agvs, row_of, self.usage, self.lanes)  # fmt: skip
+                             self.agvs, row_of, self.usage, self.lanes, self._goal)  # fmt: skip
         self.energy = Energy(settings.battery, len(self.agvs)) if settings.battery else None
         chargers = chargers_in_use(layout.charges, settings.battery)
         self.progress = Progress(settings.progress_timeout)
@@ -250,6 +254,12 @@ class Fleet:
                 self.rec.event(now, "considered", agv.id, d.transport, None)
             else:
                 raise ControllerError(f"unknown decision {d!r}")
+
+    def _goal(self, agv: Agv) -> str | None:
+        """Where ``agv`` drives to drop its load or pick up its transport, if it has one."""
+        if agv.load:
+            return self.book.all[agv.load].drop or None
+        return self.book.all[agv.assigned].pick if agv.assigned else None
 
     def _agv(self, agv_id: str) -> Agv:
         try:

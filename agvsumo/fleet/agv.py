@@ -51,6 +51,9 @@ class FleetSettings:
     autonomous: bool = True
     #: AGVs may queue one behind the other on one-way segments (fleet/lanes.py)
     lanes: bool = True
+    #: dead-end regions of more than one station hold several AGVs (Topology.stacked;
+    #: not where a master control gives every move)
+    stacks: bool = True
     #: s an AGV waits in a jam before it takes another way (fleet/reroute.py; 0: never)
     reroute_after: float = 0.0
     #: extra metres per AGV waiting on a station or segment, in the routes controllers

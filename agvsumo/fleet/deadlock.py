@@ -73,6 +73,8 @@ class Escapes:
         self.station_zones = topology.station_zones
         self.units, self.unit_of = topology.units, topology.unit_of
         self.zone_stations = {z.id: z.stations for z in topology.zones.values()}
+        self.stacked = frozenset(topology.depth)  # stations of stacks (Topology.stacked)
+        self.depth, self.below = topology.depth, topology.below
         unit_of = self.unit_of
         # each unit's ways out: (u, t), u in the unit and t not, in name order
         self.exits = [
@@ -85,11 +87,23 @@ class Escapes:
         through free units, then pushing the AGV of each unit on the way one unit on, up to
         the first free unit; the fewest units, ties to the ways out in name order. Failing
         that, one that ends queued in a lane behind AGVs already queued there (nobody
-        drives past a lane's queue). Returns ``(agv, stations to drive)`` for each AGV
-        that moves (the mover first), or None if there is no way."""
-        start = mover.at
-        if start is None:
+        drives past a lane's queue). Where the layout has stacks, a way whose AGVs all
+        stop outside them comes first: an AGV moved into a dead end has to come back out
+        past where it was (on street meshes a nine-AGV cycle was broken by moving one
+        into the dead-end region at its station, and came back every 31 s for 300 s).
+        Returns ``(agv, stations to drive)`` for each AGV that moves (the mover first), or
+        None if there is no way."""
+        if mover.at is None:
             return None
+        if self.stacked:
+            moves = self._search(mover, avoid, self.stacked)
+            if moves:
+                return moves
+        return self._search(mover, avoid, frozenset())
+
+    def _search(self, mover: Agv, avoid: frozenset[str], never: frozenset[str]):
+        """:meth:`escape`'s search, with no AGV stopping on a station of ``never``."""
+        start = mover.at
         first = (self.unit_of[start], 0, start, mover)
         parent: dict[tuple, tuple | None] = {first[:2]: None}
         queue_way = None  # the first way found that ends queued in a lane
@@ -110,8 +124,10 @@ class Escapes:
                         queue_way = self._moves(parent, node, [*inner, t])
                     continue
                 occ = self._occupant(m)
+                if t in never and (phase or occ is not None):
+                    continue  # whoever enters t would stop there
                 if occ is None:  # a free unit
-                    if phase or self._lands(t, avoid):
+                    if t not in never and (phase or self._lands(t, avoid)):
                         return self._moves(parent, node, [*inner, t])
                     nxt = (m, 0, t, mover)  # drive on through it
                 elif occ is False or occ is mover or not (phase or self._lands(t, avoid)):
@@ -147,7 +163,8 @@ class Escapes:
 
     def _may_enter(self, driver: int, u: str, t: str) -> bool:
         """The zones of the direction ``u -> t`` that are not part of ``t``'s unit (those
-        go with the unit) are free for the AGV that drives it."""
+        go with the unit) are free for the AGV that drives it; down into a stack, no
+        other AGV is at or below ``t`` (as :meth:`Motion._below` asks of a way down)."""
         unit = self.units[self.unit_of[t]]
         free_for = self.res.free_for
         for z in self.enters.get((u, t), ()):
@@ -155,6 +172,9 @@ class Escapes:
             apart = z in self.res.shared or not stations or not stations <= unit
             if apart and not free_for(driver, z, (u, t)):
                 return False
+        if t in self.below and self.depth[t] > self.depth.get(u, 0):
+            owner = self.res.owner
+            return all(owner.get(s, driver) == driver for s in self.below[t])
         return True
 
     def _occupant(self, k: int):

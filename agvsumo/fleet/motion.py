@@ -16,12 +16,14 @@ or a fake in the tests).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Protocol
 
 from agvsumo.fleet.agv import HOLD, HOLD_SLACK, Agv, Direction, FleetSettings
 from agvsumo.fleet.lanes import Lanes
 from agvsumo.fleet.monitor import Coverage
 from agvsumo.fleet.reservations import Reservations
+from agvsumo.fleet.stacks import Stacks
 from agvsumo.fleet.usage import Usage
 from agvsumo.layout import edge_id
 from agvsumo.layout.topology import CHAIN, Topology
@@ -72,7 +74,8 @@ class Motion:
     def __init__(self, topology: Topology, length: dict[Direction, float],
                  reservations: Reservations, driver: Driver, settings: FleetSettings,
                  coverage: Coverage, agvs: list[Agv], row_of: dict[Direction, int],
-                 usage: Usage, lanes: Lanes):  # fmt: skip
+                 usage: Usage, lanes: Lanes,
+                 goal: Callable[[Agv], str | None] = lambda agv: None):  # fmt: skip
         self.lanes = lanes
         #: the inner stations of each one-track chain: an AGV enters a chain only with the
         #: station it leaves it by (it never waits inside for the far end, where an AGV
@@ -81,6 +84,8 @@ class Motion:
                                if z.kind == CHAIN}  # fmt: skip
         self.enters = topology.enters
         self.station_zones = topology.station_zones
+        #: the rules of stacks (Topology.stacked), None in a layout without any
+        self.stacks = Stacks(topology, reservations, goal) if topology.depth else None
         self.senses = reservations.senses
         self.length = length
         self.res = reservations
@@ -119,6 +124,8 @@ class Motion:
                 # AGVs yielded off such a mouth onto a one-way street, round the block
                 # and back, 187 times an hour)
                 zones = self._in_front(agv, plan, steps, dirs, zones) or zones
+        if self.stacks is not None:
+            zones = self.stacks.down(agv, plan, steps, dirs, zones, self.enters)
         need = (*steps, *sorted(set(zones))) if zones else tuple(steps)
         ways = NO_WAYS
         if zones and self.senses:
@@ -213,6 +220,8 @@ class Motion:
                 blocker = lanes.head(lane)  # behind the queue: nobody drives past it
             else:
                 blocker = res.blocker(agv, need, now, ways)
+                if blocker is None and self.stacks is not None:
+                    blocker, need = self.stacks.below(agv, dirs, need)
             if blocker is None:
                 res.dequeue(agv)
                 res.acquire(agv, need, ways)
@@ -251,6 +260,8 @@ class Motion:
         if any(d in agv.path for d in dirs[1:]):
             return False  # (as in _extend: its front is still before that edge)
         blocker = self.res.blocker(agv, need, now, ways)
+        if blocker is None and self.stacks is not None:
+            blocker, need = self.stacks.below(agv, dirs, need)
         if blocker is not None:
             agv.blocked_by, agv.blocked_at = blocker, need
             self.res.enqueue(agv, need, now, ways)

@@ -139,8 +139,7 @@ def _hides_work(topology: Topology, park: str) -> bool:
     """Whether ``park`` lies in a zone holding one AGV with a pick, drop or charge station
     other than itself."""
     stations = topology.layout.stations
-    return any(
-        s != park and stations[s].types & WORK
-        for z in topology.exclusive_zones(park)
-        for s in topology.zones[z].stations
-    )
+    groups = [topology.zones[z].stations for z in topology.exclusive_zones(park)]
+    # (a stack is no zone, but a park in one still keeps AGVs from the work deeper in)
+    groups += [z.stations for z in topology.regions if park in z.stations]
+    return any(s != park and stations[s].types & WORK for group in groups for s in group)

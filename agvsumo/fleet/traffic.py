@@ -3,11 +3,11 @@
 In order (``docs/running.md`` states what they guarantee):
 
 1. **Dead-end regions keep their way out.** An AGV standing on a region's mouth never waits
-   there for the region while another AGV holds it: the holder's only way out is that
-   station. It *yields*: it drives on to the nearest station outside (pushing standing
-   AGVs one station on where needed), its plan dropped; its controller plans again from
-   there. (An AGV that knows its plan waits before the mouth instead: the mouth, the
-   region and its first station are reserved together, see :mod:`~agvsumo.fleet.motion`.)
+   there for the region (a stack: its stations) while another AGV holds it: the holder's
+   only way out is that station. It *yields*: it drives on to the nearest station outside
+   (pushing standing AGVs one station on where needed), its plan dropped; its controller
+   plans again from there. (An AGV that knows its plan waits before the mouth instead:
+   the mouth and the region are reserved together, see :mod:`~agvsumo.fleet.motion`.)
 2. **Idle AGVs make way** for an AGV waiting for them (:mod:`~agvsumo.fleet.parking`), and
    so does a charging AGV (it ends its charge) for one that plans to drive on through its
    charge station; one whose plan ends there queues for it. Below ``battery_hold_pct`` a
@@ -85,9 +85,12 @@ class Traffic:
         self.escapes, self.rerouter = parts.escapes, parts.rerouter
         self.autonomous = settings.autonomous  # False: find and record, move no AGV
         self._stall_told = False  # (not autonomous) this stall is recorded already
-        self.mouths: dict[str, tuple[str, ...]] = {}  # station -> regions it is the mouth of
+        # station -> what of each region it is the mouth of an AGV there may not wait for:
+        # the region's zone, or a stack's stations (Topology.stacked)
+        self.mouths: dict[str, tuple[str, ...]] = {}
         for z in topology.regions:
-            self.mouths[z.mouth] = (*self.mouths.get(z.mouth, ()), z.id)
+            inside = (z.id,) if z.id in topology.zones else tuple(sorted(z.stations))
+            self.mouths[z.mouth] = (*self.mouths.get(z.mouth, ()), *inside)
         self._cycles: set[frozenset[int]] = set()  # cycles met in the last step
         self._detoured: list[Agv] = []  # AGVs whose detoured flag is set
         self.last_progress = 0.0  # the last time an AGV that wants to move moved

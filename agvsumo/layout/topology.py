@@ -40,6 +40,7 @@ could never pass each other.
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
@@ -105,6 +106,11 @@ class Topology:
         #: the fewest units a fleet must fill to trap itself (see _trap)
         self.trap = self._trap()
         self.capacity = 1 if self.tree else max(1, self.trap - 1)
+        #: a stack's stations (:meth:`stacked`; none here): segments from the mouth, the
+        #: station towards the mouth, and the stations at and below each (its subtree)
+        self.depth: dict[str, int] = {}
+        self.parent: dict[str, str] = {}
+        self.below: dict[str, frozenset[str]] = {}
 
     # ------------------------------------------------------------ zones
 
@@ -194,6 +200,39 @@ class Topology:
         sinks = [n for n in condensed if condensed.out_degree(n) == 0]
         return min(len(condensed.nodes[n]["members"]) for n in sinks)
 
+    def stacked(self) -> Topology:
+        """This topology with every dead-end region of more than one station a *stack*:
+        not a zone, its stations units of their own, so that it holds several AGVs, last
+        in, first out (the rule is the fleet's: :meth:`agvsumo.fleet.motion.Motion.needs`
+        grants a way deeper into a stack only whole). ``depth`` gives each stack station's
+        segments from its mouth. The capacity stays the one worked out with a region as
+        one unit (the fleets the tool accepts do not change)."""
+        stacks = frozenset(z.id for z in self.regions if len(z.stations) > 1)
+        if not stacks:
+            return self
+        other = copy.copy(self)
+        other.zones = {k: z for k, z in self.zones.items() if k not in stacks}
+        other.station_zones = _without(self.station_zones, stacks)
+        other.enters = _without(self.enters, stacks)
+        other.units = other._units()
+        other.unit_of = {s: k for k, unit in enumerate(other.units) for s in unit}
+        undirected = self.layout.graph.to_undirected(as_view=True)
+        other.depth, other.parent = {}, {}
+        for z in self.regions:
+            if z.id in stacks:
+                tree = nx.bfs_tree(undirected.subgraph((*z.stations, z.mouth)), z.mouth)
+                other.parent.update((v, u) for u, v in tree.edges)
+                other.depth.update((s, d) for s, d in
+                                   nx.shortest_path_length(tree, z.mouth).items() if d)  # fmt: skip
+        below: dict[str, set[str]] = {s: {s} for s in other.depth}
+        for s in other.depth:
+            up = other.parent[s]
+            while up in below:
+                below[up].add(s)
+                up = other.parent[up]
+        other.below = {s: frozenset(b) for s, b in below.items()}
+        return other
+
     def exclusive_zones(self, station: str) -> tuple[str, ...]:
         """The zones of ``station`` that hold one AGV at a time."""
         return tuple(z for z in self.station_zones.get(station, ()) if not self.zones[z].shared)
@@ -252,6 +291,16 @@ class Topology:
             f"{_n(kinds.count(BLOCK), 'block')}, {_n(len(self.units), 'unit')}; "
             f"capacity {_n(self.capacity, 'AGV')}"
         )
+
+
+def _without(table: dict, drop: frozenset[str]) -> dict:
+    """``table`` (key -> zone ids) without the zones in ``drop``; keys left with none go."""
+    out = {}
+    for key, ids in table.items():
+        kept = tuple(z for z in ids if z not in drop)
+        if kept:
+            out[key] = kept
+    return out
 
 
 def _n(count: int, noun: str) -> str:

@@ -248,6 +248,7 @@ def _fleet_settings(run_p: dict, crossing_s: float, autonomous: bool = True) -> 
         stall_timeout=run_p["stall_timeout"],
         progress_timeout=progress_timeout(run_p, crossing_s),
         lanes=run_p["lanes"],
+        stacks=run_p["stacks"],
         reroute_after=run_p["reroute_after"],
         route_wait_m=run_p["route_wait_m"],
         battery=battery_settings(run_p),

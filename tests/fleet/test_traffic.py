@@ -164,8 +164,9 @@ def inside(run, stations):
 
 @pytest.mark.parametrize("park_after", [10.0, float(PROFILES["report"]["park_after"])])
 def test_a_dead_end_region_is_held_whole_and_entered_from_before_its_mouth(park_after):
-    """Also under the report profile, where idle AGVs never park: they still make way."""
-    run = FakeRun(SPUR2, ["d", "r3"], park_after=park_after)
+    """Also under the report profile, where idle AGVs never park: they still make way.
+    (With ``stacks`` off: a stack holds several, tests/fleet/test_stacks.py.)"""
+    run = FakeRun(SPUR2, ["d", "r3"], park_after=park_after, stacks=False)
     run.step([Reroute("agv1", ("r0", "r1", "p"))])
     for _ in range(60):
         run.step()
@@ -470,16 +471,20 @@ CHAIN_TO_MOUTH = parse_layout(
 )
 
 
-def test_a_chain_left_by_a_regions_mouth_is_taken_with_the_region():
+@pytest.mark.parametrize("stacks", [False, True])
+def test_a_chain_left_by_a_regions_mouth_is_taken_with_the_region(stacks):
     """agv0 on p plans q, m, e, t1: the step onto q is taken with the chain in front of it
     (never wait in front of a zone) and the chain with e, the station it is left by; e
     is the region's mouth and the plan goes on into the region, so the region and t1 come
-    too: the AGV waits on p until the region is free, not on e in the way of the region's
-    AGV going out."""
-    run = FakeRun(CHAIN_TO_MOUTH, ["p"], park_after=1e9)
+    too (a stack: the whole way down, t1 and t2): the AGV waits on p until it may go in,
+    not on e in the way of the region's AGV going out."""
+    run = FakeRun(CHAIN_TO_MOUTH, ["p"], park_after=1e9, stacks=stacks)
     motion, agv0 = run.fleet.motion, run.fleet.agvs[0]
     (region,) = run.fleet.topology.regions
     steps, _, need, _ = motion.needs(agv0, "p", ["q", "m", "e", "t1", "t2"])
-    assert steps == ["q", "m", "e", "t1"] and region.id in need
+    if stacks:
+        assert steps == ["q", "m", "e", "t1", "t2"] and region.id not in need
+    else:
+        assert steps == ["q", "m", "e", "t1"] and region.id in need
     # a plan that ends on the mouth asks for no more than the chain and its far end
     assert motion.needs(agv0, "p", ["q", "m", "e"])[0] == ["q", "m", "e"]

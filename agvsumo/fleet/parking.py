@@ -43,7 +43,10 @@ class Parking:
         self.parks = [p for p in distances.layout.parks if not _hides_work(topology, p)]
         # the zones holding one AGV that each park station is in: taken while another
         # AGV is inside (a park in a dead-end region another AGV stands in is not free)
-        self.park_zones = {p: topology.exclusive_zones(p) for p in self.parks}
+        # (in a stack, the stations of its branch: nobody goes down over an AGV below, so
+        # a park there is taken while another AGV is in the branch or parks in it)
+        self.park_zones = {p: (*topology.exclusive_zones(p), *_branch(topology, p))
+                           for p in self.parks}  # fmt: skip
         self.park_cols = distances.columns(self.parks)
         self.park_set = frozenset(self.parks)
 
@@ -74,6 +77,7 @@ class Parking:
         The way starts where the AGV is committed to (the end of its authorised path)."""
         here = agv.path[-1][1]
         taken = {a.park_target for a in agvs if a.parking and a is not agv}
+        taken.update(s for t in list(taken) for s in self.park_zones.get(t, ()) if ":" not in s)
         row = self.distances.row(here, self.park_cols)
         owner, mine, zones = self.res.owner, agv.index, self.park_zones
         free = sorted(
@@ -133,6 +137,17 @@ class Parking:
             return False
         agv.plan = [min(options)[1]]
         return True
+
+
+def _branch(topology: Topology, park: str) -> frozenset[str]:
+    """The stations of the branch of a stack ``park`` lies in (those at and below its
+    station next to the mouth), or none if it lies in no stack."""
+    if park not in topology.depth:
+        return frozenset()
+    top = park
+    while topology.depth[top] > 1:
+        top = topology.parent[top]
+    return topology.below[top]
 
 
 def _hides_work(topology: Topology, park: str) -> bool:

@@ -49,14 +49,15 @@ class Stacks:
 
     def below(self, agv: Agv, dirs: list, need: tuple) -> tuple[int | None, tuple]:
         """``(holder, need)``: an AGV in the way of ``agv`` driving ``dirs`` down a stack,
-        and ``need`` with the stations such AGVs hold (what ``agv`` then waits for, so
-        that the rules that make way and break cycles see them); ``(None, need)`` if
-        none. In the way: one holding a station at or below the first station it goes
-        down to, or, where ``agv`` drives to a pick or drop further down, one on the way
-        there (one beside it, in another branch, waits for it to come back up: last in,
-        first out). A controller that plans a station at a time (the field method) went
-        down a step with an AGV below it that wanted out, and the two swapped places and
-        back every 15 s."""
+        and ``need`` with the stations that must be clear (what ``agv`` then waits for, so
+        that the rules that make way and break cycles move AGVs off all of them: an idle
+        AGV made way from one station below to the next and back, every 7 s, on a random
+        layout); ``(None, need)`` if none. In the way: one holding a station at or below
+        the first station it goes down to, or, where ``agv`` drives to a pick or drop
+        further down, one on the way there (one beside it, in another branch, waits for
+        it to come back up: last in, first out). A controller that plans a station at a
+        time (the field method) went down a step with an AGV below it that wanted out,
+        and the two swapped places and back every 15 s."""
         depth = self.depth
         top = next((v for u, v in dirs if v in depth and depth[v] > depth.get(u, 0)), None)
         if top is None:
@@ -68,8 +69,8 @@ class Stacks:
                 goal = self.parent[goal]
                 way.add(goal)
         owner, me = self.res.owner, agv.index
-        held = [s for s in self.under[top]
-                if owner.get(s, me) != me and (way is None or s in way)]  # fmt: skip
+        clear = self.under[top] if way is None else sorted(way)
+        held = [s for s in clear if owner.get(s, me) != me]
         if not held:
             return None, need
-        return owner[held[0]], (*need, *(s for s in held if s not in need))
+        return owner[held[0]], (*need, *(s for s in clear if s not in need))

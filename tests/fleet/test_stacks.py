@@ -103,12 +103,12 @@ def test_no_agv_goes_down_over_one_below_unless_its_work_is_above_it():
     """agv0 stands on s3. agv1, with no work in the spur, may not go down to s1 (it would
     stand in agv0's way out with nowhere it has to be); given a pick-up at s1 it may, and
     at s2 too; a pick-up at s3, under agv0, it may not: it waits for agv0, which it
-    then names with its station among what it waits for."""
+    then names with every station at and below s1 among what it waits for."""
     run = FakeRun(SPUR, ["s3", "r0"], park_after=1e9)
     motion, (agv0, agv1) = run.fleet.motion, run.fleet.agvs
     agv0.assigned = run.book.create(Demand(0.0, "s3", "r3", 1), 0.0).id
     down = [("r0", "r1"), ("r1", "s1")]
-    assert motion.stacks.below(agv1, down, ("r1", "s1")) == (0, ("r1", "s1", "s3"))
+    assert motion.stacks.below(agv1, down, ("r1", "s1")) == (0, ("r1", "s1", "s2", "s3"))
     for pick, free in (("s1", True), ("s2", True), ("s3", False)):
         agv1.assigned = run.book.create(Demand(0.0, pick, "r3", 1), 0.0).id
         assert (motion.stacks.below(agv1, down, ("r1", "s1"))[0] is None) is free

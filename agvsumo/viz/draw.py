@@ -4,7 +4,7 @@ Stations are drawn by type, one-way segments as grey lines with an arrow head al
 bidirectional segments as thicker orange lines with a head each way, and segments longer
 than their straight line (curves) dashed. Station ids are written beside the stations.
 What the traffic rules make of the layout (:mod:`agvsumo.layout.topology`) is drawn under it, so
-layout problems show before a run: dead-end regions (one AGV at a time inside) as a violet
+layout problems show before a run: dead-end regions (last in, first out inside) as a violet
 halo round their stations with their mouth marked, single-vehicle blocks in red and
 same-direction blocks in teal over their stations and directions.
 """

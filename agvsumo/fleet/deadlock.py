@@ -101,6 +101,16 @@ class Escapes:
                 return moves
         return self._search(mover, avoid, frozenset())
 
+    def futile(self, moves: list[tuple[Agv, list[str]]], waiter: Agv) -> bool:
+        """Whether ``moves`` put an AGV into a stack while ``waiter`` would still wait for
+        an AGV they do not move: the one moved deeper comes straight back up (two AGVs
+        at a tree's top, wanting out past one that wanted in, were moved down in turn,
+        each time in vain, for 300 s)."""
+        if not self.stacked or not any(way[-1] in self.stacked for _, way in moves):
+            return False
+        moved = {a.index for a, _ in moves}
+        return bool(self.res.holders(waiter.index, waiter.blocked_at) - moved)
+
     def _search(self, mover: Agv, avoid: frozenset[str], never: frozenset[str]):
         """:meth:`escape`'s search, with no AGV stopping on a station of ``never``."""
         start = mover.at

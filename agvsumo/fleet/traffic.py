@@ -259,7 +259,7 @@ class Traffic:
             if mover.task in (PICK, DROP) or not held:
                 continue
             rank, moves, need = self._way_out(mover, waiter)
-            if moves:
+            if moves and not self.escapes.futile(moves, waiter):
                 cost = (rank == BACK, right_of_way(mover), rank, len(moves),
                         sum(len(s) for _, s in moves), mover.index)  # fmt: skip
                 if best is None or cost < best[0]:

@@ -16,8 +16,9 @@ its body still covers one. Three kinds:
   one-way aisle: each is a region. Trees have no cycle, so every segment in a region is
   bidirectional (the layout is strongly connected), and AGVs cannot pass each other in it:
   a region holds one AGV at a time (the fleet lets one of more than one station hold
-  several, last in, first out: :meth:`Topology.stacked`). A layout that is one tree has no core; its core is
-  then one station (the one with the most segments, the first in file order on a tie).
+  several, last in, first out: :meth:`Topology.stacked`). A layout that is one tree has
+  no core; its core is then one station (the one with the most segments, the first in
+  file order on a tie).
 * ``block`` -- a block of the layout (openTCS's blocks): ``single-vehicle``, one AGV at a
   time; ``same-direction``, several only if they all drive it one way. A block's member
   directions that follow each other (the end of one is the start of the next, not turning

@@ -6,6 +6,9 @@ import pytest
 from fake_driver import FakeRun
 from layouts import ring
 
+from agvsumo.fleet.agv import Agv
+from agvsumo.fleet.deadlock import Escapes
+from agvsumo.fleet.reservations import Reservations
 from agvsumo.layout.topology import REGION, Topology
 from agvsumo.world.transports import Demand
 from agvsumo.world.view import Assign, Reroute
@@ -113,3 +116,21 @@ def test_no_agv_goes_down_over_one_below_unless_its_work_is_above_it():
         agv1.assigned = run.book.create(Demand(0.0, pick, "r3", 1), 0.0).id
         assert (motion.stacks.below(agv1, down, ("r1", "s1"))[0] is None) is free
     assert motion.stacks.below(agv1, [("r0", "r1")], ("r1",)) == (None, ("r1",))  # not down
+
+
+def test_a_move_into_a_stack_that_leaves_the_waiter_waiting_is_futile():
+    """agv0 on s1 wants out past agv2 (on r1, the mouth); agv2 wants s1 and s2, and agv1
+    holds s2. Moving agv0 down lets agv2 have s1 but not s2: in vain. With s2 free it is
+    not; nor is a move that ends outside every stack."""
+    topo = Topology(SPUR).stacked()
+    agvs = [Agv(f"agv{i}", i, [("r0", "r1")]) for i in range(3)]
+    res = Reservations(topo, agvs)
+    for agv, station in zip(agvs, ("s1", "s2", "r1"), strict=True):
+        res.acquire(agv, [station])
+    escapes = Escapes(agvs, res, topo, {s: sorted(SPUR.graph.successors(s)) for s in SPUR.stations})
+    agvs[2].blocked_at = ("s1", "s2")
+    assert escapes.futile([(agvs[0], ["s3"])], agvs[2])
+    res.release(agvs[1], "s2")
+    assert not escapes.futile([(agvs[0], ["s3"])], agvs[2])
+    res.acquire(agvs[1], ["s2"])
+    assert not escapes.futile([(agvs[0], ["r2"])], agvs[2])

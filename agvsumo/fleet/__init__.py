@@ -75,10 +75,7 @@ class Fleet:
         self.length = distances.length
         topo = topology or Topology(layout)
         topo.check_fleet(starts)
-        # a master control (VDA 5050) releases nodes one by one: a way down a stack granted
-        # whole would take an AGV past the node where a cancelled order has to stop it
-        stacks = settings.stacks and settings.autonomous
-        self.topology = topo = topo.stacked() if stacks else topo
+        self.topology = topo = _rules_topology(topo, settings)
         self.agvs: list[Agv] = []
         self.res = Reservations(topo, self.agvs)
         for i, station in enumerate(starts):
@@ -311,3 +308,10 @@ class Fleet:
 
     def odometers(self) -> dict[str, float]:
         return {a.id: self.sumo.odometer(a.id) for a in self.agvs}
+
+
+def _rules_topology(topology: Topology, settings: FleetSettings) -> Topology:
+    """The topology the fleet's rules use: with stacks unless they are off or a master
+    control (VDA 5050) drives, releasing nodes one by one (a way down a stack granted
+    whole would take an AGV past the node where a cancelled order has to stop it)."""
+    return topology.stacked() if settings.stacks and settings.autonomous else topology

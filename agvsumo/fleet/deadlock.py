@@ -174,7 +174,8 @@ class Escapes:
     def _may_enter(self, driver: int, u: str, t: str) -> bool:
         """The zones of the direction ``u -> t`` that are not part of ``t``'s unit (those
         go with the unit) are free for the AGV that drives it; down into a stack, no
-        other AGV is at or below ``t`` (as :meth:`Motion._below` asks of a way down)."""
+        other AGV is at or below ``t`` (as :meth:`~agvsumo.fleet.stacks.Stacks.below`
+        asks of a way down)."""
         unit = self.units[self.unit_of[t]]
         free_for = self.res.free_for
         for z in self.enters.get((u, t), ()):

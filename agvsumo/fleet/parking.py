@@ -45,7 +45,8 @@ class Parking:
         # AGV is inside (a park in a dead-end region another AGV stands in is not free)
         # (in a stack, the stations of its branch: nobody goes down over an AGV below, so
         # a park there is taken while another AGV is in the branch or parks in it)
-        self.park_zones = {p: (*topology.exclusive_zones(p), *_branch(topology, p))
+        self.park_branch = {p: _branch(topology, p) for p in self.parks}
+        self.park_zones = {p: (*topology.exclusive_zones(p), *self.park_branch[p])
                            for p in self.parks}  # fmt: skip
         self.park_cols = distances.columns(self.parks)
         self.park_set = frozenset(self.parks)
@@ -77,7 +78,7 @@ class Parking:
         The way starts where the AGV is committed to (the end of its authorised path)."""
         here = agv.path[-1][1]
         taken = {a.park_target for a in agvs if a.parking and a is not agv}
-        taken.update(s for t in list(taken) for s in self.park_zones.get(t, ()) if ":" not in s)
+        taken.update(s for t in list(taken) for s in self.park_branch.get(t, ()))
         row = self.distances.row(here, self.park_cols)
         owner, mine, zones = self.res.owner, agv.index, self.park_zones
         free = sorted(
